@@ -1,0 +1,9 @@
+# Procedural city generation from records: walls with facade frames, roofs. No Vulkan.
+find_package(CGAL REQUIRED)
+
+add_library(polis_city STATIC
+  building_spec.cpp
+  city_builder.cpp
+)
+target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)

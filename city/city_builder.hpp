@@ -1,0 +1,29 @@
+#pragma once
+// Footprints -> walls with facade frames + roofs, appended to one CityMesh.
+#include <string>
+#include <vector>
+
+#include "city/building_spec.hpp"
+#include "city/city_mesh.hpp"
+
+namespace polis {
+
+struct CityBuildStats {
+  std::size_t buildings = 0;  // records that produced geometry
+  std::size_t skipped = 0;    // records with no usable polygon
+  std::size_t roofs_by_shape[kRoofShapeCount] = {};
+  std::size_t unknown_roof_shapes = 0;  // drawn flat
+  std::size_t roof_fallbacks = 0;       // shape could not be built on this footprint: flat
+};
+
+// `source` names the input file in warnings. Invalid rings are repaired or skipped with a
+// warning; the rest of the city is still generated.
+CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
+                   Diagnostics& diagnostics, CityBuildStats* stats = nullptr);
+
+// Appends one building (used by buildCity and tests).
+void appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint32_t building_index,
+                    CityMesh& mesh, const std::string& where, Diagnostics& diagnostics,
+                    CityBuildStats* stats = nullptr);
+
+}  // namespace polis

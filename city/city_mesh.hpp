@@ -1,0 +1,57 @@
+#pragma once
+// The generated city as GPU-ready triangle data (still CPU-side, no Vulkan here).
+// Coordinates are float32 metres in the scene's local ENU frame (x east, y north, z up);
+// a later tiling step rebases them on tile origins.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include "importers/building_record.hpp"
+#include "importers/diagnostics.hpp"
+
+namespace polis {
+
+// Layout mirrored by shaders/shared/vertex_layout.h (static_asserts live in engine/).
+struct CityVertex {
+  glm::vec3 position;    // metres, local frame
+  glm::vec3 normal;      // unit, outward
+  glm::vec3 colour;      // linear RGB albedo
+  glm::vec2 facade_uv;   // walls: u metres along the wall, v metres above wall base; roofs: -1
+  uint32_t building;     // index into CityMesh::buildings
+};
+static_assert(sizeof(CityVertex) == 48);
+
+// One wall quad's frame, all the facade grammar needs to lay out floors and windows.
+struct FacadeFrame {
+  glm::dvec3 origin;     // bottom-left corner (start of the wall edge at wall base height)
+  glm::dvec2 direction;  // unit vector along the wall, outer rings counter-clockwise
+  glm::vec3 normal;      // unit, outward, horizontal
+  double width_m = 0;
+  double height_m = 0;   // wall base to eaves
+  double base_m = 0;     // wall base above ground (min_height)
+  uint32_t building = 0;
+  float levels = 0;      // floors on this wall (building:levels - building:min_level)
+};
+
+struct BuildingDraw {
+  int64_t osm_id = 0;
+  OsmType osm_type = OsmType::Way;
+  bool is_part = false;
+  uint32_t first_index = 0;  // into CityMesh::indices
+  uint32_t index_count = 0;
+  glm::vec3 bounds_min{0};
+  glm::vec3 bounds_max{0};
+};
+
+struct CityMesh {
+  std::vector<CityVertex> vertices;
+  std::vector<uint32_t> indices;  // triangle list, counter-clockwise seen from outside
+  std::vector<BuildingDraw> buildings;
+  std::vector<FacadeFrame> facades;
+  glm::vec3 bounds_min{0};
+  glm::vec3 bounds_max{0};
+};
+
+}  // namespace polis

@@ -1,0 +1,66 @@
+#pragma once
+// Public face of the engine for apps: create a headless device, register render modules,
+// render frames offscreen and read them back. Nothing here needs a surface.
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "city/city_mesh.hpp"
+
+namespace polis {
+
+struct DeviceOptions {
+  bool validate = false;   // enable VK_LAYER_KHRONOS_validation + debug messenger
+  std::string gpu_name;    // substring of the device name; empty: discrete > integrated > CPU
+};
+
+// Camera in the local frame. heading: compass degrees (0 = looking north, 90 = east);
+// pitch: degrees above the horizon (negative looks down). Reversed-Z, infinite far plane.
+struct Camera {
+  glm::dvec3 position{0};
+  double heading_deg = 0;
+  double pitch_deg = -30;
+  double fov_deg = 60;  // vertical
+  double near_m = 0.5;
+};
+
+struct FrameOptions {
+  uint32_t width = 1280;
+  uint32_t height = 720;
+  bool prepass = true;          // false: colour pass with depth LESS + writes (comparison mode)
+  bool pipeline_statistics = false;  // count fragment shader invocations per pass
+  glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
+};
+
+struct PassTiming {
+  std::string name;  // "depth", "color", ...
+  double ms = 0;
+};
+
+struct FrameResult {
+  uint32_t width = 0, height = 0;
+  std::vector<uint8_t> rgba;              // sRGB-encoded RGBA8, row-major, top row first
+  std::vector<PassTiming> timings;        // GPU timestamps per pass
+  uint64_t depth_fragment_invocations = 0;  // when pipeline_statistics
+  uint64_t color_fragment_invocations = 0;  // when pipeline_statistics
+  uint64_t covered_pixels = 0;              // pixels with geometry (depth != clear)
+};
+
+class Renderer {
+ public:
+  static std::unique_ptr<Renderer> create(const DeviceOptions& options);  // aborts with message on failure
+  virtual ~Renderer() = default;
+
+  virtual std::string deviceName() const = 0;
+  // Uploads city geometry through the staging ring (chunked, no per-upload queue wait).
+  // Builds the buildings module and a ground module sized to the city's bounds.
+  virtual void setCity(const CityMesh& mesh) = 0;
+  virtual FrameResult render(const Camera& camera, const FrameOptions& options) = 0;
+  // Validation messages (warnings + errors) seen so far; tests require 0.
+  virtual uint32_t validationMessageCount() const = 0;
+};
+
+}  // namespace polis

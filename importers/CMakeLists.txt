@@ -1,0 +1,20 @@
+# Typed records in the local metric frame, and the importers that produce them. No Vulkan.
+find_package(GeographicLib REQUIRED)  # Debian's FindGeographicLib.cmake via CMAKE_MODULE_PATH
+find_package(EXPAT REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)
+
+# Records and diagnostics only: what city/ needs, without the parsers.
+add_library(polis_records STATIC diagnostics.cpp)
+target_include_directories(polis_records PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(polis_records PUBLIC glm::glm Threads::Threads)
+
+add_library(polis_importers STATIC
+  local_frame.cpp
+  tag_values.cpp
+  osm_import.cpp
+)
+target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+target_link_libraries(polis_importers
+  PUBLIC polis_records
+  PRIVATE ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB)
