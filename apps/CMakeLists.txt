@@ -1,0 +1,23 @@
+# The `polis` command. polis_app holds everything but main() so image tests drive the same code.
+find_package(OpenImageIO REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+
+add_library(polis_app STATIC
+  bench_command.cpp
+  city_loader.cpp
+  data_paths.cpp
+  image_output.cpp
+  render_command.cpp
+  scene.cpp
+  session.cpp
+)
+target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(polis_app
+  PUBLIC polis_engine polis_city polis_importers OpenImageIO::OpenImageIO
+  PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
+
+add_executable(polis main.cpp)
+target_link_libraries(polis PRIVATE polis_app CLI11::CLI11)

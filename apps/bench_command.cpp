@@ -1,0 +1,126 @@
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/session.hpp"
+
+namespace polis {
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+struct ModeResult {
+  std::map<std::string, double> pass_ms;  // medians over frames
+  uint64_t color_invocations = 0;
+  uint64_t covered_pixels = 0;
+};
+
+ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
+  ModeResult result;
+  std::map<std::string, std::vector<double>> samples;
+  renderer.render(camera, options);  // warm-up: pipeline caches, first-touch of memory
+  for (int i = 0; i < frames; ++i) {
+    for (const auto& t : renderer.render(camera, options).timings) samples[t.name].push_back(t.ms);
+  }
+  for (auto& [name, v] : samples) result.pass_ms[name] = median(v);
+  // Statistics in a separate frame so the queries do not perturb the timed ones.
+  options.pipeline_statistics = true;
+  const FrameResult stats = renderer.render(camera, options);
+  result.color_invocations = stats.color_fragment_invocations;
+  result.covered_pixels = stats.covered_pixels;
+  return result;
+}
+
+nlohmann::json toJson(const ModeResult& r) {
+  nlohmann::json j;
+  j["passes_ms"] = r.pass_ms;
+  j["color_fragment_invocations"] = r.color_invocations;
+  j["covered_pixels"] = r.covered_pixels;
+  j["shading_per_covered_pixel"] =
+      r.covered_pixels ? static_cast<double>(r.color_invocations) / r.covered_pixels : 0.0;
+  return j;
+}
+
+}  // namespace
+
+int runBench(const BenchArgs& args) {
+  const auto size = parseSize(args.size);
+  if (!size || args.frames < 1) {
+    std::fprintf(stderr, "error: need --size WxH and --frames >= 1\n");
+    return kExitUnusable;
+  }
+  int exit_code = kExitOk;
+  auto session = openSession(args.source, exit_code);
+  if (!session) return exit_code;
+
+  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
+  const auto t0 = std::chrono::steady_clock::now();
+  renderer->setCity(session->city.mesh);
+  const double upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::json report;
+  report["device"] = renderer->deviceName();
+  report["scene"] = session->scene.name;
+  report["size"] = args.size;
+  report["frames"] = args.frames;
+  report["buildings"] = session->city.mesh.buildings.size();
+  report["triangles"] = session->city.mesh.indices.size() / 3;
+  report["import_s"] = {{"parse", session->city.import.parse_seconds},
+                        {"geometry", session->city.geometry_seconds},
+                        {"upload", upload_s},
+                        {"total", session->city.import.parse_seconds +
+                                      session->city.geometry_seconds + upload_s}};
+  std::fprintf(stderr, "import: parse %.3f s, geometry %.3f s, upload %.3f s (%zu buildings, %zu triangles)\n",
+               session->city.import.parse_seconds, session->city.geometry_seconds, upload_s,
+               session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3);
+
+  std::vector<std::string> views;
+  if (!args.source.view.empty()) views.push_back(args.source.view);
+  else for (const auto& [name, v] : session->scene.views) views.push_back(name);
+  if (views.empty()) views.push_back("");
+
+  FrameOptions options;
+  options.width = size->first;
+  options.height = size->second;
+  for (const auto& view : views) {
+    SourceArgs source = args.source;
+    source.view = view;
+    std::string name;
+    const auto camera = resolveCamera(source, *session, &name);
+    if (!camera) return kExitUnusable;
+    options.prepass = true;
+    const ModeResult with = measure(*renderer, *camera, options, args.frames);
+    options.prepass = false;
+    const ModeResult without = measure(*renderer, *camera, options, args.frames);
+    const double color_with = with.pass_ms.count("color") ? with.pass_ms.at("color") : 0;
+    const double color_without = without.pass_ms.count("color") ? without.pass_ms.at("color") : 0;
+    const double ratio = color_without > 0 ? color_with / color_without : 0;
+    report["views"][name] = {{"prepass", toJson(with)},
+                             {"no_prepass", toJson(without)},
+                             {"color_ratio_prepass_vs_none", ratio}};
+    std::fprintf(stderr,
+                 "view %-9s prepass: depth %.2f ms color %.2f ms total %.2f ms | no prepass: color "
+                 "%.2f ms total %.2f ms | color ratio %.2f | shading/pixel %.2f vs %.2f\n",
+                 name.c_str(), with.pass_ms["depth"], color_with, with.pass_ms["total"],
+                 color_without, without.pass_ms["total"], ratio,
+                 toJson(with)["shading_per_covered_pixel"].get<double>(),
+                 toJson(without)["shading_per_covered_pixel"].get<double>());
+  }
+  if (std::filesystem::path(args.out).has_parent_path())
+    std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());
+  std::ofstream(args.out) << report.dump(2) << "\n";
+  std::fprintf(stderr, "wrote %s\n", args.out.c_str());
+  return kExitOk;
+}
+
+}  // namespace polis

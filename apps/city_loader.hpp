@@ -1,0 +1,25 @@
+#pragma once
+// OSM file -> records -> city mesh, with timings, a progress line and the import summary.
+#include <filesystem>
+#include <optional>
+
+#include "city/city_builder.hpp"
+#include "city/city_mesh.hpp"
+#include "importers/diagnostics.hpp"
+#include "importers/osm_import.hpp"
+
+namespace polis {
+
+struct LoadedCity {
+  OsmImportResult import;
+  CityMesh mesh;
+  CityBuildStats stats;
+  double geometry_seconds = 0;
+};
+
+// Throws OsmImportError when the file is unusable. Prints a progress line on stderr for
+// imports longer than a second when stderr is a terminal.
+LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
+                    Diagnostics& diagnostics);
+
+}  // namespace polis

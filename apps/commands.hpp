@@ -1,0 +1,51 @@
+#pragma once
+// The polis subcommands. Each returns the process exit code:
+// 0 ok; 1 warnings with --strict; 2 unusable input (nothing could be rendered).
+#include <optional>
+#include <string>
+
+namespace polis {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitWarnings = 1;
+inline constexpr int kExitUnusable = 2;
+
+struct SourceArgs {
+  std::string scene;   // scene TOML; empty: the default scene unless --osm is given
+  std::string osm;     // ad-hoc OSM file instead of a scene
+  std::string view;    // named view of the scene
+  std::string camera;  // LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG
+};
+
+struct DeviceArgs {
+  bool validate = false;
+  std::string gpu;
+};
+
+struct RenderArgs {
+  SourceArgs source;
+  DeviceArgs device;
+  std::string size = "1280x720";
+  std::string out = "out/render.png";
+  bool timings = false;
+  std::string timings_json;
+  bool no_prepass = false;
+  bool strict = false;
+  bool quiet = false;
+};
+
+struct BenchArgs {
+  SourceArgs source;
+  DeviceArgs device;
+  std::string size = "1280x720";
+  int frames = 10;
+  std::string out = "out/bench.json";
+};
+
+int runRender(const RenderArgs& args);
+int runBench(const BenchArgs& args);
+
+// "WxH" -> width, height; std::nullopt when malformed or outside [16, 16384].
+std::optional<std::pair<uint32_t, uint32_t>> parseSize(const std::string& text);
+
+}  // namespace polis

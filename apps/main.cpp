@@ -1,0 +1,62 @@
+// polis: turn public data into a 3D city and render it.
+#include <cstdio>
+
+#include <CLI/CLI.hpp>
+
+#include "apps/commands.hpp"
+
+namespace {
+
+void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
+  cmd.add_option("--scene", s.scene, "Scene file (TOML); default: scenes/aachen.toml");
+  cmd.add_option("--osm", s.osm, "OSM file (.osm, .osm.pbf, .osm.bz2) instead of the scene's data");
+  cmd.add_option("--view", s.view, "Named camera view of the scene (e.g. overview, dom, markt)");
+  cmd.add_option("--camera", s.camera, "LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG")
+      ->excludes(cmd.get_option("--view"));
+}
+
+void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {
+  cmd.add_flag("--validate", d.validate, "Enable Vulkan validation layers (also POLIS_VALIDATE=1)");
+  cmd.add_option("--gpu", d.gpu, "Use the Vulkan device whose name contains NAME");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Polis: a living 3D city from public data (OSM, DEMs), rendered with Vulkan."};
+  app.require_subcommand(1);
+  app.footer("Exit codes: 0 ok, 1 warnings (with --strict), 2 unusable input.\n"
+             "Map data (c) OpenStreetMap contributors, ODbL.");
+
+  polis::RenderArgs render;
+  auto* render_cmd = app.add_subcommand("render", "Render a scene offscreen to a PNG");
+  addSourceOptions(*render_cmd, render.source);
+  addDeviceOptions(*render_cmd, render.device);
+  render_cmd->add_option("--size", render.size, "Image size WxH")->capture_default_str();
+  render_cmd->add_option("--out", render.out, "Output PNG")->capture_default_str();
+  render_cmd->add_flag("--timings", render.timings, "Print GPU milliseconds per pass");
+  render_cmd->add_option("--timings-json", render.timings_json, "Write GPU pass timings as JSON");
+  render_cmd->add_flag("--no-prepass", render.no_prepass,
+                       "Shade without the depth prepass (depth LESS + writes), for comparison");
+  render_cmd->add_flag("--strict", render.strict, "Exit 1 when any warning was reported");
+  render_cmd->add_flag("--quiet", render.quiet, "Only errors on stderr");
+
+  polis::BenchArgs bench;
+  auto* bench_cmd = app.add_subcommand(
+      "bench", "Import timings and per-pass GPU times per view, with and without prepass");
+  addSourceOptions(*bench_cmd, bench.source);
+  addDeviceOptions(*bench_cmd, bench.device);
+  bench_cmd->add_option("--size", bench.size, "Frame size WxH")->capture_default_str();
+  bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
+  bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? polis::kExitOk : polis::kExitUnusable;
+  }
+  if (render_cmd->parsed()) return polis::runRender(render);
+  if (bench_cmd->parsed()) return polis::runBench(bench);
+  return polis::kExitUnusable;
+}

@@ -1,0 +1,98 @@
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "apps/commands.hpp"
+#include "apps/image_output.hpp"
+#include "apps/session.hpp"
+
+namespace polis {
+
+std::optional<std::pair<uint32_t, uint32_t>> parseSize(const std::string& text) {
+  unsigned w = 0, h = 0;
+  char x = 0, extra = 0;
+  if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X'))
+    return std::nullopt;
+  if (w < 16 || h < 16 || w > 16384 || h > 16384) return std::nullopt;
+  return std::make_pair(w, h);
+}
+
+namespace {
+
+void printTimings(const FrameResult& frame) {
+  std::fprintf(stderr, "gpu timings (ms):");
+  for (const auto& t : frame.timings) std::fprintf(stderr, "  %s %.3f", t.name.c_str(), t.ms);
+  std::fprintf(stderr, "\n");
+}
+
+bool writeTimingsJson(const std::string& file, const FrameResult& frame, const std::string& view,
+                      bool prepass, std::string& error) {
+  nlohmann::json j;
+  j["view"] = view;
+  j["width"] = frame.width;
+  j["height"] = frame.height;
+  j["prepass"] = prepass;
+  for (const auto& t : frame.timings) j["passes_ms"][t.name] = t.ms;
+  std::ofstream out(file);
+  if (!out) {
+    error = "cannot write " + file;
+    return false;
+  }
+  out << j.dump(2) << "\n";
+  return true;
+}
+
+}  // namespace
+
+int runRender(const RenderArgs& args) {
+  const auto size = parseSize(args.size);
+  if (!size) {
+    std::fprintf(stderr, "error: --size '%s' is not WxH with both in [16, 16384]\n", args.size.c_str());
+    return kExitUnusable;
+  }
+  int exit_code = kExitOk;
+  auto session = openSession(args.source, exit_code);
+  if (!session) return exit_code;
+  if (!args.quiet)
+    std::fprintf(stderr, "%s", importSummary(session->city.import, session->diagnostics).c_str());
+
+  std::string view_name;
+  const auto camera = resolveCamera(args.source, *session, &view_name);
+  if (!camera) return kExitUnusable;
+
+  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
+  renderer->setCity(session->city.mesh);
+
+  FrameOptions options;
+  options.width = size->first;
+  options.height = size->second;
+  options.prepass = !args.no_prepass;
+  FrameResult frame = renderer->render(*camera, options);
+
+  stampAttribution(frame.rgba, frame.width, frame.height, kOsmAttribution);
+  std::string error;
+  if (!writePng(args.out, frame.rgba, frame.width, frame.height, kOsmAttribution, error)) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return kExitUnusable;
+  }
+  if (!args.quiet)
+    std::fprintf(stderr, "wrote %s (%ux%u, view %s, %s on %s) - %s\n", args.out.c_str(), frame.width,
+                 frame.height, view_name.c_str(), options.prepass ? "prepass" : "no prepass",
+                 renderer->deviceName().c_str(), kOsmAttribution);
+  if (args.timings) printTimings(frame);
+  if (!args.timings_json.empty() &&
+      !writeTimingsJson(args.timings_json, frame, view_name, options.prepass, error)) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return kExitUnusable;
+  }
+
+  if (session->diagnostics.count() && !args.quiet) session->diagnostics.print(stderr);
+  const uint32_t validation = renderer->validationMessageCount();
+  if (validation) std::fprintf(stderr, "vulkan validation: %u messages\n", validation);
+  if (args.strict && (session->diagnostics.count() || validation)) return kExitWarnings;
+  return kExitOk;
+}
+
+}  // namespace polis

@@ -1,0 +1,47 @@
+#pragma once
+// Scene files (TOML): data sources, origin, named camera views, default render settings.
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "importers/local_frame.hpp"
+
+namespace polis {
+
+class SceneError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A camera given geographically. alt_m is metres above the scene's ground (flat ground at
+// the origin's level until terrain lands).
+struct GeoCamera {
+  double lat_deg = 0, lon_deg = 0, alt_m = 0;
+  double heading_deg = 0;  // compass, 0 = north
+  double pitch_deg = -30;  // above horizon
+  double fov_deg = 60;     // vertical
+};
+
+struct Scene {
+  std::string name;
+  std::filesystem::path file;  // scene file, empty for ad-hoc scenes
+  std::optional<GeoPoint> origin;
+  std::filesystem::path osm;  // as written; resolve with findDataFile
+  std::vector<std::filesystem::path> dem;
+  std::map<std::string, GeoCamera> views;
+  std::string default_view;
+};
+
+// Throws SceneError with "file:line:col: message" for malformed files.
+Scene loadScene(const std::filesystem::path& file);
+
+// "LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG"; throws SceneError when malformed.
+GeoCamera parseCameraSpec(const std::string& spec);
+
+// <repo>/scenes/aachen.toml, located relative to the working directory or the source tree.
+std::filesystem::path defaultScenePath();
+
+}  // namespace polis

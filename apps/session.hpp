@@ -1,0 +1,36 @@
+#pragma once
+// What render and bench share: the scene resolved, the city loaded, cameras resolved.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "apps/city_loader.hpp"
+#include "apps/commands.hpp"
+#include "apps/scene.hpp"
+#include "engine/renderer.hpp"
+#include "importers/local_frame.hpp"
+
+namespace polis {
+
+struct Session {
+  Scene scene;
+  std::filesystem::path osm_file;
+  LoadedCity city;
+  std::unique_ptr<LocalFrame> frame;
+  Diagnostics diagnostics;
+};
+
+// Loads scene + city. On failure prints the reason and returns nullptr with exit_code set.
+std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code);
+
+Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame);
+// A bird's-eye view that fits the whole city, for scenes without named views.
+Camera overviewCamera(const CityMesh& mesh);
+
+// The camera the arguments ask for: --camera, else --view, else the scene's default view,
+// else the overview. Returns std::nullopt (and prints why) for an unknown view name.
+std::optional<Camera> resolveCamera(const SourceArgs& args, const Session& session,
+                                    std::string* view_name = nullptr);
+
+}  // namespace polis

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Installs every Debian package Polis needs to build, test and render headless (lavapipe).
+# Idempotent: packages already present are skipped without touching apt.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config git
+  # Vulkan: loader, headers, lavapipe (CPU device for CI), validation layers, shader compiler
+  libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
+  glslang-tools glslang-dev spirv-tools
+  # OSM import
+  libosmium2-dev libprotozero-dev libexpat1-dev libbz2-dev zlib1g-dev liblz4-dev
+  # geometry, projections, maths
+  libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libglm-dev
+  # images, text, windowing, config, CLI, tests
+  libopenimageio-dev openimageio-tools libstb-dev libglfw3-dev
+  libtomlplusplus-dev libcli11-dev libgtest-dev nlohmann-json3-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if ((${#missing[@]})); then
+  echo "setup: installing ${#missing[@]} packages: ${missing[*]}"
+  sudo_cmd=()
+  [ "$(id -u)" -eq 0 ] || sudo_cmd=(sudo)
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+else
+  echo "setup: all ${#packages[@]} packages present"
+fi

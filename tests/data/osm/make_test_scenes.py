@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""Writes the hand-made OSM scenes used by the image tests (run once; output is committed).
+
+Coordinates are offsets in metres from (50.0 N, 6.0 E), converted with a local
+equirectangular approximation, which is plenty for scenes a few hundred metres wide."""
+import math
+
+LAT0, LON0 = 50.0, 6.0
+M_PER_DEG_LAT = 111_132.0
+M_PER_DEG_LON = 111_320.0 * math.cos(math.radians(LAT0))
+
+
+class Osm:
+    def __init__(self):
+        self.nodes, self.ways, self.relations = [], [], []
+        self.next_node, self.next_way = 1, 1
+
+    def node(self, x, y, tags=None):
+        nid = self.next_node
+        self.next_node += 1
+        self.nodes.append((nid, LAT0 + y / M_PER_DEG_LAT, LON0 + x / M_PER_DEG_LON, tags or {}))
+        return nid
+
+    def way(self, pts, tags, wid=None):
+        ids = [self.node(x, y) for x, y in pts]
+        wid = wid or self.next_way
+        self.next_way = max(self.next_way, wid) + 1
+        self.ways.append((wid, ids + [ids[0]], tags))
+        return wid
+
+    def relation(self, rid, members, tags):
+        self.relations.append((rid, members, tags))
+
+    def write(self, path):
+        def tags_xml(tags, indent):
+            return "".join(f'{indent}<tag k="{k}" v="{v}"/>\n' for k, v in tags.items())
+        with open(path, "w") as f:
+            f.write('<?xml version="1.0" encoding="UTF-8"?>\n<osm version="0.6" generator="polis tests">\n')
+            f.write(f'  <bounds minlat="{LAT0 - 0.003}" minlon="{LON0 - 0.004}" maxlat="{LAT0 + 0.003}" maxlon="{LON0 + 0.004}"/>\n')
+            for nid, lat, lon, tags in self.nodes:
+                if tags:
+                    f.write(f'  <node id="{nid}" version="1" lat="{lat:.8f}" lon="{lon:.8f}">\n{tags_xml(tags, "    ")}  </node>\n')
+                else:
+                    f.write(f'  <node id="{nid}" version="1" lat="{lat:.8f}" lon="{lon:.8f}"/>\n')
+            for wid, nds, tags in self.ways:
+                f.write(f'  <way id="{wid}" version="1">\n')
+                f.writelines(f'    <nd ref="{n}"/>\n' for n in nds)
+                f.write(tags_xml(tags, "    ") + "  </way>\n")
+            for rid, members, tags in self.relations:
+                f.write(f'  <relation id="{rid}" version="1">\n')
+                f.writelines(f'    <member type="way" ref="{ref}" role="{role}"/>\n' for ref, role in members)
+                f.write(tags_xml(tags, "    ") + "  </relation>\n")
+            f.write("</osm>\n")
+
+
+def rect(cx, cy, w, h):
+    return [(cx - w / 2, cy - h / 2), (cx + w / 2, cy - h / 2), (cx + w / 2, cy + h / 2), (cx - w / 2, cy + h / 2)]
+
+
+def roof_gallery():
+    shapes = ["flat", "gabled", "hipped", "half-hipped", "pyramidal", "skillion", "gambrel",
+              "mansard", "saltbox", "dome", "onion", "round", "cone"]
+    osm = Osm()
+    for i, shape in enumerate(shapes):
+        col, row = i % 5, i // 5
+        cx, cy = (col - 2) * 26.0, (1 - row) * 26.0
+        if shape in ("dome", "onion", "cone"):
+            pts = [(cx + 7 * math.cos(a * math.pi / 8), cy + 7 * math.sin(a * math.pi / 8)) for a in range(16)]
+        elif shape == "pyramidal":
+            pts = rect(cx, cy, 13, 13)
+        else:
+            pts = rect(cx, cy, 16, 10)
+        tags = {"building": "yes", "building:levels": "2", "roof:shape": shape,
+                "roof:height": "6" if shape not in ("flat",) else "0",
+                "building:colour": "#e8dcc4", "roof:colour": "#a0402a" if i % 2 == 0 else "#5a6470"}
+        if shape == "skillion":
+            tags["roof:direction"] = "180"
+        osm.way(pts, tags)
+    # An L-shaped hipped roof: the straight-skeleton case a rectangle cannot show.
+    l_shape = [(-52, -34), (-30, -34), (-30, -26), (-44, -26), (-44, -12), (-52, -12)]
+    osm.way(l_shape, {"building": "house", "roof:shape": "hipped", "roof:height": "5", "building:levels": "2"})
+    return osm
+
+
+def block():
+    osm = Osm()
+    # A perimeter block with a courtyard (multipolygon with a hole).
+    outer = osm.way([(-40, -30), (40, -30), (40, 30), (-40, 30)], {}, wid=100)
+    inner = osm.way([(-28, -18), (28, -18), (28, 18), (-28, 18)], {}, wid=101)
+    osm.relation(1, [(outer, "outer"), (inner, "inner")],
+                 {"type": "multipolygon", "building": "apartments", "building:levels": "5",
+                  "roof:shape": "flat", "building:colour": "beige"})
+    # A church with parts: the outline must not be drawn, the nave and tower must.
+    osm.way([(50, -20), (90, -20), (90, 0), (50, 0)], {"building": "church", "height": "30"}, wid=200)
+    osm.way([(50, -20), (78, -20), (78, 0), (50, 0)],
+            {"building:part": "yes", "height": "18", "roof:shape": "gabled", "roof:height": "7",
+             "building:colour": "#c8b89a", "roof:colour": "#4a5058"}, wid=201)
+    osm.way([(78, -18), (90, -18), (90, -2), (78, -2)],
+            {"building:part": "yes", "height": "42", "min_height": "0", "roof:shape": "pyramidal",
+             "roof:height": "12", "building:colour": "#c8b89a", "roof:colour": "#4a5058"}, wid=202)
+    # Row houses with colours by name and hex, heights in feet and with a comma.
+    for i, (colour, h) in enumerate([("red", "36 ft"), ("#8fbc8f", "10,5"), ("lightblue", "12 m"),
+                                     ("white", "40'"), ("orange", "13")]):
+        x0 = -40 + i * 12
+        osm.way([(x0, 40), (x0 + 12, 40), (x0 + 12, 52), (x0, 52)],
+                {"building": "house", "height": h, "roof:shape": "gabled", "roof:height": "4",
+                 "building:colour": colour}, wid=300 + i)
+    return osm
+
+
+def bad_input():
+    """Each bad element must produce a warning naming it; the good buildings still render."""
+    osm = Osm()
+    osm.way(rect(-20, 0, 12, 10), {"building": "yes", "height": "10"}, wid=1)
+    osm.way(rect(0, 0, 12, 10), {"building": "yes", "height": "-5"}, wid=2)
+    osm.way(rect(20, 0, 12, 10), {"building": "yes", "height": "99999"}, wid=3)
+    osm.way(rect(0, 20, 12, 10), {"building": "yes", "height": "tall", "roof:shape": "many"}, wid=4)
+    # Bow-tie: self-intersecting ring.
+    osm.way([(-30, 30), (-18, 42), (-18, 30), (-30, 42)], {"building": "yes"}, wid=5)
+    # References nodes that are not in the file.
+    osm.ways.append((6, [900001, 900002, 900003, 900001], {"building": "yes"}))
+    osm.way(rect(20, 20, 12, 10), {"building": "yes", "building:levels": "3", "building:colour": "notacolour"}, wid=7)
+    return osm
+
+
+if __name__ == "__main__":
+    roof_gallery().write("scene_roof_gallery.osm")
+    block().write("scene_block.osm")
+    bad_input().write("scene_bad_input.osm")

@@ -1,0 +1,22 @@
+# Image tests: lavapipe renders of hand-written scenes and Aachen against golden PNGs,
+# always with Vulkan validation on. Goldens change only through scripts/update-goldens.sh.
+find_package(OpenImageIO REQUIRED)
+
+add_executable(test_image_render image_render_test.cpp golden.cpp)
+target_link_libraries(test_image_render PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_render PRIVATE
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  POLIS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+gtest_discover_tests(test_image_render PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+add_executable(test_image_cli cli_test.cpp)
+target_link_libraries(test_image_cli PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_cli PRIVATE
+  POLIS_BINARY="$<TARGET_FILE:polis>"
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+add_dependencies(test_image_cli polis)
+gtest_discover_tests(test_image_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

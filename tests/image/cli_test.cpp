@@ -1,0 +1,111 @@
+// The polis command as a user runs it: exit codes, messages, output files, attribution.
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Run {
+  int exit_code = -1;
+  std::string output;  // stdout + stderr
+};
+
+Run polis(const std::string& args) {
+  const std::string cmd = std::string("POLIS_VALIDATE=1 ") + POLIS_BINARY + " " + args + " 2>&1";
+  Run run;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return run;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string scene(const std::string& name) {
+  return (fs::path(POLIS_TEST_DATA_DIR) / "scenes" / (name + ".toml")).string();
+}
+
+std::string actual(const std::string& name) {
+  fs::create_directories(POLIS_ACTUAL_DIR);
+  return (fs::path(POLIS_ACTUAL_DIR) / name).string();
+}
+
+TEST(Cli, HelpListsCommands) {
+  Run r = polis("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  EXPECT_NE(r.output.find("render"), std::string::npos);
+  Run rr = polis("render --help");
+  EXPECT_EQ(rr.exit_code, 0);
+  for (const char* opt : {"--scene", "--osm", "--view", "--camera", "--size", "--out", "--timings",
+                          "--validate", "--gpu", "--no-prepass"})
+    EXPECT_NE(rr.output.find(opt), std::string::npos) << opt;
+}
+
+TEST(Cli, CleanSceneRendersWithoutWarningsUnderStrict) {
+  const std::string out = actual("cli_block.png");
+  const std::string json = actual("cli_block.json");
+  fs::remove(out);
+  Run r = polis("render --scene " + scene("block") + " --size 128x96 --validate --strict --timings --timings-json " +
+                json + " --out " + out);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out));
+  EXPECT_NE(r.output.find("OpenStreetMap contributors"), std::string::npos);
+  EXPECT_NE(r.output.find("depth"), std::string::npos) << "--timings prints per-pass times";
+  std::ifstream j(json);
+  std::string text((std::istreambuf_iterator<char>(j)), {});
+  EXPECT_NE(text.find("\"color\""), std::string::npos) << text;
+}
+
+TEST(Cli, MissingDataListsPathsTriedAndExits2) {
+  Run r = polis("render --osm no-such-city.osm.pbf --out " + actual("never.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("tried"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("POLIS_DATA"), std::string::npos) << r.output;
+}
+
+TEST(Cli, GarbageFileExits2) {
+  const std::string bad = actual("garbage.osm");
+  std::ofstream(bad) << "this is not OSM at all <<<";
+  Run r = polis("render --osm " + bad + " --out " + actual("garbage.png"));
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+}
+
+TEST(Cli, BadInputRendersWithWarningsAndStrictExits1) {
+  Run lenient = polis("render --scene " + scene("bad_input") + " --size 96x64 --out " + actual("cli_bad.png"));
+  EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
+  EXPECT_NE(lenient.output.find("warning"), std::string::npos) << lenient.output;
+  Run strict = polis("render --scene " + scene("bad_input") + " --size 96x64 --strict --out " +
+                     actual("cli_bad_strict.png"));
+  EXPECT_EQ(strict.exit_code, 1) << strict.output;
+}
+
+TEST(Cli, MalformedCameraAndSizeExit2) {
+  EXPECT_EQ(polis("render --scene " + scene("block") + " --camera 1,2,3 --out " + actual("x.png")).exit_code, 2);
+  EXPECT_EQ(polis("render --scene " + scene("block") + " --size 12xfoo --out " + actual("x.png")).exit_code, 2);
+  EXPECT_EQ(polis("render --scene " + scene("block") + " --view nowhere --out " + actual("x.png")).exit_code, 2);
+}
+
+TEST(Cli, TruncatedPbfStillRenders) {
+  const fs::path source = fs::path(POLIS_SOURCE_DIR) / ".." / "shared" / "data" / "monaco.osm.pbf";
+  if (!fs::exists(source)) GTEST_SKIP() << "monaco.osm.pbf not available";
+  const std::string cut = actual("monaco-truncated.osm.pbf");
+  {
+    std::ifstream in(source, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
+  }
+  Run r = polis("render --osm " + cut + " --size 96x64 --out " + actual("monaco-truncated.png"));
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
+}
+
+}  // namespace
