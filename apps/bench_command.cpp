@@ -99,9 +99,9 @@ int runBench(const BenchArgs& args) {
     const auto camera = resolveCamera(source, *session, &name);
     if (!camera) return kExitUnusable;
     options.prepass = true;
-    const ModeResult with = measure(*renderer, *camera, options, args.frames);
+    ModeResult with = measure(*renderer, *camera, options, args.frames);
     options.prepass = false;
-    const ModeResult without = measure(*renderer, *camera, options, args.frames);
+    ModeResult without = measure(*renderer, *camera, options, args.frames);
     const double color_with = with.pass_ms.count("color") ? with.pass_ms.at("color") : 0;
     const double color_without = without.pass_ms.count("color") ? without.pass_ms.at("color") : 0;
     const double ratio = color_without > 0 ? color_with / color_without : 0;

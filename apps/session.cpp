@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include <glm/trigonometric.hpp>
+
 #include "apps/data_paths.hpp"
 
 namespace polis {
@@ -22,7 +24,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
         session->scene.default_view = s.default_view;
       }
     } else {
-      session->scene = loadScene(args.scene.empty() ? defaultScenePath() : args.scene);
+      session->scene = loadScene(args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene));
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

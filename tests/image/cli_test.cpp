@@ -13,14 +13,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Run {
+struct PolisRun {
   int exit_code = -1;
   std::string output;  // stdout + stderr
 };
 
-Run polis(const std::string& args) {
+PolisRun polis(const std::string& args) {
   const std::string cmd = std::string("POLIS_VALIDATE=1 ") + POLIS_BINARY + " " + args + " 2>&1";
-  Run run;
+  PolisRun run;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return run;
   std::array<char, 4096> buf{};
@@ -40,10 +40,10 @@ std::string actual(const std::string& name) {
 }
 
 TEST(Cli, HelpListsCommands) {
-  Run r = polis("--help");
+  PolisRun r = polis("--help");
   EXPECT_EQ(r.exit_code, 0);
   EXPECT_NE(r.output.find("render"), std::string::npos);
-  Run rr = polis("render --help");
+  PolisRun rr = polis("render --help");
   EXPECT_EQ(rr.exit_code, 0);
   for (const char* opt : {"--scene", "--osm", "--view", "--camera", "--size", "--out", "--timings",
                           "--validate", "--gpu", "--no-prepass"})
@@ -54,7 +54,7 @@ TEST(Cli, CleanSceneRendersWithoutWarningsUnderStrict) {
   const std::string out = actual("cli_block.png");
   const std::string json = actual("cli_block.json");
   fs::remove(out);
-  Run r = polis("render --scene " + scene("block") + " --size 128x96 --validate --strict --timings --timings-json " +
+  PolisRun r = polis("render --scene " + scene("block") + " --size 128x96 --validate --strict --timings --timings-json " +
                 json + " --out " + out);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_TRUE(fs::exists(out));
@@ -66,7 +66,7 @@ TEST(Cli, CleanSceneRendersWithoutWarningsUnderStrict) {
 }
 
 TEST(Cli, MissingDataListsPathsTriedAndExits2) {
-  Run r = polis("render --osm no-such-city.osm.pbf --out " + actual("never.png"));
+  PolisRun r = polis("render --osm no-such-city.osm.pbf --out " + actual("never.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_NE(r.output.find("tried"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("POLIS_DATA"), std::string::npos) << r.output;
@@ -75,15 +75,15 @@ TEST(Cli, MissingDataListsPathsTriedAndExits2) {
 TEST(Cli, GarbageFileExits2) {
   const std::string bad = actual("garbage.osm");
   std::ofstream(bad) << "this is not OSM at all <<<";
-  Run r = polis("render --osm " + bad + " --out " + actual("garbage.png"));
+  PolisRun r = polis("render --osm " + bad + " --out " + actual("garbage.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
 }
 
 TEST(Cli, BadInputRendersWithWarningsAndStrictExits1) {
-  Run lenient = polis("render --scene " + scene("bad_input") + " --size 96x64 --out " + actual("cli_bad.png"));
+  PolisRun lenient = polis("render --scene " + scene("bad_input") + " --size 96x64 --out " + actual("cli_bad.png"));
   EXPECT_EQ(lenient.exit_code, 0) << lenient.output;
   EXPECT_NE(lenient.output.find("warning"), std::string::npos) << lenient.output;
-  Run strict = polis("render --scene " + scene("bad_input") + " --size 96x64 --strict --out " +
+  PolisRun strict = polis("render --scene " + scene("bad_input") + " --size 96x64 --strict --out " +
                      actual("cli_bad_strict.png"));
   EXPECT_EQ(strict.exit_code, 1) << strict.output;
 }
@@ -103,7 +103,7 @@ TEST(Cli, TruncatedPbfStillRenders) {
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
     std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
   }
-  Run r = polis("render --osm " + cut + " --size 96x64 --out " + actual("monaco-truncated.png"));
+  PolisRun r = polis("render --osm " + cut + " --size 96x64 --out " + actual("monaco-truncated.png"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("truncated"), std::string::npos) << r.output;
 }
