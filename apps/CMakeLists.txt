@@ -8,6 +8,7 @@ add_library(polis_app STATIC
   bench_command.cpp
   city_loader.cpp
   data_paths.cpp
+  eval_command.cpp
   image_output.cpp
   render_command.cpp
   scene.cpp

@@ -46,6 +46,7 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
     city.import = importOsmBuildings(osm, options, diagnostics);
   }
   const auto t0 = std::chrono::steady_clock::now();
+  city.estimated_heights = estimateMissingHeights(city.import.buildings);
   city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats);
   city.geometry_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -5,6 +5,7 @@
 
 #include "city/city_builder.hpp"
 #include "city/city_mesh.hpp"
+#include "city/height_estimator.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/osm_import.hpp"
 
@@ -14,6 +15,7 @@ struct LoadedCity {
   OsmImportResult import;
   CityMesh mesh;
   CityBuildStats stats;
+  std::size_t estimated_heights = 0;  // buildings without height/levels, height from neighbours
   double geometry_seconds = 0;
 };
 

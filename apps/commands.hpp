@@ -1,6 +1,7 @@
 #pragma once
 // The polis subcommands. Each returns the process exit code:
 // 0 ok; 1 warnings with --strict; 2 unusable input (nothing could be rendered).
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -42,7 +43,14 @@ struct BenchArgs {
   std::string out = "out/bench.json";
 };
 
+struct EvalHeightsArgs {
+  std::string osm;
+  double holdout = 0.2;  // share of known heights hidden and predicted
+  uint64_t seed = 1;
+};
+
 int runRender(const RenderArgs& args);
+int runEvalHeights(const EvalHeightsArgs& args);
 int runBench(const BenchArgs& args);
 
 // "WxH" -> width, height; std::nullopt when malformed or outside [16, 16384].

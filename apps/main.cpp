@@ -50,6 +50,16 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
 
+  polis::EvalHeightsArgs eval_heights;
+  auto* eval_cmd = app.add_subcommand("eval", "Evaluate estimators against OSM data");
+  eval_cmd->require_subcommand(1);
+  auto* heights_cmd = eval_cmd->add_subcommand(
+      "heights", "Hide a share of known building heights, predict them, compare with the per-type default");
+  heights_cmd->add_option("--osm", eval_heights.osm, "OSM file")->required();
+  heights_cmd->add_option("--holdout", eval_heights.holdout, "Share of known heights to hide")
+      ->capture_default_str();
+  heights_cmd->add_option("--seed", eval_heights.seed, "Random seed of the split")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -58,5 +68,6 @@ int main(int argc, char** argv) {
   }
   if (render_cmd->parsed()) return polis::runRender(render);
   if (bench_cmd->parsed()) return polis::runBench(bench);
+  if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
   return polis::kExitUnusable;
 }
