@@ -12,6 +12,10 @@ target_link_libraries(polis_records PUBLIC glm::glm Threads::Threads)
 add_library(polis_importers STATIC
   local_frame.cpp
   tag_values.cpp
+  footprint_geometry.cpp
+  building_parts.cpp
+  osm_tags.cpp
+  osm_building_handler.cpp
   osm_import.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

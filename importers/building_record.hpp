@@ -28,7 +28,8 @@ enum class RoofOrientation : uint8_t { Unspecified, Along, Across };
 struct BuildingRecord {
   OsmType osm_type = OsmType::Way;
   int64_t osm_id = 0;
-  bool is_part = false;  // building:part (Simple 3D Buildings); parts replace their outline
+  bool is_part = false;  // building:part=* (Simple 3D Buildings), even if also building=*;
+                         // parts replace their outline
 
   std::vector<Polygon> polygons;  // one for a way, one or more for a multipolygon
 

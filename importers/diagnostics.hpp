@@ -3,6 +3,7 @@
 // each problem becomes one Diagnostic naming the source (file, element id or line:column) and
 // is counted by kind so summaries and `--strict` can act on it.
 #include <cstddef>
+#include <cstdio>
 #include <map>
 #include <mutex>
 #include <string>

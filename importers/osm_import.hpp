@@ -24,15 +24,18 @@ class OsmImportError : public std::runtime_error {
 };
 
 struct OsmImportOptions {
-  // Scene origin; when unset the centre of the file's header bbox (or of the data) is used.
+  // Scene origin. When unset: the centre of the file header's bounding box; when the header has
+  // none (typical for hand-written .osm), the centre of the first building's bounding box.
   std::optional<GeoPoint> origin;
-  // Called from the import thread with the share of the file read so far (0..1).
+  // Called from the import thread once per decoded block with the share of the work done
+  // (0..1, non-decreasing, ends with 1). The file is read twice (relations, then nodes and
+  // ways); the first pass maps to [0, 0.3], the second to [0.3, 1].
   std::function<void(double)> progress;
 };
 
 struct OsmImportResult {
-  GeoPoint origin;                        // origin the local frame was built about
-  std::vector<BuildingRecord> buildings;  // outlines and parts; see BuildingRecord::is_part
+  GeoPoint origin;  // origin of the local frame; (0, 0) if it had neither bbox nor buildings
+  std::vector<BuildingRecord> buildings;       // outlines and parts; see BuildingRecord::is_part
   std::size_t outlines_replaced_by_parts = 0;  // outlines dropped because parts cover them
   double parse_seconds = 0;
   bool truncated = false;  // the reader hit an error and stopped early
@@ -40,6 +43,20 @@ struct OsmImportResult {
 
 // Reads buildings from `file`. Outlines that contain building:part areas are removed from the
 // result (Simple 3D Buildings: parts replace the outline's volume, never both drawn).
+// Buildings are closed ways and multipolygon relations tagged building=* or building:part=*
+// (not "no"). Problems are reported to `diagnostics`, `where` = "<file name> way|relation <id>":
+//   bad-tag              value cannot be parsed (e.g. height="tall"); field left unset
+//   implausible-tag      parsed but out of range or inconsistent (height<=0 or >1000 m,
+//                        levels>200, min_height>=height, ...); field left unset
+//   missing-nodes        node locations absent from the file; building skipped
+//   bad-geometry         unclosed way, too few nodes, or the area assembler failed
+//                        (self-intersection, open ring, ...); building skipped
+//   degenerate-ring      ring with < 3 distinct points or no area; ring skipped
+//   incomplete-relation  multipolygon member ways absent from the file; relation skipped
+//   duplicate-building   building way that is also the outer ring of an imported building
+//                        relation; the way is dropped, the relation kept
+//   truncated-input      reader error part-way; `truncated` set, earlier data kept
+// Throws OsmImportError for a missing file, an unknown format or unreadable header.
 OsmImportResult importOsmBuildings(const std::filesystem::path& file,
                                    const OsmImportOptions& options, Diagnostics& diagnostics);
 
