@@ -3,6 +3,7 @@
 
 #include <bzlib.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <fstream>
@@ -15,6 +16,12 @@ namespace polis {
 namespace {
 
 const std::filesystem::path kOsmDir = std::filesystem::path(POLIS_TEST_DATA_DIR) / "osm";
+
+// Per-process temporary file, so concurrent test runs on one machine do not collide.
+std::filesystem::path tempFile(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("polis_test_" + std::to_string(::getpid()) + "_" + name);
+}
 
 OsmImportResult importFile(const char* name, Diagnostics& diagnostics,
                            OsmImportOptions options = {}) {
@@ -264,7 +271,7 @@ TEST(OsmImport, ReadsBzip2) {
       BZ2_bzBuffToBuffCompress(compressed.data(), &compressed_size, const_cast<char*>(xml.data()),
                                static_cast<unsigned int>(xml.size()), 9, 0, 0),
       BZ_OK);
-  const auto path = std::filesystem::temp_directory_path() / "polis_test_simple_building.osm.bz2";
+  const auto path = tempFile("simple_building.osm.bz2");
   {
     std::ofstream out(path, std::ios::binary);
     out.write(compressed.data(), compressed_size);
@@ -278,7 +285,7 @@ TEST(OsmImport, ReadsBzip2) {
 
 TEST(OsmImport, NegativeIdsFromEditorFiles) {
   // JOSM saves objects that were never uploaded with negative ids.
-  const auto path = std::filesystem::temp_directory_path() / "polis_test_negative_ids.osm";
+  const auto path = tempFile("negative_ids.osm");
   std::ofstream(path) << R"(<?xml version='1.0' encoding='UTF-8'?>
 <osm version="0.6" generator="JOSM">
   <node id="-1" lat="50.0000" lon="6.0000"/>
@@ -304,10 +311,9 @@ TEST(OsmImport, WholeFileFailuresThrow) {
   Diagnostics diagnostics;
   EXPECT_THROW(importFile("does_not_exist.osm", diagnostics), OsmImportError);
 
-  const auto dir = std::filesystem::temp_directory_path();
-  const auto unknown = dir / "polis_test_buildings.txt";
-  const auto garbage = dir / "polis_test_garbage.osm.pbf";
-  const auto not_xml = dir / "polis_test_not_xml.osm";
+  const auto unknown = tempFile("buildings.txt");
+  const auto garbage = tempFile("garbage.osm.pbf");
+  const auto not_xml = tempFile("not_xml.osm");
   std::ofstream(unknown) << "hello";
   std::ofstream(garbage) << "this is not a protocol buffer at all";
   std::ofstream(not_xml) << "building=yes\n";
@@ -317,7 +323,7 @@ TEST(OsmImport, WholeFileFailuresThrow) {
   try {
     importOsmBuildings(garbage, {}, diagnostics);
   } catch (const OsmImportError& e) {
-    EXPECT_NE(std::string(e.what()).find("polis_test_garbage.osm.pbf"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("garbage.osm.pbf"), std::string::npos);
   }
   std::filesystem::remove(unknown);
   std::filesystem::remove(garbage);
@@ -328,7 +334,7 @@ TEST(OsmImport, TruncatedXmlWarnsInsteadOfThrowing) {
   std::ifstream in(kOsmDir / "building_parts.osm", std::ios::binary);
   std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   xml.resize(xml.find("<way id=\"640\"") + 20);
-  const auto path = std::filesystem::temp_directory_path() / "polis_test_truncated.osm";
+  const auto path = tempFile("truncated.osm");
   std::ofstream(path, std::ios::binary) << xml;
   Diagnostics diagnostics;
   OsmImportResult result;

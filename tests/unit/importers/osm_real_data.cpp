@@ -1,6 +1,7 @@
 // OSM import on the real extracts in the shared data folder ($POLIS_DATA, else
 // <source>/../shared/data). Skipped when the data is absent.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -13,6 +14,12 @@
 
 namespace polis {
 namespace {
+
+// Per-process temporary file, so concurrent test runs on one machine do not collide.
+std::filesystem::path tempFile(const std::string& name) {
+  return std::filesystem::temp_directory_path() /
+         ("polis_test_" + std::to_string(::getpid()) + "_" + name);
+}
 
 std::filesystem::path dataFile(const char* name) {
   if (const char* env = std::getenv("POLIS_DATA")) {
@@ -64,7 +71,7 @@ OsmImportResult importTruncatedMonaco(const std::filesystem::path& source, doubl
   std::ifstream in(source, std::ios::binary);
   std::vector<char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   bytes.resize(static_cast<std::size_t>(static_cast<double>(bytes.size()) * share));
-  const auto path = std::filesystem::temp_directory_path() / "polis_test_monaco_truncated.osm.pbf";
+  const auto path = tempFile("monaco_truncated.osm.pbf");
   {
     std::ofstream out(path, std::ios::binary);
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
