@@ -12,7 +12,7 @@ function(polis_unit_tests area library)
     target_compile_definitions(${target} PRIVATE
       POLIS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(${target} PROPERTIES LABELS "unit;${area}" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${target} PROPERTIES LABELS "unit\;${area}" DISCOVERY_TIMEOUT 60)
   endforeach()
 endfunction()
 

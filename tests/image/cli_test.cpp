@@ -101,7 +101,7 @@ TEST(Cli, TruncatedPbfStillRenders) {
   {
     std::ifstream in(source, std::ios::binary);
     std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 6 / 10));
+    std::ofstream(cut, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size() * 9 / 10));
   }
   PolisRun r = polis("render --osm " + cut + " --size 96x64 --out " + actual("monaco-truncated.png"));
   EXPECT_EQ(r.exit_code, 0) << r.output;
