@@ -11,7 +11,9 @@ packages=(
   # OSM import
   libosmium2-dev libprotozero-dev libexpat1-dev libbz2-dev zlib1g-dev liblz4-dev
   # geometry, projections, maths
-  libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libglm-dev
+  libgeographiclib-dev libcgal-dev libgmp-dev libmpfr-dev libglm-dev libpolyclipping-dev
+  # elevation models (SRTM .hgt, GeoTIFF, ASCII grid)
+  libgdal-dev
   # images, text, windowing, config, CLI, tests
   libopenimageio-dev openimageio-tools libstb-dev libglfw3-dev
   libtomlplusplus-dev libcli11-dev libgtest-dev nlohmann-json3-dev
