@@ -1,0 +1,40 @@
+// Per-frame uniforms, shared by C++ (engine/shader_interface.hpp static_asserts the layout) and GLSL.
+// std140: only vec4 and mat4 members, so C++ and GLSL agree without padding rules.
+#ifndef POLIS_SHARED_FRAME_DATA_H
+#define POLIS_SHARED_FRAME_DATA_H
+
+#include "types.h"
+
+POLIS_GPU_BEGIN
+
+// Descriptor set 0 is the frame set, common to every render module's pipeline layout.
+POLIS_CONSTANT(uint, kFrameSet, 0)
+POLIS_CONSTANT(uint, kFrameUniformsBinding, 0)
+POLIS_CONSTANT(uint, kFrameCountersBinding, 1)  // fragment stage only
+
+// FrameUniforms::flags.x bits.
+POLIS_CONSTANT(uint, kFrameFlagCountFragments, 1)  // colour shaders count what they shade
+
+struct FrameUniforms {
+  mat4 view_proj;        // world (local ENU metres) -> Vulkan clip, reversed-Z, infinite far
+  vec4 camera_position;  // xyz world metres, w unused
+  vec4 sun_direction;    // xyz unit vector towards the sun, w unused
+  vec4 sun_colour;       // rgb linear irradiance of the sun, w unused
+  vec4 sky_colour;       // rgb linear ambient arriving from straight above
+  vec4 ground_colour;    // rgb linear ambient bounced from below
+  vec4 haze_colour;      // rgb linear colour distant surfaces fade to; w: extinction per metre
+  vec4 viewport;         // width, height, 1/width, 1/height in pixels
+  uvec4 flags;           // x: kFrameFlag* bits; yzw unused
+};
+
+// Written by the colour pass, read back per frame (std430).
+struct FrameCounters {
+  uint shaded_fragments;  // colour-pass fragment shader invocations that were not helpers
+  uint unused0;
+  uint unused1;
+  uint unused2;
+};
+
+POLIS_GPU_END
+
+#endif
