@@ -2,19 +2,18 @@
 // Public face of the engine for apps: create a headless device, register render modules,
 // render frames offscreen and read them back. Nothing here needs a surface.
 #include <cstdint>
+#include <glm/vec3.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/vec3.hpp>
 
 #include "city/city_mesh.hpp"
 
 namespace polis {
 
 struct DeviceOptions {
-  bool validate = false;   // enable VK_LAYER_KHRONOS_validation + debug messenger
-  std::string gpu_name;    // substring of the device name; empty: discrete > integrated > CPU
+  bool validate = false;  // enable VK_LAYER_KHRONOS_validation + debug messenger
+  std::string gpu_name;   // substring of the device name; empty: discrete > integrated > CPU
 };
 
 // Camera in the local frame. heading: compass degrees (0 = looking north, 90 = east);
@@ -30,8 +29,8 @@ struct Camera {
 struct FrameOptions {
   uint32_t width = 1280;
   uint32_t height = 720;
-  bool prepass = true;          // false: colour pass with depth LESS + writes (comparison mode)
-  bool pipeline_statistics = false;  // count fragment shader invocations per pass
+  bool prepass = true;  // false: no depth pass, colour pass with GREATER + writes (comparison mode)
+  bool pipeline_statistics = false;  // fragment invocations per pass + shaded-fragment count
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
 };
 
@@ -42,16 +41,21 @@ struct PassTiming {
 
 struct FrameResult {
   uint32_t width = 0, height = 0;
-  std::vector<uint8_t> rgba;              // sRGB-encoded RGBA8, row-major, top row first
-  std::vector<PassTiming> timings;        // GPU timestamps per pass
+  std::vector<uint8_t> rgba;                // sRGB-encoded RGBA8, row-major, top row first
+  std::vector<PassTiming> timings;          // GPU timestamps per pass
   uint64_t depth_fragment_invocations = 0;  // when pipeline_statistics
   uint64_t color_fragment_invocations = 0;  // when pipeline_statistics
   uint64_t covered_pixels = 0;              // pixels with geometry (depth != clear)
+  // When pipeline_statistics: fragments the colour pass actually shaded, counted by the shaders
+  // (early depth test passed, helpers excluded). Unlike the pipeline statistic it shows the
+  // prepass's effect on every device: lavapipe's statistic counts rasterised fragments.
+  uint64_t color_shaded_fragments = 0;
 };
 
 class Renderer {
  public:
-  static std::unique_ptr<Renderer> create(const DeviceOptions& options);  // aborts with message on failure
+  // Aborts with a message on failure (no usable device, validation requested but missing).
+  static std::unique_ptr<Renderer> create(const DeviceOptions& options);
   virtual ~Renderer() = default;
 
   virtual std::string deviceName() const = 0;

@@ -1,0 +1,33 @@
+# Vulkan engine: core (device, memory, resources, staging, queries, pipelines), the frame
+# pipeline and the render modules. Depends on city/ only for the CityMesh interface.
+find_package(Vulkan REQUIRED)
+
+add_library(polis_engine STATIC
+  fatal.cpp
+  vk_check.cpp
+  instance.cpp
+  device.cpp
+  offset_allocator.cpp
+  memory.cpp
+  resources.cpp
+  staging.cpp
+  timestamps.cpp
+  statistics_queries.cpp
+  shader_interface.cpp
+  pipeline.cpp
+  camera.cpp
+  render_targets.cpp
+  frame_pipeline.cpp
+  vulkan_context.cpp
+  renderer.cpp
+  modules/mesh_buffers.cpp
+  modules/buildings_module.cpp
+  modules/ground_module.cpp
+)
+target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(polis_engine
+  PUBLIC polis_city Vulkan::Vulkan glm::glm
+  PRIVATE polis_shaders)
+# `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};` (sType set, the rest zero) is the idiom for
+# Vulkan structs; -Wextra's missing-field-initializers would flag every one of them.
+target_compile_options(polis_engine PUBLIC -Wno-missing-field-initializers)

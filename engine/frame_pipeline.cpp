@@ -1,0 +1,342 @@
+#include "engine/frame_pipeline.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <glm/geometric.hpp>
+
+#include "engine/camera.hpp"
+#include "engine/device.hpp"
+#include "engine/scene_look.hpp"
+#include "engine/staging.hpp"
+#include "engine/vk_check.hpp"
+
+namespace polis {
+namespace {
+
+constexpr uint32_t kMaxExtent = 16384;
+constexpr uint32_t kMaxTimedPasses = 8;
+constexpr uint32_t kDepthStatistics = 0;
+constexpr uint32_t kColorStatistics = 1;
+
+void recordMemoryDependency(VkCommandBuffer command_buffer, VkPipelineStageFlags2 src_stage,
+                            VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
+                            VkAccessFlags2 dst_access) {
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = src_stage;
+  barrier.srcAccessMask = src_access;
+  barrier.dstStageMask = dst_stage;
+  barrier.dstAccessMask = dst_access;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(command_buffer, &dependency);
+}
+
+VkClearValue skyClear() {
+  VkClearValue clear{};
+  clear.color = {{kSkyColour.r, kSkyColour.g, kSkyColour.b, 1.0f}};
+  return clear;
+}
+
+}  // namespace
+
+gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& options) {
+  gpu::FrameUniforms uniforms{};
+  const double aspect = double(options.width) / double(options.height);
+  uniforms.view_proj = viewProjection(camera, aspect);
+  uniforms.camera_position = glm::vec4(glm::vec3(camera.position), 1.0f);
+  glm::vec3 sun = options.sun_direction;
+  sun = glm::length(sun) > 0.0f ? glm::normalize(sun) : glm::vec3(0, 0, 1);
+  uniforms.sun_direction = glm::vec4(sun, 0.0f);
+  uniforms.sun_colour = glm::vec4(kSunColour, 0.0f);
+  uniforms.sky_colour = glm::vec4(kAmbientSky, 0.0f);
+  uniforms.ground_colour = glm::vec4(kAmbientGround, 0.0f);
+  uniforms.haze_colour = glm::vec4(kSkyColour, kHazePerMetre);
+  uniforms.viewport = glm::vec4(float(options.width), float(options.height),
+                                1.0f / float(options.width), 1.0f / float(options.height));
+  uniforms.flags =
+      glm::uvec4(options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u, 0, 0, 0);
+  return uniforms;
+}
+
+FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, StagingRing& staging)
+    : device_(device),
+      allocator_(allocator),
+      staging_(staging),
+      gpu_{device, allocator, staging, VK_NULL_HANDLE, VK_NULL_HANDLE, kColorFormat, kDepthFormat} {
+  VkDevice vk = device.device;
+
+  const VkDescriptorSetLayoutBinding bindings[] = {
+      {gpu::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {gpu::kFrameCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+  };
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = 2;
+  set_info.pBindings = bindings;
+  VK_CHECK(vkCreateDescriptorSetLayout(vk, &set_info, nullptr, &frame_set_layout_));
+
+  VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+  layout_info.setLayoutCount = 1;
+  layout_info.pSetLayouts = &frame_set_layout_;
+  VK_CHECK(vkCreatePipelineLayout(vk, &layout_info, nullptr, &frame_layout_));
+  gpu_.frame_set_layout = frame_set_layout_;
+  gpu_.frame_layout = frame_layout_;
+
+  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
+                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+  pool_info.maxSets = 1;
+  pool_info.poolSizeCount = 2;
+  pool_info.pPoolSizes = pool_sizes;
+  VK_CHECK(vkCreateDescriptorPool(vk, &pool_info, nullptr, &descriptor_pool_));
+  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+  allocate.descriptorPool = descriptor_pool_;
+  allocate.descriptorSetCount = 1;
+  allocate.pSetLayouts = &frame_set_layout_;
+  VK_CHECK(vkAllocateDescriptorSets(vk, &allocate, &frame_set_));
+
+  uniforms_ = createBuffer(allocator_, sizeof(gpu::FrameUniforms),
+                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUsage::Upload);
+  counters_ = createBuffer(allocator_, sizeof(gpu::FrameCounters),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                           MemoryUsage::DeviceLocal);
+  counters_readback_ = createBuffer(allocator_, sizeof(gpu::FrameCounters),
+                                    VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  const VkDescriptorBufferInfo uniforms_info{uniforms_.buffer, 0, sizeof(gpu::FrameUniforms)};
+  const VkDescriptorBufferInfo counters_info{counters_.buffer, 0, sizeof(gpu::FrameCounters)};
+  VkWriteDescriptorSet writes[2]{{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
+                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
+  writes[0].dstSet = frame_set_;
+  writes[0].dstBinding = gpu::kFrameUniformsBinding;
+  writes[0].descriptorCount = 1;
+  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+  writes[0].pBufferInfo = &uniforms_info;
+  writes[1].dstSet = frame_set_;
+  writes[1].dstBinding = gpu::kFrameCountersBinding;
+  writes[1].descriptorCount = 1;
+  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+  writes[1].pBufferInfo = &counters_info;
+  vkUpdateDescriptorSets(vk, 2, writes, 0, nullptr);
+
+  VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+  command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  command_pool.queueFamilyIndex = device.queue_family;
+  VK_CHECK(vkCreateCommandPool(vk, &command_pool, nullptr, &command_pool_));
+  VkCommandBufferAllocateInfo command_buffer{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+  command_buffer.commandPool = command_pool_;
+  command_buffer.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+  command_buffer.commandBufferCount = 1;
+  VK_CHECK(vkAllocateCommandBuffers(vk, &command_buffer, &command_buffer_));
+
+  VkFenceCreateInfo fence{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+  VK_CHECK(vkCreateFence(vk, &fence, nullptr, &fence_));
+
+  timestamps_ = createTimestampQueries(device, kMaxTimedPasses);
+  statistics_ = createStatisticsQueries(vk, 2);
+
+  GraphicsPipelineDesc anchor;
+  anchor.vertex = createShaderModule(vk, "mesh.vert");
+  anchor.layout = frame_layout_;
+  anchor.vertex_input = cityVertexInput();
+  anchor.depth_format = kDepthFormat;
+  query_anchor_pipeline_ = createGraphicsPipeline(vk, anchor);
+  vkDestroyShaderModule(vk, anchor.vertex, nullptr);
+}
+
+FramePipeline::~FramePipeline() {
+  VkDevice vk = device_.device;
+  // Frames are synchronous; uploads for modules may still be in flight.
+  waitStaging(staging_, flushStaging(staging_));
+  modules_.clear();
+  destroyRenderTargets(allocator_, targets_);
+  destroyTimestampQueries(vk, timestamps_);
+  destroyStatisticsQueries(vk, statistics_);
+  vkDestroyPipeline(vk, query_anchor_pipeline_, nullptr);
+  vkDestroyFence(vk, fence_, nullptr);
+  vkDestroyCommandPool(vk, command_pool_, nullptr);
+  destroyBuffer(allocator_, uniforms_);
+  destroyBuffer(allocator_, counters_);
+  destroyBuffer(allocator_, counters_readback_);
+  vkDestroyDescriptorPool(vk, descriptor_pool_, nullptr);
+  vkDestroyPipelineLayout(vk, frame_layout_, nullptr);
+  vkDestroyDescriptorSetLayout(vk, frame_set_layout_, nullptr);
+}
+
+void FramePipeline::addModule(std::unique_ptr<RenderModule> module) {
+  modules_.push_back(std::move(module));
+}
+
+void FramePipeline::clearModules() {
+  // The modules' buffers may still be the destination of staged copies.
+  waitStaging(staging_, flushStaging(staging_));
+  modules_.clear();
+}
+
+void FramePipeline::ensureTargets(VkExtent2D extent) {
+  if (targets_.extent.width == extent.width && targets_.extent.height == extent.height) return;
+  destroyRenderTargets(allocator_, targets_);  // no frame in flight between render() calls
+  targets_ = createRenderTargets(allocator_, extent);
+}
+
+void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bool clear_depth) {
+  const bool depth_only = kind == PassKind::DepthPrepass;
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = targets_.color.view;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue = skyClear();
+
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = targets_.depth.view;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = clear_depth ? VK_ATTACHMENT_LOAD_OP_CLEAR : VK_ATTACHMENT_LOAD_OP_LOAD;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // read back for covered_pixels
+  depth.clearValue.depthStencil = {kDepthClear, 0};
+
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, targets_.extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = depth_only ? 0 : 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(command_buffer, &rendering);
+
+  const VkViewport viewport{0, 0, float(targets_.extent.width), float(targets_.extent.height),
+                            0, 1};
+  const VkRect2D scissor{{0, 0}, targets_.extent};
+  vkCmdSetViewport(command_buffer, 0, 1, &viewport);
+  vkCmdSetScissor(command_buffer, 0, 1, &scissor);
+
+  PassContext pass{command_buffer, kind};
+  if (depth_only) {
+    for (auto& module : modules_) module->depth(pass);
+  } else {
+    for (auto& module : modules_) module->color(pass);
+    for (auto& module : modules_) module->transparent(pass);
+  }
+  vkCmdEndRendering(command_buffer);
+}
+
+void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& camera,
+                                const FrameOptions& options, const gpu::FrameUniforms& uniforms) {
+  resetTimestamps(command_buffer, timestamps_);
+  if (options.pipeline_statistics) resetStatistics(command_buffer, statistics_);
+  const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
+
+  FrameContext frame{command_buffer, uniforms, camera, options};
+  for (auto& module : modules_) module->prepare(frame);
+
+  if (options.pipeline_statistics) {
+    vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+    // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
+    recordMemoryDependency(
+        command_buffer, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+  }
+
+  recordTargetsForRendering(command_buffer, targets_);
+  vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_,
+                          gpu::kFrameSet, 1, &frame_set_, 0, nullptr);
+  // lavapipe (Mesa 22.3) flushes graphics state in vkCmdBeginQuery and crashes when no graphics
+  // pipeline was bound yet; any pipeline will do, the modules bind their own before drawing.
+  if (options.pipeline_statistics)
+    vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, query_anchor_pipeline_);
+
+  if (options.prepass) {
+    const uint32_t slot = beginTimestamp(command_buffer, timestamps_, "depth");
+    if (options.pipeline_statistics) beginStatistics(command_buffer, statistics_, kDepthStatistics);
+    recordPass(command_buffer, PassKind::DepthPrepass, true);
+    if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kDepthStatistics);
+    endTimestamp(command_buffer, timestamps_, slot);
+
+    // The colour pass tests against the depth the prepass wrote.
+    constexpr VkPipelineStageFlags2 kTests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    recordMemoryDependency(command_buffer, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                           kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+  }
+
+  const uint32_t slot = beginTimestamp(command_buffer, timestamps_, "color");
+  if (options.pipeline_statistics) beginStatistics(command_buffer, statistics_, kColorStatistics);
+  recordPass(command_buffer, options.prepass ? PassKind::ColorAfterPrepass : PassKind::ColorOnly,
+             !options.prepass);
+  if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kColorStatistics);
+  endTimestamp(command_buffer, timestamps_, slot);
+
+  if (options.pipeline_statistics) {
+    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                           VK_ACCESS_2_TRANSFER_READ_BIT);
+    const VkBufferCopy region{0, 0, sizeof(gpu::FrameCounters)};
+    vkCmdCopyBuffer(command_buffer, counters_.buffer, counters_readback_.buffer, 1, &region);
+  }
+  recordReadback(command_buffer, targets_);  // ends with copy -> host, covering the counters too
+  endTimestamp(command_buffer, timestamps_, total);
+}
+
+FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& options) {
+  ENGINE_REQUIRE(options.width >= 1 && options.height >= 1 && options.width <= kMaxExtent &&
+                     options.height <= kMaxExtent,
+                 "FramePipeline::render: width and height must be in [1, 16384]");
+  VkDevice vk = device_.device;
+  ensureTargets({options.width, options.height});
+
+  const gpu::FrameUniforms uniforms = makeFrameUniforms(camera, options);
+  std::memcpy(uniforms_.data, &uniforms, sizeof(uniforms));
+
+  VK_CHECK(vkResetCommandBuffer(command_buffer_, 0));
+  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+  VK_CHECK(vkBeginCommandBuffer(command_buffer_, &begin));
+  recordFrame(command_buffer_, camera, options, uniforms);
+  VK_CHECK(vkEndCommandBuffer(command_buffer_));
+
+  // The GPU, not the host, waits for the uploads: the semaphore orders them before any read.
+  const uint64_t uploads = flushStaging(staging_);
+  VkSemaphoreSubmitInfo wait{VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO};
+  wait.semaphore = staging_.timeline;
+  wait.value = uploads;
+  wait.stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkCommandBufferSubmitInfo command_info{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+  command_info.commandBuffer = command_buffer_;
+  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+  submit.waitSemaphoreInfoCount = uploads > 0 ? 1 : 0;
+  submit.pWaitSemaphoreInfos = &wait;
+  submit.commandBufferInfoCount = 1;
+  submit.pCommandBufferInfos = &command_info;
+  VK_CHECK(vkQueueSubmit2(device_.queue, 1, &submit, fence_));
+  VK_CHECK(vkWaitForFences(vk, 1, &fence_, VK_TRUE, UINT64_MAX));
+  VK_CHECK(vkResetFences(vk, 1, &fence_));
+
+  FrameResult result;
+  result.width = options.width;
+  result.height = options.height;
+  const size_t pixels = size_t(options.width) * options.height;
+  const auto* rgba = static_cast<const uint8_t*>(targets_.color_readback.data);
+  result.rgba.assign(rgba, rgba + pixels * 4);
+  const auto* depth = static_cast<const float*>(targets_.depth_readback.data);
+  result.covered_pixels =
+      uint64_t(std::count_if(depth, depth + pixels, [](float d) { return d != kDepthClear; }));
+
+  result.timings = readTimestamps(vk, timestamps_);
+  // "total" was begun first but reads best last: depth, color, total.
+  if (!result.timings.empty())
+    std::rotate(result.timings.begin(), result.timings.begin() + 1, result.timings.end());
+
+  if (options.pipeline_statistics) {
+    // Without a prepass the depth query was reset but never begun: its result would never come.
+    if (options.prepass)
+      result.depth_fragment_invocations = readStatistics(vk, statistics_, kDepthStatistics, 1)[0];
+    result.color_fragment_invocations = readStatistics(vk, statistics_, kColorStatistics, 1)[0];
+    result.color_shaded_fragments =
+        static_cast<const gpu::FrameCounters*>(counters_readback_.data)->shaded_fragments;
+  }
+  return result;
+}
+
+}  // namespace polis

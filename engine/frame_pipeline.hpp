@@ -1,0 +1,69 @@
+#pragma once
+// One frame, start to finish: prepare -> depth prepass -> colour (+ transparent) -> readback.
+// Frames are synchronous (render() returns after the GPU finished and the image is read back),
+// so one set of per-frame resources suffices and modules may be replaced between frames.
+#include <vulkan/vulkan.h>
+
+#include <memory>
+#include <vector>
+
+#include "engine/render_module.hpp"
+#include "engine/render_targets.hpp"
+#include "engine/statistics_queries.hpp"
+#include "engine/timestamps.hpp"
+
+namespace polis {
+
+class FramePipeline {
+ public:
+  FramePipeline(const Device& device, MemoryAllocator& allocator, StagingRing& staging);
+  ~FramePipeline();
+  FramePipeline(const FramePipeline&) = delete;
+  FramePipeline& operator=(const FramePipeline&) = delete;
+
+  // For creating modules; valid as long as this pipeline.
+  GpuContext& gpuContext() { return gpu_; }
+
+  // Modules draw in the order added (opaque modules: nearer-first order saves work without a
+  // prepass). No frame is in flight between render() calls, so replacing them is safe.
+  void addModule(std::unique_ptr<RenderModule> module);
+  void clearModules();
+
+  // Waits on the GPU for every upload staged so far, then renders. width/height in [1, 16384].
+  FrameResult render(const Camera& camera, const FrameOptions& options);
+
+ private:
+  void ensureTargets(VkExtent2D extent);
+  void recordFrame(VkCommandBuffer command_buffer, const Camera& camera,
+                   const FrameOptions& options, const gpu::FrameUniforms& uniforms);
+  void recordPass(VkCommandBuffer command_buffer, PassKind kind, bool clear_depth);
+
+  const Device& device_;
+  MemoryAllocator& allocator_;
+  StagingRing& staging_;
+  GpuContext gpu_;
+
+  VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;
+  VkPipelineLayout frame_layout_ = VK_NULL_HANDLE;
+  VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
+  VkDescriptorSet frame_set_ = VK_NULL_HANDLE;
+  Buffer uniforms_;  // Upload memory, written by the host before each submit
+  Buffer counters_;  // gpu::FrameCounters, cleared and written when pipeline_statistics
+  Buffer counters_readback_;
+
+  VkCommandPool command_pool_ = VK_NULL_HANDLE;
+  VkCommandBuffer command_buffer_ = VK_NULL_HANDLE;
+  VkFence fence_ = VK_NULL_HANDLE;
+
+  RenderTargets targets_;
+  TimestampQueries timestamps_;
+  StatisticsQueries statistics_;
+  VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
+
+  std::vector<std::unique_ptr<RenderModule>> modules_;
+};
+
+// The uniforms for a camera and options (sun normalised, default look from scene_look.hpp).
+gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& options);
+
+}  // namespace polis

@@ -1,0 +1,155 @@
+#include "engine/memory.hpp"
+
+#include <algorithm>
+#include <bit>
+
+#include "engine/device.hpp"
+#include "engine/vk_check.hpp"
+
+namespace polis {
+namespace {
+
+struct TypeWish {
+  VkMemoryPropertyFlags required;
+  VkMemoryPropertyFlags preferred;
+  VkMemoryPropertyFlags avoided;
+};
+
+TypeWish wishFor(MemoryUsage usage) {
+  constexpr VkMemoryPropertyFlags kHost =
+      VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+  switch (usage) {
+    case MemoryUsage::DeviceLocal:
+      return {VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT, 0, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT};
+    case MemoryUsage::Upload:
+      // Keep uploads out of the small device-local host-visible heap (BAR) on discrete GPUs.
+      return {kHost, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT};
+    case MemoryUsage::Readback:
+      return {kHost, VK_MEMORY_PROPERTY_HOST_CACHED_BIT, 0};
+  }
+  return {};
+}
+
+// UINT32_MAX when no type in type_bits has the required flags.
+uint32_t chooseMemoryType(const VkPhysicalDeviceMemoryProperties& properties, uint32_t type_bits,
+                          const TypeWish& wish) {
+  uint32_t best = UINT32_MAX;
+  int best_score = -1;
+  for (uint32_t i = 0; i < properties.memoryTypeCount; ++i) {
+    const VkMemoryPropertyFlags flags = properties.memoryTypes[i].propertyFlags;
+    if (!(type_bits & (1u << i)) || (flags & wish.required) != wish.required) continue;
+    int score = 16 + std::popcount(flags & wish.preferred) - std::popcount(flags & wish.avoided);
+    if (score > best_score) {
+      best = i;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+bool hostVisible(const MemoryAllocator& allocator, uint32_t type) {
+  return allocator.properties.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+}
+
+VkDeviceMemory allocateDeviceMemory(MemoryAllocator& allocator, VkDeviceSize size, uint32_t type,
+                                    void** mapped) {
+  VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+  info.allocationSize = size;
+  info.memoryTypeIndex = type;
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VK_CHECK(vkAllocateMemory(allocator.device, &info, nullptr, &memory));
+  *mapped = nullptr;
+  if (hostVisible(allocator, type))
+    VK_CHECK(vkMapMemory(allocator.device, memory, 0, VK_WHOLE_SIZE, 0, mapped));
+  return memory;
+}
+
+}  // namespace
+
+MemoryAllocator createMemoryAllocator(const Device& device, VkDeviceSize block_size) {
+  MemoryAllocator allocator;
+  allocator.device = device.device;
+  allocator.properties = device.memory_properties;
+  VkDeviceSize smallest_heap = UINT64_MAX;
+  for (uint32_t i = 0; i < allocator.properties.memoryHeapCount; ++i)
+    smallest_heap = std::min(smallest_heap, allocator.properties.memoryHeaps[i].size);
+  allocator.block_size = std::min(block_size, std::max<VkDeviceSize>(smallest_heap / 8, 1 << 20));
+  return allocator;
+}
+
+void destroyMemoryAllocator(MemoryAllocator& allocator) {
+  ENGINE_REQUIRE(allocator.live_count == 0,
+                 "destroyMemoryAllocator: allocations still live (leak)");
+  for (auto& block : allocator.blocks) vkFreeMemory(allocator.device, block->memory, nullptr);
+  allocator = {};
+}
+
+Allocation allocateMemory(MemoryAllocator& allocator, const VkMemoryRequirements& requirements,
+                          MemoryUsage usage, ResourceKind kind) {
+  const uint32_t type =
+      chooseMemoryType(allocator.properties, requirements.memoryTypeBits, wishFor(usage));
+  ENGINE_REQUIRE(type != UINT32_MAX, "allocateMemory: no memory type fits the resource and usage");
+
+  Allocation allocation;
+  allocation.size = requirements.size;
+  if (requirements.size > allocator.block_size) {
+    allocation.memory =
+        allocateDeviceMemory(allocator, requirements.size, type, &allocation.mapped);
+    ++allocator.dedicated_count;
+    ++allocator.live_count;
+    return allocation;
+  }
+
+  auto place = [&](uint32_t index) {
+    MemoryBlock& block = *allocator.blocks[index];
+    if (block.memory_type != type || block.kind != kind) return false;
+    std::optional<uint64_t> offset =
+        block.ranges.allocate(requirements.size, requirements.alignment);
+    if (!offset) return false;
+    allocation.memory = block.memory;
+    allocation.offset = *offset;
+    allocation.block = index;
+    allocation.mapped = block.mapped ? static_cast<char*>(block.mapped) + *offset : nullptr;
+    return true;
+  };
+  for (uint32_t i = 0; i < allocator.blocks.size(); ++i)
+    if (place(i)) {
+      ++allocator.live_count;
+      return allocation;
+    }
+
+  auto block = std::make_unique<MemoryBlock>(
+      MemoryBlock{VK_NULL_HANDLE, type, kind, nullptr, OffsetAllocator(allocator.block_size)});
+  block->memory = allocateDeviceMemory(allocator, allocator.block_size, type, &block->mapped);
+  allocator.blocks.push_back(std::move(block));
+  const bool placed = place(static_cast<uint32_t>(allocator.blocks.size() - 1));
+  ENGINE_REQUIRE(placed, "allocateMemory: a fresh block could not hold the allocation");
+  ++allocator.live_count;
+  return allocation;
+}
+
+void freeMemory(MemoryAllocator& allocator, Allocation& allocation) {
+  if (!allocation.memory) return;
+  if (allocation.block == kDedicatedBlock) {
+    vkFreeMemory(allocator.device, allocation.memory, nullptr);
+    --allocator.dedicated_count;
+  } else {
+    allocator.blocks[allocation.block]->ranges.free(allocation.offset, allocation.size);
+  }
+  --allocator.live_count;
+  allocation = {};
+}
+
+MemoryStats memoryStats(const MemoryAllocator& allocator) {
+  MemoryStats stats;
+  stats.block_count = static_cast<uint32_t>(allocator.blocks.size());
+  stats.dedicated_count = allocator.dedicated_count;
+  stats.live_count = allocator.live_count;
+  for (const auto& block : allocator.blocks) {
+    stats.block_bytes += block->ranges.capacity();
+    stats.used_bytes += block->ranges.capacity() - block->ranges.freeBytes();
+  }
+  return stats;
+}
+
+}  // namespace polis

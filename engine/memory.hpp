@@ -1,0 +1,77 @@
+#pragma once
+// Device memory sub-allocated from large blocks: one vkAllocateMemory per 64 MiB block and
+// memory type instead of one per resource (drivers cap allocation counts and each costs time).
+// Buffers and optimal-tiling images never share a block, which satisfies bufferImageGranularity
+// without padding every allocation to it. Allocations larger than a block get a dedicated one.
+#include <vulkan/vulkan.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "engine/offset_allocator.hpp"
+
+namespace polis {
+
+struct Device;
+
+inline constexpr VkDeviceSize kMemoryBlockSize = 64ull << 20;
+
+enum class MemoryUsage : uint8_t {
+  DeviceLocal,  // GPU only: vertex/index buffers, render targets
+  Upload,       // host-visible + coherent, persistently mapped: staging, per-frame uniforms
+  Readback,     // host-visible + coherent, cached where possible: results copied back to the CPU
+};
+
+// Linear: buffers and linear images. Optimal: optimal-tiling images.
+enum class ResourceKind : uint8_t { Linear, Optimal };
+
+inline constexpr uint32_t kDedicatedBlock = UINT32_MAX;
+
+struct Allocation {
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  VkDeviceSize offset = 0;
+  VkDeviceSize size = 0;
+  void* mapped = nullptr;            // host-visible usages: CPU address of `offset`
+  uint32_t block = kDedicatedBlock;  // index into MemoryAllocator::blocks
+};
+
+struct MemoryBlock {
+  VkDeviceMemory memory = VK_NULL_HANDLE;
+  uint32_t memory_type = 0;
+  ResourceKind kind = ResourceKind::Linear;
+  void* mapped = nullptr;  // whole block mapped once when host-visible
+  OffsetAllocator ranges;
+};
+
+struct MemoryAllocator {
+  VkDevice device = VK_NULL_HANDLE;  // resources in resources.hpp are created on this device
+  VkPhysicalDeviceMemoryProperties properties{};
+  VkDeviceSize block_size = kMemoryBlockSize;
+  std::vector<std::unique_ptr<MemoryBlock>> blocks;  // kept until destroy, reused when freed
+  uint32_t dedicated_count = 0;                      // live dedicated allocations
+  uint32_t live_count = 0;                           // live allocations of either kind
+};
+
+struct MemoryStats {
+  uint32_t block_count = 0;
+  uint32_t dedicated_count = 0;
+  uint32_t live_count = 0;
+  VkDeviceSize block_bytes = 0;  // reserved in blocks
+  VkDeviceSize used_bytes = 0;   // handed out from blocks
+};
+
+// block_size shrinks to an eighth of the smallest heap when that heap is small.
+MemoryAllocator createMemoryAllocator(const Device& device,
+                                      VkDeviceSize block_size = kMemoryBlockSize);
+// All allocations must have been freed (aborts otherwise: a leak is a bug).
+void destroyMemoryAllocator(MemoryAllocator& allocator);
+
+// Aborts when no memory type fits or the device is out of memory.
+Allocation allocateMemory(MemoryAllocator& allocator, const VkMemoryRequirements& requirements,
+                          MemoryUsage usage, ResourceKind kind);
+void freeMemory(MemoryAllocator& allocator, Allocation& allocation);
+
+MemoryStats memoryStats(const MemoryAllocator& allocator);
+
+}  // namespace polis

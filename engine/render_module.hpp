@@ -1,0 +1,77 @@
+#pragma once
+// The one interface every kind of geometry implements. The frame pipeline calls, per frame:
+//   prepare(frame)      outside rendering: uploads, culling dispatches, per-frame data
+//   depth(pass)         depth only (the prepass; later also shadow maps)
+//   color(pass)         shading; after a prepass with depth EQUAL and writes off
+//   transparent(pass)   after every module's color(): glass, rain, particles
+// Modules bind their own pipelines and buffers; the frame set (set 0, FrameUniforms) is bound
+// by the frame pipeline before depth/color/transparent, so every module's pipeline layout
+// must start with GpuContext::frame_set_layout. Colour fragment shaders declare
+// layout(early_fragment_tests) and call countShadedFragment() (shaders/shared/frame_counters.glsl)
+// so that FrameResult::color_shaded_fragments covers every module.
+#include <vulkan/vulkan.h>
+
+#include "engine/pipeline.hpp"
+#include "engine/renderer.hpp"
+#include "shaders/shared/frame_data.h"
+
+namespace polis {
+
+struct Device;
+struct MemoryAllocator;
+struct StagingRing;
+
+// What a module needs to create its resources and pipelines. Outlives every module.
+struct GpuContext {
+  const Device& device;
+  MemoryAllocator& allocator;
+  StagingRing& staging;  // uploads; the frame pipeline waits for them before drawing
+  VkDescriptorSetLayout frame_set_layout;
+  VkPipelineLayout frame_layout;  // set 0 only: for modules with no resources of their own
+  VkFormat color_format;
+  VkFormat depth_format;
+};
+
+struct FrameContext {
+  VkCommandBuffer command_buffer;
+  const gpu::FrameUniforms& uniforms;
+  const Camera& camera;
+  const FrameOptions& options;
+};
+
+enum class PassKind {
+  DepthPrepass,       // depth attachment only
+  ColorAfterPrepass,  // depth loaded, test EQUAL, no writes
+  ColorOnly,          // no prepass ran: depth test GREATER with writes
+};
+
+struct PassContext {
+  VkCommandBuffer command_buffer;
+  PassKind kind;
+
+  // The variant of a module's pipelines that belongs to this pass.
+  VkPipeline select(const PassPipelines& pipelines) const {
+    switch (kind) {
+      case PassKind::DepthPrepass:
+        return pipelines.depth;
+      case PassKind::ColorAfterPrepass:
+        return pipelines.color_equal;
+      case PassKind::ColorOnly:
+        return pipelines.color_write;
+    }
+    return VK_NULL_HANDLE;
+  }
+};
+
+class RenderModule {
+ public:
+  virtual ~RenderModule() = default;
+  virtual const char* name() const = 0;
+  // Default: static geometry has nothing to do per frame.
+  virtual void prepare(FrameContext& frame) {}
+  virtual void depth(PassContext& pass) = 0;
+  virtual void color(PassContext& pass) = 0;
+  virtual void transparent(PassContext& pass) {}
+};
+
+}  // namespace polis

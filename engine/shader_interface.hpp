@@ -1,0 +1,44 @@
+#pragma once
+// C++ side of the structs and layouts shared with GLSL (shaders/shared/*.h): static_asserts
+// keep both languages in agreement, and the vertex input description derives from the same header.
+#include <vulkan/vulkan.h>
+
+#include <cstddef>
+#include <vector>
+
+#include "city/city_mesh.hpp"
+#include "shaders/shared/frame_data.h"
+#include "shaders/shared/vertex_layout.h"
+
+namespace polis {
+
+static_assert(sizeof(gpu::FrameUniforms) == 192, "FrameUniforms: std140 size changed, update GLSL");
+static_assert(offsetof(gpu::FrameUniforms, view_proj) == 0);
+static_assert(offsetof(gpu::FrameUniforms, camera_position) == 64);
+static_assert(offsetof(gpu::FrameUniforms, sun_direction) == 80);
+static_assert(offsetof(gpu::FrameUniforms, sun_colour) == 96);
+static_assert(offsetof(gpu::FrameUniforms, sky_colour) == 112);
+static_assert(offsetof(gpu::FrameUniforms, ground_colour) == 128);
+static_assert(offsetof(gpu::FrameUniforms, haze_colour) == 144);
+static_assert(offsetof(gpu::FrameUniforms, viewport) == 160);
+static_assert(offsetof(gpu::FrameUniforms, flags) == 176);
+static_assert(sizeof(gpu::FrameCounters) == 16);
+static_assert(offsetof(gpu::FrameCounters, shaded_fragments) == 0);
+
+static_assert(sizeof(CityVertex) == 48);
+static_assert(sizeof(CityVertex) == gpu::kVertexStride);
+static_assert(offsetof(CityVertex, position) == gpu::kVertexPositionOffset);
+static_assert(offsetof(CityVertex, normal) == gpu::kVertexNormalOffset);
+static_assert(offsetof(CityVertex, colour) == gpu::kVertexColourOffset);
+static_assert(offsetof(CityVertex, facade_uv) == gpu::kVertexFacadeUvOffset);
+static_assert(offsetof(CityVertex, building) == gpu::kVertexBuildingOffset);
+
+struct VertexInput {
+  std::vector<VkVertexInputBindingDescription> bindings;
+  std::vector<VkVertexInputAttributeDescription> attributes;
+};
+
+// CityVertex in binding 0, locations as in vertex_layout.h.
+VertexInput cityVertexInput();
+
+}  // namespace polis
