@@ -1,5 +1,8 @@
 # The `polis` command. polis_app holds everything but main() so image tests drive the same code.
-find_package(OpenImageIO REQUIRED)
+# pkg-config rather than OpenImageIO's CMake package: Debian's exports an include path into
+# OpenCV that only exists when libopencv-dev happens to be installed.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -17,7 +20,7 @@ add_library(polis_app STATIC
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(polis_app
-  PUBLIC polis_engine polis_city polis_importers OpenImageIO::OpenImageIO
+  PUBLIC polis_engine polis_city polis_importers PkgConfig::OIIO
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(polis main.cpp)

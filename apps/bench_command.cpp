@@ -21,7 +21,8 @@ double median(std::vector<double> v) {
 
 struct ModeResult {
   std::map<std::string, double> pass_ms;  // medians over frames
-  uint64_t color_invocations = 0;
+  uint64_t color_invocations = 0;  // pipeline statistic (lavapipe counts before the depth test)
+  uint64_t color_shaded = 0;       // fragments the colour shaders actually ran for
   uint64_t covered_pixels = 0;
 };
 
@@ -37,6 +38,7 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   options.pipeline_statistics = true;
   const FrameResult stats = renderer.render(camera, options);
   result.color_invocations = stats.color_fragment_invocations;
+  result.color_shaded = stats.color_shaded_fragments;
   result.covered_pixels = stats.covered_pixels;
   return result;
 }
@@ -45,9 +47,10 @@ nlohmann::json toJson(const ModeResult& r) {
   nlohmann::json j;
   j["passes_ms"] = r.pass_ms;
   j["color_fragment_invocations"] = r.color_invocations;
+  j["color_shaded_fragments"] = r.color_shaded;
   j["covered_pixels"] = r.covered_pixels;
   j["shading_per_covered_pixel"] =
-      r.covered_pixels ? static_cast<double>(r.color_invocations) / r.covered_pixels : 0.0;
+      r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
 }
 

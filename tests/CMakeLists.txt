@@ -12,7 +12,12 @@ function(polis_unit_tests area library)
     target_compile_definitions(${target} PRIVATE
       POLIS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
       POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(${target} PROPERTIES LABELS "unit\;${area}" DISCOVERY_TIMEOUT 60)
+    # gtest_discover_tests flattens a LABELS list to its first item, so the area label is
+    # applied by an include file that runs after discovery.
+    gtest_discover_tests(${target} TEST_LIST ${target}_tests DISCOVERY_TIMEOUT 60)
+    file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
+      "set_tests_properties(\${${target}_tests} PROPERTIES LABELS \"unit;${area}\")\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
   endforeach()
 endfunction()
 

@@ -1,6 +1,5 @@
 # Image tests: lavapipe renders of hand-written scenes and Aachen against golden PNGs,
 # always with Vulkan validation on. Goldens change only through scripts/update-goldens.sh.
-find_package(OpenImageIO REQUIRED)
 
 add_executable(test_image_render image_render_test.cpp golden.cpp)
 target_link_libraries(test_image_render PRIVATE polis_app GTest::gtest GTest::gtest_main)

@@ -118,7 +118,8 @@ TEST_F(AachenImage, DomView) {
 }
 
 // The Z-prepass promise: each visible pixel is shaded once. Without it the overdraw factor is
-// measured and printed.
+// measured and printed. Counted by the colour shaders themselves: lavapipe's pipeline
+// statistic counts fragments before the depth test, so it cannot show what the prepass saves.
 TEST_F(AachenImage, PrepassShadesEachCoveredPixelOnce) {
   SourceArgs source{.view = "markt"};
   Rendered with = renderScene(source, 256, 256, true, true);
@@ -126,9 +127,9 @@ TEST_F(AachenImage, PrepassShadesEachCoveredPixelOnce) {
   ASSERT_TRUE(with.session && without.session);
   ASSERT_GT(with.frame.covered_pixels, 1000u);
   const double factor_with =
-      double(with.frame.color_fragment_invocations) / double(with.frame.covered_pixels);
+      double(with.frame.color_shaded_fragments) / double(with.frame.covered_pixels);
   const double factor_without =
-      double(without.frame.color_fragment_invocations) / double(without.frame.covered_pixels);
+      double(without.frame.color_shaded_fragments) / double(without.frame.covered_pixels);
   std::printf("markt 256x256: colour-pass shading per covered pixel %.3f with prepass, %.3f without\n",
               factor_with, factor_without);
   EXPECT_LE(factor_with, 1.05);
