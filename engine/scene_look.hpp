@@ -12,8 +12,8 @@ inline constexpr glm::vec3 kSunColour{1.20f, 1.12f, 1.00f};
 // Hemisphere ambient: bluish sky light from above, brownish bounce from the ground.
 inline constexpr glm::vec3 kAmbientSky{0.30f, 0.36f, 0.46f};
 inline constexpr glm::vec3 kAmbientGround{0.16f, 0.13f, 0.10f};
-// Haze extinction per metre: 18 % at 1 km, a city-scale atmosphere without hiding streets.
-inline constexpr float kHazePerMetre = 2.0e-4f;
+// Haze extinction per metre: 11 % at 1 km, a city-scale atmosphere without hiding streets.
+inline constexpr float kHazePerMetre = 1.2e-4f;
 // Ground albedo: neutral grey-green between asphalt and grass.
 inline constexpr glm::vec3 kGroundAlbedo{0.20f, 0.23f, 0.18f};
 
