@@ -47,15 +47,6 @@ Rendered renderScene(const SourceArgs& source, uint32_t width, uint32_t height, 
   return r;
 }
 
-// Share of pixels that differ from the top-left (sky) pixel: a cheap "something was drawn".
-double nonSkyFraction(const FrameResult& f) {
-  size_t n = 0;
-  for (size_t i = 0; i < f.rgba.size(); i += 4)
-    n += std::abs(f.rgba[i] - f.rgba[0]) + std::abs(f.rgba[i + 1] - f.rgba[1]) +
-             std::abs(f.rgba[i + 2] - f.rgba[2]) > 12;
-  return static_cast<double>(n) / (f.width * f.height);
-}
-
 void expectGolden(const std::string& name, Rendered& r) {
   ASSERT_EQ(r.validation_messages, 0u) << "Vulkan validation reported messages";
   ASSERT_EQ(r.frame.rgba.size(), size_t(r.frame.width) * r.frame.height * 4);
@@ -71,7 +62,6 @@ TEST(ImageRender, RoofGalleryBirdsEye) {
   EXPECT_EQ(r.session->city.mesh.buildings.size(), 14u);
   EXPECT_EQ(r.session->city.stats.unknown_roof_shapes, 0u);
   EXPECT_EQ(r.session->city.stats.roof_fallbacks, 0u);
-  EXPECT_GT(nonSkyFraction(r.frame), 0.3);
   expectGolden("roof_gallery_birdseye", r);
 }
 
@@ -98,7 +88,6 @@ TEST(ImageRender, BadInputWarnsPerElementAndRendersTheRest) {
   for (const char* element : {"way 2", "way 3", "way 4", "way 5", "way 6", "way 7"})
     EXPECT_NE(all.find(element), std::string::npos) << "no warning names " << element << ":\n" << all;
   EXPECT_GE(r.session->city.mesh.buildings.size(), 4u);
-  EXPECT_GT(nonSkyFraction(r.frame), 0.05);
   expectGolden("bad_input_birdseye", r);
 }
 

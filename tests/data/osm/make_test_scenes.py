@@ -77,7 +77,7 @@ def roof_gallery():
             tags["roof:direction"] = "180"
         osm.way(pts, tags)
     # An L-shaped hipped roof: the straight-skeleton case a rectangle cannot show.
-    l_shape = [(-52, -34), (-30, -34), (-30, -26), (-44, -26), (-44, -12), (-52, -12)]
+    l_shape = [(30, -36), (52, -36), (52, -28), (38, -28), (38, -14), (30, -14)]
     osm.way(l_shape, {"building": "house", "roof:shape": "hipped", "roof:height": "5", "building:levels": "2"})
     return osm
 
