@@ -77,23 +77,30 @@ int runEvalHeights(const EvalHeightsArgs& args) {
     train.push_back(samples[order[i]]);
     train_heights.push_back(heights[order[i]]);
   }
-  HeightEstimator estimator(std::move(train), std::move(train_heights));
+  HeightEstimator estimator(train, train_heights);
+  HeightEstimator smooth(std::move(train), std::move(train_heights), {.storey_jitter = false});
 
-  std::vector<double> estimator_errors, baseline_errors;
+  std::vector<double> estimator_errors, smooth_errors, baseline_errors;
   for (size_t i = 0; i < hidden; ++i) {
     const HeightSample& q = samples[order[i]];
     const double truth = heights[order[i]];
     estimator_errors.push_back(std::abs(estimator.estimate(q) - truth));
+    smooth_errors.push_back(std::abs(smooth.estimate(q) - truth));
     baseline_errors.push_back(std::abs(defaultHeightForType(q.type) - truth));
   }
   const ErrorStats est = errorStats(estimator_errors);
   const ErrorStats base = errorStats(baseline_errors);
+  const ErrorStats flat = errorStats(smooth_errors);
   std::printf("known heights: %zu, held out: %zu (seed %llu)\n", samples.size(), hidden,
               static_cast<unsigned long long>(args.seed));
-  std::printf("estimator: MAE %.2f m, median error %.2f m\n", est.mae, est.median);
+  // The neighbourhood estimate is what predicts; the storey variation added for rendering is
+  // deliberate noise, so it is reported apart.
+  std::printf("estimator: MAE %.2f m, median error %.2f m\n", flat.mae, flat.median);
   std::printf("baseline:  MAE %.2f m, median error %.2f m (per-type default)\n", base.mae, base.median);
-  std::printf("ratio:     MAE estimator/baseline %.3f (%.0f%% lower)\n", est.mae / base.mae,
-              100.0 * (1.0 - est.mae / base.mae));
+  std::printf("ratio:     MAE estimator/baseline %.3f (%.0f%% lower)\n", flat.mae / base.mae,
+              100.0 * (1.0 - flat.mae / base.mae));
+  std::printf("as rendered, with the +-1 storey variation: MAE %.2f m, median error %.2f m, ratio %.3f\n",
+              est.mae, est.median, est.mae / base.mae);
   return kExitOk;
 }
 
