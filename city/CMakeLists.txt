@@ -7,3 +7,7 @@ add_library(polis_city STATIC
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)
+
+# Terrain ground mesh from DEMs (importers/dem_reader.hpp).
+target_sources(polis_city PRIVATE terrain.cpp)
+target_link_libraries(polis_city PUBLIC polis_importers)

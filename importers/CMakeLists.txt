@@ -22,3 +22,14 @@ target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUD
 target_link_libraries(polis_importers
   PUBLIC polis_records
   PRIVATE ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB)
+
+# DEMs (SRTM .hgt, GeoTIFF, ASCII grid) through GDAL; GDAL stays private to importers/.
+find_package(GDAL CONFIG REQUIRED)
+target_sources(polis_importers PRIVATE
+  gdal_support.cpp
+  dem_void_fill.cpp
+  dem_reader.cpp
+  dem_mosaic.cpp
+  dem_writer.cpp
+)
+target_link_libraries(polis_importers PRIVATE GDAL::GDAL)
