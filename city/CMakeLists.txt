@@ -4,6 +4,14 @@ find_package(CGAL REQUIRED)
 add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
+  height_estimator.cpp
+  footprint.cpp
+  triangulate.cpp
+  slice_mesh.cpp
+  roof_flat.cpp
+  roof_profile.cpp
+  roof_skeleton.cpp
+  roof_round.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)

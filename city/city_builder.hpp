@@ -21,8 +21,10 @@ struct CityBuildStats {
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
                    Diagnostics& diagnostics, CityBuildStats* stats = nullptr);
 
-// Appends one building (used by buildCity and tests).
-void appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint32_t building_index,
+// Appends one building (used by buildCity and tests): walls with one FacadeFrame per edge,
+// roof, and a floor at the base so each polygon is a closed solid. Returns false when no
+// polygon was usable (nothing appended); a failed roof shape falls back to flat and counts.
+bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint32_t building_index,
                     CityMesh& mesh, const std::string& where, Diagnostics& diagnostics,
                     CityBuildStats* stats = nullptr);
 
