@@ -16,6 +16,8 @@ add_library(polis_importers STATIC
   building_parts.cpp
   osm_tags.cpp
   osm_building_handler.cpp
+  street_tags.cpp
+  osm_street_handler.cpp
   osm_import.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

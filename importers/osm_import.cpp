@@ -29,6 +29,7 @@
 
 #include "importers/building_parts.hpp"
 #include "importers/osm_building_handler.hpp"
+#include "importers/osm_street_handler.hpp"
 #include "importers/osm_tags.hpp"
 
 namespace polis {
@@ -44,12 +45,22 @@ using LocationIndex =
 using LocationHandler = osmium::handler::NodeLocationsForWays<LocationIndex, LocationIndex>;
 using BuildingManager = osmium::area::MultipolygonManager<osmium::area::Assembler>;
 
-osmium::TagsFilter buildingFilter() {
+// Closed ways and multipolygons worth assembling: buildings and everything with a ground kind
+// (areaKindOf decides the details; this only keeps the assembler off irrelevant objects).
+osmium::TagsFilter areaFilter() {
   osmium::TagsFilter filter{false};
   filter.add_rule(false, "building", "no");
   filter.add_rule(true, "building");
   filter.add_rule(false, "building:part", "no");
   filter.add_rule(true, "building:part");
+  for (const char* key : {"landuse", "natural", "leisure", "water", "area:highway"}) {
+    filter.add_rule(true, key);
+  }
+  filter.add_rule(true, "waterway", "riverbank");
+  filter.add_rule(true, "waterway", "dock");
+  filter.add_rule(true, "amenity", "parking");
+  filter.add_rule(true, "amenity", "grave_yard");
+  filter.add_rule(true, "area", "yes");  // highway=pedestrian + area=yes and similar squares
   return filter;
 }
 
@@ -150,7 +161,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   assembler_config.problem_reporter = &problems;
   // An empty area still reaches the handler, which can then name the way or relation that failed.
   assembler_config.create_empty_areas = true;
-  BuildingManager manager{assembler_config, buildingFilter()};
+  BuildingManager manager{assembler_config, areaFilter()};
   RelationOuterWays outer_ways;
 
   // Pass 1: multipolygon relations, so the manager knows which member ways to keep in pass 2.
@@ -180,21 +191,23 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   // Pass 2: node locations, building ways and relation member ways; areas come out of the
   // manager's buffer into the same handler.
   OsmBuildingHandler handler(label, origin, problems, diagnostics);
+  OsmStreetHandler streets(label, problems, diagnostics);
   {
     LocationIndex positive_ids;
     LocationIndex negative_ids;
     LocationHandler locations{positive_ids, negative_ids};
     // Missing nodes are reported per way by the handler instead of aborting the whole read.
     locations.ignore_errors();
-    auto areas = manager.handler(
-        [&handler](osmium::memory::Buffer&& buffer) { osmium::apply(buffer, handler); });
+    auto areas = manager.handler([&handler, &streets](osmium::memory::Buffer&& buffer) {
+      osmium::apply(buffer, handler, streets);
+    });
 
     std::optional<std::string> error;
     try {
       osmium::io::Reader reader{input,
                                 osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
       error = readAll(reader, kFirstPassShare, 1.0, options, [&](osmium::memory::Buffer& buffer) {
-        osmium::apply(buffer, locations, handler, areas);
+        osmium::apply(buffer, locations, handler, streets, areas);
       });
     } catch (const std::exception& e) {
       error = e.what();
@@ -211,7 +224,8 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   result.buildings = std::move(handler.buildings());
   outer_ways.removeDuplicateOutlines(result.buildings, handler, diagnostics);
   result.outlines_replaced_by_parts = removeOutlinesReplacedByParts(result.buildings);
-  result.origin = handler.origin().value_or(GeoPoint{});
+  result.origin = handler.origin().value_or(streets.firstLocation().value_or(GeoPoint{}));
+  streets.finish(LocalFrame(result.origin), result);
   result.parse_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.progress) options.progress(1.0);
@@ -233,6 +247,17 @@ std::string importSummary(const OsmImportResult& result, const Diagnostics& diag
   std::string out;
   std::snprintf(line, sizeof line, "buildings: %zu (parts %zu, outlines replaced by parts %zu)\n",
                 result.buildings.size(), parts, result.outlines_replaced_by_parts);
+  out += line;
+  std::size_t signals = 0, crossings = 0;
+  for (const auto& node : result.street_nodes) {
+    signals += node.traffic_signals;
+    crossings += node.crossing != CrossingKind::None;
+  }
+  std::snprintf(line, sizeof line,
+                "streets: %zu ways, %zu nodes (%zu signals, %zu crossings); areas: %zu; "
+                "waterways: %zu\n",
+                result.streets.size(), result.street_nodes.size(), signals, crossings,
+                result.areas.size(), result.waterways.size());
   out += line;
   out += "roof shapes:";
   for (std::size_t i = 0; i < shapes.size(); ++i) {

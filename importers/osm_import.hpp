@@ -1,5 +1,6 @@
 #pragma once
-// OSM import (libosmium): .osm, .osm.pbf, .osm.bz2 -> BuildingRecords in the local frame.
+// OSM import (libosmium): .osm, .osm.pbf, .osm.bz2 -> BuildingRecords, the street graph, ground
+// areas and waterways in the local frame, all from one reading of the file.
 #include <cstddef>
 #include <filesystem>
 #include <functional>
@@ -9,9 +10,11 @@
 #include <string>
 #include <vector>
 
+#include "importers/area_record.hpp"
 #include "importers/building_record.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/local_frame.hpp"
+#include "importers/street_record.hpp"
 
 namespace polis {
 
@@ -25,7 +28,8 @@ class OsmImportError : public std::runtime_error {
 
 struct OsmImportOptions {
   // Scene origin. When unset: the centre of the file header's bounding box; when the header has
-  // none (typical for hand-written .osm), the centre of the first building's bounding box.
+  // none (typical for hand-written .osm), the centre of the first building's bounding box, or
+  // failing that the first street, area or waterway.
   std::optional<GeoPoint> origin;
   // Called from the import thread once per decoded block with the share of the work done
   // (0..1, non-decreasing, ends with 1). The file is read twice (relations, then nodes and
@@ -34,14 +38,19 @@ struct OsmImportOptions {
 };
 
 struct OsmImportResult {
-  GeoPoint origin;  // origin of the local frame; (0, 0) if it had neither bbox nor buildings
+  GeoPoint origin;  // origin of the local frame; (0, 0) if the file had nothing to place
   std::vector<BuildingRecord> buildings;       // outlines and parts; see BuildingRecord::is_part
   std::size_t outlines_replaced_by_parts = 0;  // outlines dropped because parts cover them
+  std::vector<StreetWay> streets;              // highway=* ways (not areas), in file order
+  std::vector<StreetNode> street_nodes;   // every node a street uses; StreetWay::nodes index it
+  std::vector<AreaRecord> areas;          // land use, natural, leisure, parking, water areas
+  std::vector<WaterwayRecord> waterways;  // river, stream, canal, ditch, drain lines
   double parse_seconds = 0;
   bool truncated = false;  // the reader hit an error and stopped early
 };
 
-// Reads buildings from `file`. Outlines that contain building:part areas are removed from the
+// Reads buildings, streets, ground areas and waterways from `file` (see street_tags.hpp for
+// the street and area tag rules). Outlines that contain building:part areas are removed from the
 // result (Simple 3D Buildings: parts replace the outline's volume, never both drawn).
 // Buildings are closed ways and multipolygon relations tagged building=* or building:part=*
 // (not "no"). Problems are reported to `diagnostics`, `where` = "<file name> way|relation <id>":
@@ -56,6 +65,9 @@ struct OsmImportResult {
 //   duplicate-building   building way that is also the outer ring of an imported building
 //                        relation; the way is dropped, the relation kept
 //   truncated-input      reader error part-way; `truncated` set, earlier data kept
+// Streets, areas and waterways report the same kinds (bad-tag for e.g. maxspeed="fast",
+// implausible-tag for width > 100 m or lanes > 20, missing-nodes and bad-geometry for ways
+// with absent nodes or fewer than 2 distinct locations, which are skipped).
 // Throws OsmImportError for a missing file, an unknown format or unreadable header.
 OsmImportResult importOsmBuildings(const std::filesystem::path& file,
                                    const OsmImportOptions& options, Diagnostics& diagnostics);
