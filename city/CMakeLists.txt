@@ -19,3 +19,18 @@ target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)
 # Terrain ground mesh from DEMs (importers/dem_reader.hpp).
 target_sources(polis_city PRIVATE terrain.cpp)
 target_link_libraries(polis_city PUBLIC polis_importers)
+
+# Ground layers: streets, markings, land use and water (Clipper offsets and unions).
+find_library(POLYCLIPPING_LIBRARY polyclipping REQUIRED)
+target_sources(polis_city PRIVATE
+  polyline.cpp
+  street_graph.cpp
+  ground_clip.cpp
+  ground_materials.cpp
+  ground_mesh_builder.cpp
+  ground_bridges.cpp
+  ground_markings.cpp
+  ground_surfaces.cpp
+  ground_layers.cpp
+)
+target_link_libraries(polis_city PRIVATE ${POLYCLIPPING_LIBRARY})

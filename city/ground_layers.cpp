@@ -1,0 +1,198 @@
+// buildGroundLayers: street centrelines and area records -> unioned, clipped polygons per
+// (layer, material) -> triangles; then bridges and markings as explicit quads.
+#include "city/ground_layers.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <glm/geometric.hpp>
+
+#include "city/ground_builder.hpp"
+
+namespace polis {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kCycleTrackWidthM = 1.6;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+bool finite(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+
+std::string whereOf(const StreetWay& way) { return "way " + std::to_string(way.osm_id); }
+
+// Street centrelines and the arc length of each node; unusable streets get an empty line.
+void prepareStreets(GroundContext& ctx) {
+  const auto& streets = ctx.osm.streets;
+  const auto& nodes = ctx.osm.street_nodes;
+  ctx.graph = buildStreetGraph(streets, nodes.size());
+  ctx.lines.resize(streets.size());
+  ctx.node_s.resize(streets.size());
+  for (uint32_t w = 0; w < streets.size(); ++w) {
+    const StreetWay& way = streets[w];
+    if (!(way.width_m > 0) || way.width_m > 100.0) {
+      ctx.diagnostics.warn("ground-geometry", whereOf(way),
+                           "width " + std::to_string(way.width_m) + " m is unusable; left out");
+      continue;
+    }
+    std::vector<glm::dvec2> points;
+    points.reserve(way.nodes.size());
+    bool ok = way.nodes.size() >= 2;
+    for (uint32_t n : way.nodes) {
+      if (n >= nodes.size() || !finite(nodes[n].position)) {
+        ok = false;
+        break;
+      }
+      points.push_back(nodes[n].position);
+    }
+    if (ok) ctx.lines[w] = makePolyline(points);
+    if (!ok || ctx.lines[w].points.empty()) {
+      ctx.lines[w] = {};
+      ctx.diagnostics.warn("ground-geometry", whereOf(way),
+                           "fewer than 2 distinct valid nodes; left out");
+      continue;
+    }
+    auto& s = ctx.node_s[w];
+    s.resize(points.size());
+    s[0] = 0;
+    for (std::size_t i = 1; i < points.size(); ++i) {
+      s[i] = s[i - 1] + glm::length(points[i] - points[i - 1]);
+    }
+  }
+}
+
+// A strip beside a road between lateral offsets [offset, offset + width] on one side.
+void addStrip(GroundContext& ctx, const Polyline& line, double side, double offset, double width,
+              GroundMaterial material) {
+  const auto centre = offsetSection(line, 0, line.length(), side * (offset + width * 0.5));
+  ctx.surface(GroundLayer::Paths, material).addLine(centre, width * 0.5);
+}
+
+void addAreasAndWater(GroundContext& ctx) {
+  for (const AreaRecord& area : ctx.osm.areas) {
+    const GroundMaterial material = areaMaterial(area.kind);
+    auto& surface = ctx.surface(areaLayer(area.kind), material);
+    bool any = false;
+    for (const Polygon& polygon : area.polygons) {
+      const bool usable = polygon.outer.size() >= 3 &&
+                          std::all_of(polygon.outer.begin(), polygon.outer.end(), finite);
+      if (!usable) continue;
+      Polygon clean{polygon.outer, {}};
+      for (const Ring& hole : polygon.holes) {
+        if (hole.size() >= 3 && std::all_of(hole.begin(), hole.end(), finite)) {
+          clean.holes.push_back(hole);
+        }
+      }
+      surface.shapes.push_back(clip::polygonPaths(clean));
+      any = true;
+    }
+    if (any) {
+      ++ctx.stats.areas;
+    } else {
+      ctx.diagnostics.warn("ground-geometry",
+                           std::string(area.osm_type == OsmType::Way ? "way " : "relation ") +
+                               std::to_string(area.osm_id),
+                           "no usable ring; left out");
+    }
+  }
+  for (const WaterwayRecord& waterway : ctx.osm.waterways) {
+    if (waterway.tunnel) continue;
+    const Polyline line = makePolyline(waterway.points);
+    if (line.points.empty() || !(waterway.width_m > 0) || waterway.width_m > 1000.0) {
+      ctx.diagnostics.warn("ground-geometry", "way " + std::to_string(waterway.osm_id),
+                           "waterway without usable line or width; left out");
+      continue;
+    }
+    ctx.surface(GroundLayer::Water, GroundMaterial::Water)
+        .addLine(line.points, waterway.width_m * 0.5);
+    ++ctx.stats.waterways;
+  }
+}
+
+}  // namespace
+
+void addStreetSurfaces(GroundContext& ctx) {
+  const auto& streets = ctx.osm.streets;
+  for (uint32_t w = 0; w < streets.size(); ++w) {
+    const StreetWay& way = streets[w];
+    const Polyline& line = ctx.lines[w];
+    if (line.points.empty()) continue;
+    if (way.tunnel) {
+      ++ctx.stats.tunnels_skipped;
+      continue;
+    }
+    const bool road = isVehicleRoad(way.road_class);
+    ++(road ? ctx.stats.roads : ctx.stats.paths);
+    if (way.bridge) {
+      addBridge(ctx, w);
+      ++ctx.stats.bridges;
+      continue;
+    }
+    const double half = way.width_m * 0.5;
+    if (!road) {
+      ctx.surface(GroundLayer::Paths, pathMaterial(way)).addLine(line.points, half);
+      continue;
+    }
+    ctx.surface(GroundLayer::Roads, roadMaterial(way)).addLine(line.points, half);
+    for (const double side : {1.0, -1.0}) {
+      const bool left = side > 0;
+      double offset = half;
+      if (left ? hasLeft(way.cycleway_track) : hasRight(way.cycleway_track)) {
+        addStrip(ctx, line, side, offset, kCycleTrackWidthM, GroundMaterial::Cycleway);
+        offset += kCycleTrackWidthM;
+      }
+      if (left ? hasLeft(way.sidewalk) : hasRight(way.sidewalk)) {
+        addStrip(ctx, line, side, offset, way.sidewalk_width_m, GroundMaterial::Sidewalk);
+      }
+    }
+  }
+}
+
+GroundMesh buildGroundLayers(const OsmImportResult& osm, Diagnostics& diagnostics,
+                             const GroundLayerOptions& options) {
+  const auto start = Clock::now();
+  GroundContext ctx(osm, options, diagnostics);
+  prepareStreets(ctx);
+  computeBridgeProfiles(ctx);
+  addAreasAndWater(ctx);
+  addStreetSurfaces(ctx);
+  ctx.stats.surface_seconds = resolveSurfaces(ctx).first;
+
+  const auto marking_start = Clock::now();
+  if (options.markings) addMarkings(ctx);
+  ctx.stats.marking_seconds = secondsSince(marking_start);
+
+  GroundMesh mesh = ctx.builder.finish();
+  mesh.stats = ctx.stats;
+  mesh.stats.total_seconds = secondsSince(start);
+  return mesh;
+}
+
+std::string groundSummary(const GroundMesh& mesh) {
+  std::string out;
+  char line[256];
+  for (const GroundDraw& d : mesh.draws) {
+    std::snprintf(line, sizeof line, "  %-10s %-16s %8u triangles %6u polygons %12.0f m2\n",
+                  groundLayerName(d.layer), groundMaterialName(d.material), d.index_count / 3,
+                  d.polygon_count, d.area_m2);
+    out += line;
+  }
+  const GroundStats& s = mesh.stats;
+  std::snprintf(line, sizeof line,
+                "ground: %zu vertices, %zu triangles; roads %zu, paths %zu, bridges %zu, "
+                "tunnels skipped %zu, areas %zu, waterways %zu, crossings %zu, stop lines %zu, "
+                "pillars %zu\n",
+                mesh.vertices.size(), mesh.indices.size() / 3, s.roads, s.paths, s.bridges,
+                s.tunnels_skipped, s.areas, s.waterways, s.crossings, s.stop_lines, s.pillars);
+  out += line;
+  std::snprintf(line, sizeof line, "ground time: surfaces %.3f s, markings %.3f s, total %.3f s\n",
+                s.surface_seconds, s.marking_seconds, s.total_seconds);
+  out += line;
+  return out;
+}
+
+}  // namespace polis
