@@ -131,7 +131,7 @@ class Emitter {
 
 roof::Surface floorSurface(const Triangulation& tri, double base_m) {
   roof::Surface floor;
-  floor.kind = roof::SurfaceKind::GableWall;  // drawn in the wall colour
+  floor.kind = roof::SurfaceKind::Wall;
   floor.normal = glm::dvec3(0, 0, -1);
   for (const auto& p : tri.points) floor.vertices.emplace_back(p.x, p.y, base_m);
   for (const auto& t : tri.triangles) floor.triangles.push_back({t[0], t[2], t[1]});  // face down
@@ -269,7 +269,7 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
     emit.walls(polygon, spec);
     emit.surface(floorSurface(tri, spec.base_m), spec.wall_colour);
     for (const auto& s : roof_surfaces) {
-      emit.surface(s, s.kind == roof::SurfaceKind::GableWall ? spec.wall_colour : spec.roof_colour);
+      emit.surface(s, s.kind == roof::SurfaceKind::Wall ? spec.wall_colour : spec.roof_colour);
     }
     produced = true;
   }
@@ -295,10 +295,10 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
   CityMesh mesh;
   CityBuildStats local;
   CityBuildStats& s = stats ? *stats : local;
-  // Typical OSM footprints: ~8 walls of 4 vertices plus roof and floor.
-  mesh.vertices.reserve(records.size() * 64);
-  mesh.indices.reserve(records.size() * 120);
-  mesh.facades.reserve(records.size() * 10);
+  // Aachen averages 6 walls, 39 vertices and 65 indices per building (mostly flat roofs).
+  mesh.vertices.reserve(records.size() * 40);
+  mesh.indices.reserve(records.size() * 72);
+  mesh.facades.reserve(records.size() * 7);
   mesh.buildings.reserve(records.size());
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   for (const BuildingRecord& record : records) {

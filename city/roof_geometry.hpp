@@ -21,7 +21,8 @@ class SliceMesh;
 
 namespace polis::roof {
 
-enum class SurfaceKind : uint8_t { Roof, GableWall };
+// Roof surfaces take the roof colour; gable walls and floors the wall colour.
+enum class SurfaceKind : uint8_t { Roof, Wall };
 
 struct Surface {
   SurfaceKind kind = SurfaceKind::Roof;

@@ -177,7 +177,7 @@ void appendGableWalls(const SliceMesh& mesh, const std::vector<double>& z, doubl
     for (uint32_t v : chain) raised = raised || z[v] - eaves > kFlatGableM;
     if (!raised) continue;  // the roof meets the wall top along the whole edge
     Surface wall;
-    wall.kind = SurfaceKind::GableWall;
+    wall.kind = SurfaceKind::Wall;
     // Outward is to the right of the edge for outer (CCW) and inner (CW) rings alike.
     wall.normal = glm::dvec3(dir.y / len, -dir.x / len, 0);
     // Convex polygon: eaves edge a->b, then the roof line from b back to a.
