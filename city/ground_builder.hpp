@@ -33,8 +33,6 @@ class GroundMeshBuilder {
   void addQuad(GroundLayer layer, GroundMaterial material, const std::array<glm::dvec3, 4>& q);
   void addPolygonStats(GroundLayer layer, GroundMaterial material, std::size_t polygons,
                        double area_m2);
-  // Appends the buckets of `other` (built on another thread) to this builder's.
-  void merge(GroundMeshBuilder&& other);
 
   GroundMesh finish();
 
@@ -57,11 +55,12 @@ struct SurfaceInput {
   struct Line {
     std::vector<glm::dvec2> points;
     double half_width_m;
+    bool round_ends;
   };
   std::vector<Line> lines;
   std::vector<clip::Paths> shapes;
-  void addLine(std::vector<glm::dvec2> points, double half_width_m) {
-    lines.push_back({std::move(points), half_width_m});
+  void addLine(std::vector<glm::dvec2> points, double half_width_m, bool round_ends = true) {
+    lines.push_back({std::move(points), half_width_m, round_ends});
   }
 };
 

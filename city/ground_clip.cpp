@@ -48,6 +48,17 @@ Paths intersect(const Paths& subject, const Path& rect) {
   return out;
 }
 
+// Polygons with holes of a union result.
+std::vector<Polygon> toPolygons(const Paths& paths) {
+  ClipperLib::Clipper clipper;
+  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
+  ClipperLib::PolyTree tree;
+  clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
+  std::vector<Polygon> out;
+  collect(tree, out);
+  return out;
+}
+
 // Recursive bisection along grid lines: each level touches every vertex once, so the cost is
 // O(n log(extent / cell)) instead of one clip per cell.
 void splitCells(const Paths& paths, cInt cell, std::vector<Polygon>& out) {
@@ -157,6 +168,19 @@ Region clipToRectRegion(const Paths& subject, const Box& rect) {
   return regionOf(clipper, ClipperLib::ctIntersection);
 }
 
+Paths disc(glm::dvec2 centre, double radius_m) {
+  if (!(radius_m > 0)) return {};
+  const double step = 2.0 * std::acos(std::max(-1.0, 1.0 - kArcToleranceM / radius_m));
+  const int n = std::max(8, static_cast<int>(std::ceil(2.0 * 3.14159265358979 / step)));
+  Path path;
+  path.reserve(n);
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * 3.14159265358979 * i / n;
+    path.push_back(toInt(centre + radius_m * glm::dvec2(std::cos(a), std::sin(a))));
+  }
+  return {path};
+}
+
 Paths polygonPaths(const Polygon& polygon) {
   Paths paths;
   auto add = [&](const Ring& ring, bool outer) {
@@ -172,47 +196,10 @@ Paths polygonPaths(const Polygon& polygon) {
   return paths;
 }
 
-Paths unite(const Paths& paths) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
-  Paths out;
-  clipper.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return out;
-}
-
-Paths unite(const Paths& a, const Paths& b) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(a, ClipperLib::ptSubject, true);
-  clipper.AddPaths(b, ClipperLib::ptClip, true);
-  Paths out;
-  clipper.Execute(ClipperLib::ctUnion, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return out;
-}
-
-Paths subtract(const Paths& subject, const Paths& clip) {
-  if (clip.empty() || subject.empty()) return subject;
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(subject, ClipperLib::ptSubject, true);
-  clipper.AddPaths(clip, ClipperLib::ptClip, true);
-  Paths out;
-  clipper.Execute(ClipperLib::ctDifference, out, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  return out;
-}
-
 double area(const Paths& paths) {
   double sum = 0;
   for (const auto& path : paths) sum += ClipperLib::Area(path);
   return sum / (kScale * kScale);
-}
-
-std::vector<Polygon> toPolygons(const Paths& paths) {
-  ClipperLib::Clipper clipper;
-  clipper.AddPaths(paths, ClipperLib::ptSubject, true);
-  ClipperLib::PolyTree tree;
-  clipper.Execute(ClipperLib::ctUnion, tree, ClipperLib::pftNonZero, ClipperLib::pftNonZero);
-  std::vector<Polygon> out;
-  collect(tree, out);
-  return out;
 }
 
 std::vector<Polygon> toPolygonsInCells(const Paths& paths, double cell_m) {

@@ -37,12 +37,11 @@ struct Box {
 // junctions and dead ends) or butt ends. Empty for lines shorter than 1 mm.
 Paths bufferLine(const std::vector<glm::dvec2>& line, double half_width_m, bool round_ends = true);
 
+// A circle as a counter-clockwise polygon within kArcToleranceM of the true circle.
+Paths disc(glm::dvec2 centre, double radius_m);
 Paths polygonPaths(const Polygon& polygon);
-// Union under the non-zero rule (orientation of the inputs matters: outer counter-clockwise).
-Paths unite(const Paths& paths);
-Paths unite(const Paths& a, const Paths& b);
-Paths subtract(const Paths& subject, const Paths& clip);
-// Union of `subject` restricted to `rect`.
+// Union of `subject` restricted to `rect`, under the non-zero rule (orientation matters:
+// outer rings counter-clockwise, holes clockwise).
 Paths clipToRect(const Paths& subject, const Box& rect);
 
 // The result of a final boolean operation both as nested polygons and as paths, so that
@@ -55,8 +54,6 @@ Region subtractRegion(const Paths& subject, const Paths& clip);
 Region clipToRectRegion(const Paths& subject, const Box& rect);
 // Signed area sum in m^2 (holes count negative), i.e. the covered area of a union result.
 double area(const Paths& paths);
-// Polygons with holes (outer counter-clockwise, holes clockwise) of a union result.
-std::vector<Polygon> toPolygons(const Paths& paths);
 // Cuts the region into pieces inside grid squares of `cell_m` (aligned to multiples of
 // cell_m) and returns the polygons of every piece.
 std::vector<Polygon> toPolygonsInCells(const Paths& paths, double cell_m);

@@ -72,6 +72,35 @@ void addStrip(GroundContext& ctx, const Polyline& line, double side, double offs
   ctx.surface(GroundLayer::Paths, material).addLine(centre, width * 0.5);
 }
 
+// Radius of the disc that closes a carriageway's butt end at its node `i` (first or last):
+// the way's own half width at dead ends and junctions (a round cap); at a plain continuation
+// into one other way (a bridge deck included) the narrower half width, which fills the wedge
+// between the two ends without a bulge where the width changes; none where the road goes on
+// only as a tunnel, so that the ground surface ends flush with the portal.
+double endCapRadius(const GroundContext& ctx, uint32_t w, uint32_t i) {
+  const auto& streets = ctx.osm.streets;
+  const double half = streets[w].width_m * 0.5;
+  int others = 0, continuing = 0;
+  bool tunnel = false;
+  double other_half = half;
+  for (const auto& inc : ctx.graph.at(streets[w].nodes[i])) {
+    if (inc.way == w && inc.index == i) continue;
+    const StreetWay& other = streets[inc.way];
+    if (!isVehicleRoad(other.road_class) || ctx.lines[inc.way].points.empty()) continue;
+    if (other.tunnel) {
+      tunnel = true;
+      continue;
+    }
+    ++others;
+    const bool at_end = inc.index == 0 || inc.index + 1 == other.nodes.size();
+    continuing += at_end;
+    other_half = other.width_m * 0.5;
+  }
+  if (others == 0) return tunnel ? 0.0 : half;
+  if (others == 1 && continuing == 1) return std::min(half, other_half);
+  return half;
+}
+
 void addAreasAndWater(GroundContext& ctx) {
   for (const AreaRecord& area : ctx.osm.areas) {
     const GroundMaterial material = areaMaterial(area.kind);
@@ -137,7 +166,13 @@ void addStreetSurfaces(GroundContext& ctx) {
       ctx.surface(GroundLayer::Paths, pathMaterial(way)).addLine(line.points, half);
       continue;
     }
-    ctx.surface(GroundLayer::Roads, roadMaterial(way)).addLine(line.points, half);
+    auto& surface = ctx.surface(GroundLayer::Roads, roadMaterial(way));
+    surface.addLine(line.points, half, false);
+    for (const uint32_t i : {0u, static_cast<uint32_t>(way.nodes.size() - 1)}) {
+      const double radius = endCapRadius(ctx, w, i);
+      if (radius > 0)
+        surface.shapes.push_back(clip::disc(ctx.osm.street_nodes[way.nodes[i]].position, radius));
+    }
     for (const double side : {1.0, -1.0}) {
       const bool left = side > 0;
       double offset = half;

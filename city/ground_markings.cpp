@@ -31,7 +31,8 @@ constexpr double kStopDistanceM = 3.0;   // before the signal node
 constexpr double kJunctionClearM = 1.0;  // markings stop this far outside a junction
 constexpr double kCrossingClearM = 0.5;  // ... and this far from a crossing
 constexpr double kCrossingMergeM = 4.0;  // crossings closer than this on one road are one
-constexpr double kGridCellM = 32.0;      // spatial hash for crossing ways without shared nodes
+constexpr double kGridCellM = 32.0;
+constexpr double kMinMarkedRunM = 2.5;      // spatial hash for crossing ways without shared nodes
 
 struct Crossing {
   uint32_t way;
@@ -159,7 +160,8 @@ class MarkingPainter {
       cursor = std::max(cursor, b.b);
     }
     if (cursor < length) allowed.push_back({cursor, length});
-    std::erase_if(allowed, [](const Interval& iv) { return iv.b - iv.a < 0.5; });
+    // Pieces shorter than this between two zones would be stray fragments of a dash.
+    std::erase_if(allowed, [](const Interval& iv) { return iv.b - iv.a < kMinMarkedRunM; });
     return allowed;
   }
 

@@ -75,18 +75,6 @@ void GroundMeshBuilder::addPolygonStats(GroundLayer layer, GroundMaterial materi
   b.area_m2 += area_m2;
 }
 
-void GroundMeshBuilder::merge(GroundMeshBuilder&& other) {
-  for (auto& [key, from] : other.m_buckets) {
-    Bucket& to = m_buckets[key];
-    const auto base = static_cast<uint32_t>(to.vertices.size());
-    to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-    for (uint32_t i : from.indices) to.indices.push_back(base + i);
-    to.polygons += from.polygons;
-    to.area_m2 += from.area_m2;
-  }
-  other.m_buckets.clear();
-}
-
 GroundMesh GroundMeshBuilder::finish() {
   GroundMesh mesh;
   std::size_t vertices = 0, indices = 0;

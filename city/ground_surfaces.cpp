@@ -136,7 +136,8 @@ std::pair<double, double> resolveSurfaces(GroundContext& ctx) {
   }
   std::vector<clip::Paths> buffered(lines.size());
   parallelFor(lines.size(), [&](std::size_t i) {
-    buffered[i] = clip::bufferLine(lines[i].second->points, lines[i].second->half_width_m);
+    const auto& line = *lines[i].second;
+    buffered[i] = clip::bufferLine(line.points, line.half_width_m, line.round_ends);
   });
   for (std::size_t i = 0; i < lines.size(); ++i) {
     if (!buffered[i].empty()) surfaces[lines[i].first].shapes.push_back(std::move(buffered[i]));

@@ -113,19 +113,6 @@ std::vector<double> splitRange(double s0, double s1, double max_length) {
   return out;
 }
 
-Projection project(const Polyline& line, glm::dvec2 p) {
-  Projection best{0, INFINITY};
-  for (std::size_t i = 0; i + 1 < line.points.size(); ++i) {
-    const glm::dvec2 a = line.points[i];
-    const glm::dvec2 d = line.points[i + 1] - a;
-    const double len2 = glm::dot(d, d);
-    const double t = std::clamp(glm::dot(p - a, d) / len2, 0.0, 1.0);
-    const double dist = glm::length(a + d * t - p);
-    if (dist < best.distance) best = {line.s[i] + t * (line.s[i + 1] - line.s[i]), dist};
-  }
-  return best;
-}
-
 std::optional<glm::dvec2> segmentIntersection(glm::dvec2 a0, glm::dvec2 a1, glm::dvec2 b0,
                                               glm::dvec2 b1) {
   const glm::dvec2 r = a1 - a0;

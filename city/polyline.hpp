@@ -42,13 +42,6 @@ std::vector<LineFrame> sampleFrames(const Polyline& line, double max_step);
 // s0 first and s1 last.
 std::vector<double> splitRange(double s0, double s1, double max_length);
 
-// Arc length of the point on `line` nearest to `p`, and the distance to it.
-struct Projection {
-  double s = 0;
-  double distance = 0;
-};
-Projection project(const Polyline& line, glm::dvec2 p);
-
 // Intersection of segments [a0, a1] and [b0, b1]: parameters (t along a, u along b) in [0, 1].
 std::optional<glm::dvec2> segmentIntersection(glm::dvec2 a0, glm::dvec2 a1, glm::dvec2 b0,
                                               glm::dvec2 b1);
