@@ -36,7 +36,7 @@ class ProgressLine {
 }  // namespace
 
 LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
-                    Diagnostics& diagnostics) {
+                    Diagnostics& diagnostics, const CityOptions& city_options) {
   LoadedCity city;
   {
     ProgressLine progress("importing " + osm.filename().string());
@@ -47,10 +47,21 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
   }
   const auto t0 = std::chrono::steady_clock::now();
   city.estimated_heights = estimateMissingHeights(city.import.buildings);
+  if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
   city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats);
   city.geometry_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return city;
+}
+
+std::string generationSummary(const LoadedCity& city) {
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "generated: %zu buildings, %zu heights estimated from neighbours, roofs inferred: "
+                "%zu gabled, %zu hipped; %zu roof fallbacks\n",
+                city.mesh.buildings.size(), city.estimated_heights, city.inferred_roofs.gabled,
+                city.inferred_roofs.hipped, city.stats.roof_fallbacks);
+  return line;
 }
 
 }  // namespace polis

@@ -16,6 +16,7 @@ struct SourceArgs {
   std::string osm;     // ad-hoc OSM file instead of a scene
   std::string view;    // named view of the scene
   std::string camera;  // LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG
+  bool no_roof_inference = false;  // draw untagged roofs flat, exactly as OSM says
 };
 
 struct DeviceArgs {

@@ -13,6 +13,8 @@ void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
   cmd.add_option("--view", s.view, "Named camera view of the scene (e.g. overview, dom, markt)");
   cmd.add_option("--camera", s.camera, "LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG")
       ->excludes(cmd.get_option("--view"));
+  cmd.add_flag("--no-roof-inference", s.no_roof_inference,
+               "Draw roofs OSM leaves untagged flat instead of inferring pitched roofs for houses");
 }
 
 void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {

@@ -56,7 +56,8 @@ int runRender(const RenderArgs& args) {
   auto session = openSession(args.source, exit_code);
   if (!session) return exit_code;
   if (!args.quiet)
-    std::fprintf(stderr, "%s", importSummary(session->city.import, session->diagnostics).c_str());
+    std::fprintf(stderr, "%s%s", importSummary(session->city.import, session->diagnostics).c_str(),
+                 generationSummary(session->city).c_str());
 
   std::string view_name;
   const auto camera = resolveCamera(args.source, *session, &view_name);

@@ -43,7 +43,8 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
   session->osm_file = *lookup.found;
 
   try {
-    session->city = loadCity(session->osm_file, session->scene.origin, session->diagnostics);
+    session->city = loadCity(session->osm_file, session->scene.origin, session->diagnostics,
+                             {.infer_roofs = !args.no_roof_inference});
   } catch (const OsmImportError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     exit_code = kExitUnusable;

@@ -5,6 +5,7 @@ add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
   height_estimator.cpp
+  roof_inference.cpp
   footprint.cpp
   triangulate.cpp
   slice_mesh.cpp
