@@ -33,6 +33,9 @@ class GroundMeshBuilder {
   void addQuad(GroundLayer layer, GroundMaterial material, const std::array<glm::dvec3, 4>& q);
   void addPolygonStats(GroundLayer layer, GroundMaterial material, std::size_t polygons,
                        double area_m2);
+  // Room for this many more vertices and indices, so that large layers grow once.
+  void reserve(GroundLayer layer, GroundMaterial material, std::size_t vertices,
+               std::size_t indices);
 
   GroundMesh finish();
 

@@ -6,7 +6,7 @@
 // per-layer offset so that the depth test orders the layers without z-fighting:
 //   areas     0.000 m, plus 0.5 mm per area priority step (zones < fields < parks < forest
 //             < grass < pitches < parking), so overlapping land uses of different kinds
-//             never share a depth; up to 9 mm
+//             never share a depth; up to 7.5 mm
 //   water     0.010 m
 //   roads     0.030 m  carriageways, unioned per surface material (no overlaps at junctions)
 //   paths     0.040 m  sidewalks, footways, cycleways, steps, pedestrian areas; cut away where

@@ -75,6 +75,13 @@ void GroundMeshBuilder::addPolygonStats(GroundLayer layer, GroundMaterial materi
   b.area_m2 += area_m2;
 }
 
+void GroundMeshBuilder::reserve(GroundLayer layer, GroundMaterial material, std::size_t vertices,
+                                std::size_t indices) {
+  Bucket& b = bucket(layer, material);
+  b.vertices.reserve(b.vertices.size() + vertices);
+  b.indices.reserve(b.indices.size() + indices);
+}
+
 GroundMesh GroundMeshBuilder::finish() {
   GroundMesh mesh;
   std::size_t vertices = 0, indices = 0;

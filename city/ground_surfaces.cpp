@@ -182,6 +182,16 @@ std::pair<double, double> resolveSurfaces(GroundContext& ctx) {
   const double polygon_and_triangulation = secondsSince(start);
 
   // Serial, in tile order: the mesh does not depend on thread timing.
+  std::vector<std::pair<std::size_t, std::size_t>> sizes(surfaces.size());
+  for (const TileResult& r : results) {
+    for (const Piece& piece : r.pieces) {
+      sizes[piece.surface].first += piece.triangulation.points.size();
+      sizes[piece.surface].second += piece.triangulation.triangles.size() * 3;
+    }
+  }
+  for (std::size_t s = 0; s < surfaces.size(); ++s) {
+    ctx.builder.reserve(surfaces[s].layer, surfaces[s].material, sizes[s].first, sizes[s].second);
+  }
   for (TileResult& r : results) {
     for (const auto& [s, stat] : r.stats) {
       ctx.builder.addPolygonStats(surfaces[s].layer, surfaces[s].material, stat.first, stat.second);

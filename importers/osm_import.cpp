@@ -61,6 +61,7 @@ osmium::TagsFilter areaFilter() {
   filter.add_rule(true, "amenity", "parking");
   filter.add_rule(true, "amenity", "grave_yard");
   filter.add_rule(true, "area", "yes");  // highway=pedestrian + area=yes and similar squares
+  filter.add_rule(true, "highway", "pedestrian");  // pedestrian squares as multipolygons
   return filter;
 }
 

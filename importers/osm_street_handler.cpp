@@ -167,7 +167,7 @@ void OsmStreetHandler::waterwayWay(const osmium::Way& way) {
 }
 
 void OsmStreetHandler::area(const osmium::Area& area) {
-  const auto kind = areaKindOf(area.tags());
+  const auto kind = areaKindOf(area.tags(), !area.from_way());
   if (!kind) return;
   const std::string where = this->where(area.from_way(), area.orig_id());
   const std::string reasons = m_problems.take(area.id());

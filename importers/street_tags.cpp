@@ -489,14 +489,14 @@ CrossingKind crossingKindOf(const osmium::TagList& tags) {
   return CrossingKind::Zebra;
 }
 
-std::optional<AreaKind> areaKindOf(const osmium::TagList& tags) {
+std::optional<AreaKind> areaKindOf(const osmium::TagList& tags, bool multipolygon) {
   const char* building = tags.get_value_by_key("building");
   if (building && !is(building, "no")) return std::nullopt;
   if (const char* layer = tags.get_value_by_key("layer"); layer && layer[0] == '-') {
     return std::nullopt;  // underground
   }
   const std::string highway = tags.get_value_by_key("highway", "");
-  if (!highway.empty() && is(tags.get_value_by_key("area"), "yes")) {
+  if (!highway.empty() && (multipolygon || is(tags.get_value_by_key("area"), "yes"))) {
     if (oneOf(highway, {"pedestrian", "footway", "path", "cycleway", "steps"})) {
       return AreaKind::Pedestrian;
     }

@@ -56,7 +56,9 @@ CrossingKind crossingKindOf(const osmium::TagList& tags);
 
 // Ground kind of a closed way or multipolygon (see AreaKind for the tag table); nullopt for
 // anything not drawn on the ground (buildings, underground or multi-storey parking, ...).
-std::optional<AreaKind> areaKindOf(const osmium::TagList& tags);
+// A closed highway way is a surface only with area=yes (else it is a loop); a multipolygon
+// relation (`multipolygon` true) always is.
+std::optional<AreaKind> areaKindOf(const osmium::TagList& tags, bool multipolygon);
 
 // waterway=* value -> kind; nullopt for non-lines (riverbank, dam, weir, lock_gate, ...).
 std::optional<WaterwayKind> waterwayKindOf(std::string_view waterway);

@@ -182,7 +182,8 @@ def bridge():
 def areas():
     f = OsmFile("Land use and water: a multipolygon park (100 m square with a 40 m square hole), "
                 "a forest way, a pond, a 200 m river (width 20) and a stream (default width), "
-                "a parking lot, a pedestrian square and residential land use under everything.")
+                "a parking lot, pedestrian squares (way and relation), a pedestrian loop street and "
+                "residential land use under everything.")
     outer = [(0, 0), (100, 0), (100, 100), (0, 100)]
     inner = [(30, 30), (30, 70), (70, 70), (70, 30)]
     f.ring(101, outer, {})
@@ -199,6 +200,12 @@ def areas():
     f.ring(116, [(-50, -50), (500, -50), (500, 500), (-50, 500)], {"landuse": "residential"})
     f.ring(117, [(400, 200), (430, 200), (430, 230), (400, 230)],
            {"building": "yes", "landuse": "retail"})
+    # A pedestrian square as a multipolygon relation (no area=yes needed) and a closed
+    # pedestrian way without area=yes, which is a loop street, not a square.
+    f.ring(118, [(400, 300), (440, 300), (440, 340), (400, 340)], {})
+    f.relations.append((2, [("way", 118, "outer")],
+                        {"type": "multipolygon", "highway": "pedestrian"}))
+    f.ring(119, [(400, 400), (440, 400), (440, 440), (400, 440)], {"highway": "pedestrian"})
     f.write("streets_areas.osm")
 
 

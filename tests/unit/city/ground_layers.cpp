@@ -357,7 +357,7 @@ TEST(GroundLayers, ParkWithHoleForestAndWater) {
   EXPECT_NEAR(zOf(park), groundLayerZ(GroundLayer::Areas, GroundMaterial::Park), 1e-6);
   EXPECT_GT(zOf(park), zOf(drawOf(s.mesh, GroundLayer::Areas, GroundMaterial::Residential)));
   EXPECT_NEAR(zOf(water), kWaterLayerZ, 1e-6);
-  EXPECT_EQ(s.mesh.stats.areas, 6u);
+  EXPECT_EQ(s.mesh.stats.areas, 7u);
   EXPECT_EQ(s.mesh.stats.waterways, 2u);
 }
 

@@ -2,11 +2,11 @@
 // <source>/../shared/data). Skipped when the data is absent. Prints counts and timings.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 
 #include "city/ground_layers.hpp"
@@ -14,6 +14,12 @@
 
 namespace polis {
 namespace {
+
+double cpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 std::filesystem::path dataFile(const char* name) {
   if (const char* env = std::getenv("POLIS_DATA")) {
@@ -89,22 +95,21 @@ TEST_F(AachenGround, StreetCounts) {
 }
 
 TEST_F(AachenGround, GroundMeshBuildsQuickly) {
-  GroundMesh mesh;
-  std::size_t warnings = 0;
-  // Best of up to three runs: ctest runs other tests beside this one on a small machine.
-  double seconds = 1e9;
-  for (int attempt = 0; attempt < 3 && seconds >= 2.0; ++attempt) {
-    Diagnostics diagnostics;
-    const auto start = std::chrono::steady_clock::now();
-    mesh = buildGroundLayers(*s_import, diagnostics);
-    seconds = std::min(
-        seconds, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    warnings = diagnostics.count();
-    if (attempt == 0) diagnostics.print(stdout, 10);
-  }
+  // Asserted on process CPU time (all threads): it hardly depends on what else the machine
+  // runs, and bounds the wall time on an idle machine from above.
+  Diagnostics diagnostics;
+  const double cpu_start = cpuSeconds();
+  const auto start = std::chrono::steady_clock::now();
+  const GroundMesh mesh = buildGroundLayers(*s_import, diagnostics);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double cpu = cpuSeconds() - cpu_start;
   std::printf("%s", groundSummary(mesh).c_str());
-  std::printf("aachen ground mesh: %.3f s, %zu warnings\n", seconds, warnings);
-  EXPECT_LT(seconds, 2.0);
+  std::printf("aachen ground mesh: %.3f s wall, %.3f s cpu, %zu warnings\n", seconds, cpu,
+              diagnostics.count());
+  diagnostics.print(stdout, 10);
+  EXPECT_LT(cpu, 2.0);
+  const std::size_t warnings = diagnostics.count();
   EXPECT_GT(mesh.stats.crossings, 300u);
   EXPECT_GT(mesh.stats.stop_lines, 400u);
   EXPECT_GT(mesh.stats.bridges, 20u);
@@ -128,13 +133,15 @@ TEST_F(AachenGround, DrapedGroundMeshFollowsTerrain) {
   options.ground_height = [](double x, double y) {
     return 40.0 * std::sin(x / 900.0) * std::cos(y / 700.0);
   };
+  const double cpu_start = cpuSeconds();
   const auto start = std::chrono::steady_clock::now();
   const GroundMesh mesh = buildGroundLayers(*s_import, diagnostics, options);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("aachen draped ground mesh: %.3f s, %zu triangles\n", seconds,
+  const double cpu = cpuSeconds() - cpu_start;
+  std::printf("aachen draped ground mesh: %.3f s wall, %.3f s cpu, %zu triangles\n", seconds, cpu,
               mesh.indices.size() / 3);
-  EXPECT_LT(seconds, 6.0);
+  EXPECT_LT(cpu, 12.0);
   // Areas and water lie on the terrain; roads too, except bridge decks (checked elsewhere).
   for (const auto& d : mesh.draws) {
     if (d.layer != GroundLayer::Areas && d.layer != GroundLayer::Water) continue;

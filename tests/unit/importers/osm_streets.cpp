@@ -223,8 +223,12 @@ TEST(OsmStreets, AreasWithHolesAndWaterways) {
   EXPECT_TRUE(find(AreaKind::Pedestrian));
   EXPECT_TRUE(find(AreaKind::Residential));
   EXPECT_FALSE(find(AreaKind::Commercial)) << "landuse on a building is not ground";
-  EXPECT_EQ(r.areas.size(), 6u);
-  EXPECT_TRUE(r.streets.empty()) << "a pedestrian area is not a street";
+  EXPECT_EQ(r.areas.size(), 7u);
+  int pedestrian = 0;
+  for (const auto& area : r.areas) pedestrian += area.kind == AreaKind::Pedestrian;
+  EXPECT_EQ(pedestrian, 2) << "the area=yes way and the multipolygon relation";
+  ASSERT_EQ(r.streets.size(), 1u) << "a pedestrian area is not a street, a pedestrian loop is";
+  EXPECT_EQ(r.streets[0].osm_id, 119);
 
   ASSERT_EQ(r.waterways.size(), 2u);
   EXPECT_EQ(r.waterways[0].kind, WaterwayKind::River);
