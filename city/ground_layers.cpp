@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 #include "city/ground_builder.hpp"
@@ -16,6 +17,8 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 constexpr double kCycleTrackWidthM = 1.6;
+// Nothing on a city's ground spans this far; a feature that does has a broken coordinate.
+constexpr double kMaxFeatureExtentM = 500e3;
 
 double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -23,7 +26,25 @@ double secondsSince(Clock::time_point start) {
 
 bool finite(glm::dvec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
 
+double extentOf(const std::vector<glm::dvec2>& points) {
+  glm::dvec2 lo(INFINITY), hi(-INFINITY);
+  for (const auto& p : points) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  return points.empty() ? 0.0 : std::max(hi.x - lo.x, hi.y - lo.y);
+}
+
+std::string extentMessage(double extent_m) {
+  return "spans " + std::to_string(static_cast<long long>(extent_m / 1000)) +
+         " km, a broken coordinate; left out";
+}
+
 std::string whereOf(const StreetWay& way) { return "way " + std::to_string(way.osm_id); }
+
+std::string whereOfArea(const AreaRecord& area) {
+  return (area.osm_type == OsmType::Way ? "way " : "relation ") + std::to_string(area.osm_id);
+}
 
 // Street centrelines and the arc length of each node; unusable streets get an empty line.
 void prepareStreets(GroundContext& ctx) {
@@ -48,6 +69,10 @@ void prepareStreets(GroundContext& ctx) {
         break;
       }
       points.push_back(nodes[n].position);
+    }
+    if (ok && extentOf(points) > kMaxFeatureExtentM) {
+      ctx.diagnostics.warn("ground-geometry", whereOf(way), extentMessage(extentOf(points)));
+      continue;
     }
     if (ok) ctx.lines[w] = makePolyline(points);
     if (!ok || ctx.lines[w].points.empty()) {
@@ -110,6 +135,11 @@ void addAreasAndWater(GroundContext& ctx) {
       const bool usable = polygon.outer.size() >= 3 &&
                           std::all_of(polygon.outer.begin(), polygon.outer.end(), finite);
       if (!usable) continue;
+      if (extentOf(polygon.outer) > kMaxFeatureExtentM) {
+        ctx.diagnostics.warn("ground-geometry", whereOfArea(area),
+                             extentMessage(extentOf(polygon.outer)));
+        continue;
+      }
       Polygon clean{polygon.outer, {}};
       for (const Ring& hole : polygon.holes) {
         if (hole.size() >= 3 && std::all_of(hole.begin(), hole.end(), finite)) {
@@ -122,16 +152,14 @@ void addAreasAndWater(GroundContext& ctx) {
     if (any) {
       ++ctx.stats.areas;
     } else {
-      ctx.diagnostics.warn("ground-geometry",
-                           std::string(area.osm_type == OsmType::Way ? "way " : "relation ") +
-                               std::to_string(area.osm_id),
-                           "no usable ring; left out");
+      ctx.diagnostics.warn("ground-geometry", whereOfArea(area), "no usable ring; left out");
     }
   }
   for (const WaterwayRecord& waterway : ctx.osm.waterways) {
     if (waterway.tunnel) continue;
     const Polyline line = makePolyline(waterway.points);
-    if (line.points.empty() || !(waterway.width_m > 0) || waterway.width_m > 1000.0) {
+    if (line.points.empty() || !(waterway.width_m > 0) || waterway.width_m > 1000.0 ||
+        extentOf(line.points) > kMaxFeatureExtentM) {
       ctx.diagnostics.warn("ground-geometry", "way " + std::to_string(waterway.osm_id),
                            "waterway without usable line or width; left out");
       continue;

@@ -127,7 +127,8 @@ inline constexpr uint32_t kNoBuilding = 0xFFFFFFFF;
 struct GroundLayerOptions {
   // Terrain height (metres, local frame) at (x, y); unset: flat ground at z = 0. When set,
   // polygons are cut into drape_cell_m squares before triangulation and lines into pieces of
-  // at most that length, so that each triangle follows the terrain closely.
+  // at most that length, so that each triangle follows the terrain closely (cells are at
+  // least 1/64 of a work tile, 4 m).
   std::function<double(double x, double y)> ground_height;
   double drape_cell_m = 25.0;
   bool markings = true;

@@ -18,6 +18,10 @@ using Clock = std::chrono::steady_clock;
 using ClipperLib::cInt;
 
 constexpr double kWorkTileM = 256.0;
+// Scenes wider than this many work tiles get larger tiles, so that a stray coordinate cannot
+// make the grid (or the draping cells inside a tile, at most 64 x 64) explode.
+constexpr int64_t kMaxTilesPerAxis = 256;
+constexpr double kMaxCellsPerTileAxis = 64.0;
 // Two workers: the ground layers are built beside the buildings on a small machine.
 constexpr unsigned kMaxWorkers = 2;
 
@@ -77,7 +81,7 @@ struct TileGrid {
 // materials, paths by roads and earlier paths; triangulated right here.
 TileResult resolveTile(const GroundContext& ctx, const std::vector<Surface>& surfaces,
                        const std::vector<std::pair<uint32_t, uint32_t>>& members,
-                       const clip::Box& rect) {
+                       const clip::Box& rect, double drape_cell_m) {
   TileResult result;
   clip::Paths covered_roads, covered_paths;
   bool paths_started = false;
@@ -104,9 +108,8 @@ TileResult resolveTile(const GroundContext& ctx, const std::vector<Surface>& sur
     }
     if (region.polygons.empty()) continue;
     result.stats.push_back({s, {region.polygons.size(), clip::area(region.paths)}});
-    const auto polygons = ctx.builder.draped()
-                              ? clip::toPolygonsInCells(region.paths, ctx.options.drape_cell_m)
-                              : std::move(region.polygons);
+    const auto polygons = ctx.builder.draped() ? clip::toPolygonsInCells(region.paths, drape_cell_m)
+                                               : std::move(region.polygons);
     for (const Polygon& polygon : polygons) {
       Piece piece{s, {}};
       if (triangulatePolygon(polygon, piece.triangulation)) {
@@ -154,7 +157,10 @@ std::pair<double, double> resolveSurfaces(GroundContext& ctx) {
   }
   if (all.empty()) return {secondsSince(start), 0.0};
   TileGrid grid;
-  grid.size = static_cast<cInt>(kWorkTileM * clip::kScale);
+  const double extent = static_cast<double>(std::max(all.max_x - all.min_x, all.max_y - all.min_y));
+  const double tile_m = std::max(kWorkTileM, extent / clip::kScale / kMaxTilesPerAxis);
+  const double drape_cell_m = std::max(ctx.options.drape_cell_m, tile_m / kMaxCellsPerTileAxis);
+  grid.size = static_cast<cInt>(tile_m * clip::kScale);
   grid.x0 = all.min_x;
   grid.y0 = all.min_y;
   grid.nx = (all.max_x - all.min_x) / grid.size + 1;
@@ -177,7 +183,7 @@ std::pair<double, double> resolveSurfaces(GroundContext& ctx) {
   parallelFor(tiles.size(), [&](std::size_t t) {
     if (tiles[t].empty()) return;
     const auto tx = static_cast<int64_t>(t) % grid.nx, ty = static_cast<int64_t>(t) / grid.nx;
-    results[t] = resolveTile(ctx, surfaces, tiles[t], grid.rect(tx, ty));
+    results[t] = resolveTile(ctx, surfaces, tiles[t], grid.rect(tx, ty), drape_cell_m);
   });
   const double polygon_and_triangulation = secondsSince(start);
 

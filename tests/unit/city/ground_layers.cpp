@@ -435,11 +435,19 @@ TEST(GroundLayers, BadRecordsWarnAndAreLeftOut) {
   not_a_number.nodes = {0, 2};
   single.osm_id = 5;
   single.nodes = {1};
-  osm.streets = {good, out_of_range, zero_width, not_a_number, single};
+  StreetWay far = good;  // a node 3000 km away: a broken coordinate
+  far.osm_id = 8;
+  far.nodes = {0, 3};
+  osm.street_nodes.push_back({});
+  osm.street_nodes[3].position = {3.0e6, 0};
+  osm.streets = {good, out_of_range, zero_width, not_a_number, single, far};
   AreaRecord line_area;
   line_area.osm_id = 6;
   line_area.polygons.push_back({{{0, 0}, {1, 1}}, {}});
-  osm.areas = {line_area};
+  AreaRecord huge;  // 2000 km square
+  huge.osm_id = 9;
+  huge.polygons.push_back({{{0, 0}, {2e6, 0}, {2e6, 2e6}, {0, 2e6}}, {}});
+  osm.areas = {line_area, huge};
   WaterwayRecord dot;
   dot.osm_id = 7;
   dot.points = {{3, 3}};
@@ -448,8 +456,11 @@ TEST(GroundLayers, BadRecordsWarnAndAreLeftOut) {
 
   Diagnostics diagnostics;
   GroundMesh mesh;
-  ASSERT_NO_THROW(mesh = buildGroundLayers(osm, diagnostics));
-  for (const char* where : {"way 2", "way 3", "way 4", "way 5", "way 6", "way 7"}) {
+  GroundLayerOptions draped;
+  draped.ground_height = [](double x, double y) { return 0.0; };
+  ASSERT_NO_THROW(mesh = buildGroundLayers(osm, diagnostics, draped));
+  for (const char* where :
+       {"way 2", "way 3", "way 4", "way 5", "way 6", "way 7", "way 8", "way 9"}) {
     bool found = false;
     for (const auto& d : diagnostics.all())
       found |= d.kind == "ground-geometry" && d.where == where;
@@ -459,6 +470,7 @@ TEST(GroundLayers, BadRecordsWarnAndAreLeftOut) {
   const GroundDraw* road = drawOf(mesh, GroundLayer::Roads, GroundMaterial::Asphalt);
   ASSERT_NE(road, nullptr);
   EXPECT_NEAR(road->area_m2, 300 + kPi * 9, 1.0);
+  EXPECT_LT(mesh.stats.total_seconds, 1.0) << "broken coordinates must not blow up the tiles";
 }
 
 }  // namespace
