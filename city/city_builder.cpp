@@ -8,6 +8,7 @@
 
 #include "city/footprint.hpp"
 #include "city/roof_geometry.hpp"
+#include "city/terrain.hpp"
 #include "city/triangulate.hpp"
 
 namespace polis {
@@ -19,6 +20,9 @@ constexpr double kMinEdgeM = 1e-6;
 constexpr double kRoofSlackM = 1e-4;
 // Smooth roofs keep shared normals only where faces meet at less than 60 degrees.
 constexpr double kCreaseCos = 0.5;
+// Building parts whose bounding boxes come this close count as one building for the base:
+// parts share edges, so touching is the test, with room for rounding in the source data.
+constexpr double kPartTouchM = 0.05;
 
 bool finite(const glm::dvec3& p) {
   return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
@@ -215,7 +219,60 @@ glm::dvec2 boxCentre(const Ring& ring) {
   return 0.5 * (lo + hi);
 }
 
+struct Box {
+  glm::dvec2 lo{std::numeric_limits<double>::max()};
+  glm::dvec2 hi{-std::numeric_limits<double>::max()};
+  bool touches(const Box& o) const {
+    return lo.x <= o.hi.x + kPartTouchM && o.lo.x <= hi.x + kPartTouchM &&
+           lo.y <= o.hi.y + kPartTouchM && o.lo.y <= hi.y + kPartTouchM;
+  }
+};
+
+int findRoot(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
 }  // namespace
+
+std::vector<double> buildingBaseHeights(const std::vector<BuildingRecord>& records,
+                                        const Terrain* terrain) {
+  std::vector<double> bases(records.size(), 0.0);
+  if (!terrain || terrain->isFlat()) return bases;
+  std::vector<Box> boxes(records.size());
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    double lowest = std::numeric_limits<double>::max();
+    for (const Polygon& polygon : records[r].polygons) {
+      if (polygon.outer.empty()) continue;
+      lowest = std::min(lowest, terrain->minHeightUnder(polygon));
+      for (const glm::dvec2& p : polygon.outer) {
+        boxes[r].lo = glm::min(boxes[r].lo, p);
+        boxes[r].hi = glm::max(boxes[r].hi, p);
+      }
+    }
+    // No usable polygon: buildCity skips the record anyway.
+    bases[r] = lowest == std::numeric_limits<double>::max() ? 0.0 : lowest;
+  }
+  // Touching parts: union-find over the parts only (a few hundred even in a large city, so
+  // the pairwise test is cheap); outlines and separate buildings keep their own base.
+  std::vector<int> parts;
+  for (std::size_t r = 0; r < records.size(); ++r)
+    if (records[r].is_part && !records[r].polygons.empty()) parts.push_back(static_cast<int>(r));
+  std::vector<int> parent(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) parent[i] = static_cast<int>(i);
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    for (std::size_t j = i + 1; j < parts.size(); ++j)
+      if (boxes[parts[i]].touches(boxes[parts[j]]))
+        parent[findRoot(parent, static_cast<int>(i))] = findRoot(parent, static_cast<int>(j));
+  std::vector<double> group_base(parts.size(), std::numeric_limits<double>::max());
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    double& base = group_base[findRoot(parent, static_cast<int>(i))];
+    base = std::min(base, bases[parts[i]]);
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    bases[parts[i]] = group_base[findRoot(parent, static_cast<int>(i))];
+  return bases;
+}
 
 bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint32_t building_index,
                     CityMesh& mesh, const std::string& where, Diagnostics& diagnostics,
@@ -291,7 +348,7 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
 }
 
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
-                   Diagnostics& diagnostics, CityBuildStats* stats) {
+                   Diagnostics& diagnostics, CityBuildStats* stats, const Terrain* terrain) {
   CityMesh mesh;
   CityBuildStats local;
   CityBuildStats& s = stats ? *stats : local;
@@ -301,17 +358,29 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
   mesh.facades.reserve(records.size() * 7);
   mesh.buildings.reserve(records.size());
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  for (const BuildingRecord& record : records) {
+  const std::vector<double> bases = buildingBaseHeights(records, terrain);
+  for (std::size_t r = 0; r < records.size(); ++r) {
+    const BuildingRecord& record = records[r];
     const std::string where = source + (record.osm_type == OsmType::Way ? " way " : " relation ") +
                               std::to_string(record.osm_id);
     const BuildingSpec spec = resolveBuildingSpec(record, where, diagnostics);
     const auto index = static_cast<uint32_t>(mesh.buildings.size());
     const std::size_t first_vertex = mesh.vertices.size();
     const auto first_index = static_cast<uint32_t>(mesh.indices.size());
+    const std::size_t first_facade = mesh.facades.size();
     if (!appendBuilding(record, spec, index, mesh, where, diagnostics, &s) ||
         mesh.indices.size() == first_index) {
       ++s.skipped;
       continue;
+    }
+    // Built at z = 0 (roof maths and facade v stay relative to the base), then stood on the
+    // ground; FacadeFrame::base_m stays the height above the ground.
+    if (bases[r] != 0.0) {
+      const auto dz = static_cast<float>(bases[r]);
+      for (std::size_t v = first_vertex; v < mesh.vertices.size(); ++v)
+        mesh.vertices[v].position.z += dz;
+      for (std::size_t f = first_facade; f < mesh.facades.size(); ++f)
+        mesh.facades[f].origin.z += bases[r];
     }
     BuildingDraw draw;
     draw.osm_id = record.osm_id;

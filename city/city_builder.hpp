@@ -8,6 +8,8 @@
 
 namespace polis {
 
+class Terrain;
+
 struct CityBuildStats {
   std::size_t buildings = 0;  // records that produced geometry
   std::size_t skipped = 0;    // records with no usable polygon
@@ -18,8 +20,18 @@ struct CityBuildStats {
 
 // `source` names the input file in warnings. Invalid rings are repaired or skipped with a
 // warning; the rest of the city is still generated.
+// `terrain`: the ground buildings stand on; nullptr or flat terrain: z = 0. Each building is
+// raised by its base, the lowest point of the drawn terrain surface under its outer rings
+// (Terrain::minHeightUnder), so that walls reach the ground all round on slopes and sink into
+// it uphill instead of floating downhill. Building parts that touch share one base (the lowest
+// of the group): parts are one building whose heights are measured from one ground.
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
-                   Diagnostics& diagnostics, CityBuildStats* stats = nullptr);
+                   Diagnostics& diagnostics, CityBuildStats* stats = nullptr,
+                   const Terrain* terrain = nullptr);
+
+// The base height buildCity gives each record (0 everywhere on flat or no terrain).
+std::vector<double> buildingBaseHeights(const std::vector<BuildingRecord>& records,
+                                        const Terrain* terrain);
 
 // Appends one building (used by buildCity and tests): walls with one FacadeFrame per edge,
 // roof, and a floor at the base so each polygon is a closed solid. Returns false when no

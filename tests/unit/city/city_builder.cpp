@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "city/terrain.hpp"
 #include "mesh_checks.hpp"
 
 namespace polis {
@@ -171,6 +172,81 @@ TEST(BuildCity, ManyBuildingsStayConsistent) {
   EXPECT_EQ(stats.roof_fallbacks, 0u);
   EXPECT_EQ(diagnostics.count(), 0u);
   for (uint32_t idx : mesh.indices) ASSERT_LT(idx, mesh.vertices.size());
+}
+
+// A bowl with its lowest point at (48, 48), planar in each quadrant, so that the terrain mesh
+// (8 m grid lines through the creases) reproduces it exactly.
+double valley(double x, double y) {
+  return (x < 48 ? 0.2 * (48 - x) : 0.3 * (x - 48)) + (y < 48 ? 0.1 * (48 - y) : 0.15 * (y - 48));
+}
+
+Terrain valleyTerrain() {
+  TerrainOptions options;
+  options.spacing_m = 8;
+  return Terrain(valley, 8.0, LocalBounds{{-64, -64}, {192, 192}}, options);
+}
+
+double minZ(const CityMesh& mesh, const BuildingDraw& draw) {
+  double lowest = 1e9;
+  for (uint32_t i = draw.first_index; i < draw.first_index + draw.index_count; ++i)
+    lowest = std::min<double>(lowest, mesh.vertices[mesh.indices[i]].position.z);
+  return lowest;
+}
+
+TEST(BuildCity, BuildingsOnASlopeStandOnTheLowestGroundUnderThem) {
+  const Terrain terrain = valleyTerrain();
+  // One building on the western slope, one straddling the valley floor (its lowest ground is
+  // inside the footprint, not at a corner), one with its footprint beginning uphill.
+  std::vector<BuildingRecord> records{square(1, {10, 20}, 12), square(2, {40, 40}, 16),
+                                      square(3, {100, 60}, 10)};
+  for (auto& r : records) r.height_m = 9;
+  Diagnostics diagnostics;
+  const CityMesh flat = buildCity(records, "slope.osm", diagnostics);
+  const CityMesh mesh = buildCity(records, "slope.osm", diagnostics, nullptr, &terrain);
+  EXPECT_EQ(diagnostics.count(), 0u);
+  ASSERT_EQ(mesh.buildings.size(), 3u);
+  const double expected[] = {valley(22, 32), valley(48, 48), valley(100, 60)};
+  for (uint32_t b = 0; b < 3; ++b) {
+    const BuildingDraw& draw = mesh.buildings[b];
+    const double base = terrain.minHeightUnder(records[b].polygons[0]);
+    EXPECT_NEAR(base, expected[b], 1e-4) << "building " << b;
+    // The walls reach down to the lowest ground; the whole building is raised by it.
+    EXPECT_NEAR(minZ(mesh, draw), base, 1e-4) << "building " << b;
+    EXPECT_NEAR(draw.bounds_max.z, base + 9.0, 1e-4) << "building " << b;
+    // No corner of the footprint lies below the base: nothing floats downhill.
+    for (const glm::dvec2& p : records[b].polygons[0].outer)
+      EXPECT_GE(terrain.surfaceHeightAt(p.x, p.y), base - 1e-6);
+    // Same shape as on flat ground, moved up by the base.
+    const BuildingDraw& flat_draw = flat.buildings[b];
+    ASSERT_EQ(draw.index_count, flat_draw.index_count);
+    for (uint32_t i = 0; i < draw.index_count; ++i) {
+      const glm::vec3 a = mesh.vertices[mesh.indices[draw.first_index + i]].position;
+      const glm::vec3 f = flat.vertices[flat.indices[flat_draw.first_index + i]].position;
+      ASSERT_NEAR(a.z - f.z, base, 1e-4);
+      ASSERT_EQ(a.x, f.x);
+    }
+  }
+  for (const FacadeFrame& f : mesh.facades) {
+    EXPECT_NEAR(f.origin.z, minZ(mesh, mesh.buildings[f.building]), 1e-4);
+    EXPECT_EQ(f.base_m, 0.0);  // still relative to the ground
+  }
+}
+
+TEST(BuildCity, TouchingBuildingPartsShareOneBase) {
+  const Terrain terrain = valleyTerrain();
+  std::vector<BuildingRecord> records{square(1, {0, 0}, 10), square(2, {10, 0}, 10),
+                                      square(3, {30, 0}, 10)};
+  for (auto& r : records) r.is_part = true;
+  records[2].is_part = false;  // a separate building beside them keeps its own base
+  records[2].polygons[0] = square(3, {20.0, 0}, 10).polygons[0];
+  const std::vector<double> bases = buildingBaseHeights(records, &terrain);
+  ASSERT_EQ(bases.size(), 3u);
+  EXPECT_NEAR(bases[0], valley(20, 10), 1e-5);  // the lower part's ground, not its own
+  EXPECT_NEAR(bases[1], valley(20, 10), 1e-5);
+  EXPECT_NEAR(bases[2], valley(30, 10), 1e-5);
+  EXPECT_EQ(buildingBaseHeights(records, nullptr), std::vector<double>(3, 0.0));
+  const Terrain flat = Terrain::flat(LocalBounds{{-64, -64}, {64, 64}});
+  EXPECT_EQ(buildingBaseHeights(records, &flat), std::vector<double>(3, 0.0));
 }
 
 }  // namespace
