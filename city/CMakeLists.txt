@@ -17,8 +17,8 @@ add_library(polis_city STATIC
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)
 
-# Terrain ground mesh from DEMs (importers/dem_reader.hpp).
-target_sources(polis_city PRIVATE terrain.cpp)
+# Terrain ground mesh from DEMs (importers/dem_reader.hpp); ground layers fitted onto it.
+target_sources(polis_city PRIVATE terrain.cpp terrain_drape.cpp)
 target_link_libraries(polis_city PUBLIC polis_importers)
 
 # Ground layers: streets, markings, land use and water (Clipper offsets and unions).
