@@ -169,6 +169,21 @@ void FramePipeline::addModule(std::unique_ptr<RenderModule> module) {
   modules_.push_back(std::move(module));
 }
 
+void FramePipeline::replaceModule(std::string_view name, std::unique_ptr<RenderModule> module) {
+  auto it = std::find_if(modules_.begin(), modules_.end(),
+                         [&](const auto& m) { return name == m->name(); });
+  if (it == modules_.end()) {
+    if (module) modules_.push_back(std::move(module));
+    return;
+  }
+  // The old module's buffers may still be the destination of staged copies.
+  waitStaging(staging_, flushStaging(staging_));
+  if (module)
+    *it = std::move(module);
+  else
+    modules_.erase(it);
+}
+
 void FramePipeline::clearModules() {
   // The modules' buffers may still be the destination of staged copies.
   waitStaging(staging_, flushStaging(staging_));

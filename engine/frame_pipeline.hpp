@@ -5,6 +5,7 @@
 #include <vulkan/vulkan.h>
 
 #include <memory>
+#include <string_view>
 #include <vector>
 
 #include "engine/render_module.hpp"
@@ -27,6 +28,9 @@ class FramePipeline {
   // Modules draw in the order added (opaque modules: nearer-first order saves work without a
   // prepass). No frame is in flight between render() calls, so replacing them is safe.
   void addModule(std::unique_ptr<RenderModule> module);
+  // Replaces the module called `name` (RenderModule::name) in its place in the order; appends
+  // when there is none; a null `module` removes it.
+  void replaceModule(std::string_view name, std::unique_ptr<RenderModule> module);
   void clearModules();
 
   // Waits on the GPU for every upload staged so far, then renders. width/height in [1, 16384].

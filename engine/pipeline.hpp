@@ -24,9 +24,13 @@ struct GraphicsPipelineDesc {
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;  // reversed-Z: nearer is greater
   bool depth_write = true;
+  // Depth bias enabled, its factors dynamic: set with vkCmdSetDepthBias before each draw.
+  // Positive factors move geometry towards the camera (reversed-Z).
+  bool depth_bias = false;
 };
 
-// Viewport and scissor are dynamic state. Blending off; colour write mask RGBA.
+// Viewport and scissor are dynamic state (and depth bias with desc.depth_bias). Blending off;
+// colour write mask RGBA.
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
 // The three variants every opaque module needs, built from one description whose vertex
@@ -38,7 +42,8 @@ struct PassPipelines {
 };
 
 // desc.fragment and desc.color_format describe the colour variants; depth/compare fields are
-// set per variant.
+// set per variant. desc.depth_bias applies to all three alike, so that with the same bias
+// values set, the colour pass reproduces the prepass depth exactly.
 PassPipelines createPassPipelines(VkDevice device, GraphicsPipelineDesc desc);
 void destroyPassPipelines(VkDevice device, PassPipelines& pipelines);
 

@@ -1,9 +1,15 @@
 // Renderer: the public face (renderer.hpp) over the Vulkan context and the frame pipeline.
 #include "engine/renderer.hpp"
 
+#include <glm/common.hpp>
+
+#include "city/ground_layers.hpp"
+#include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/modules/buildings_module.hpp"
+#include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/terrain_module.hpp"
 #include "engine/vulkan_context.hpp"
 
 namespace polis {
@@ -24,12 +30,33 @@ class VulkanRenderer final : public Renderer {
 
   std::string deviceName() const override { return context_->device.properties.deviceName; }
 
+  // Modules by name, each in its place: buildings before the ground (without a prepass they
+  // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
   void setCity(const CityMesh& mesh) override {
-    frame_->clearModules();
     GpuContext& gpu = frame_->gpuContext();
-    // Buildings before the ground: without a prepass they occlude much of it.
-    frame_->addModule(createBuildingsModule(gpu, mesh));
-    frame_->addModule(createGroundModule(gpu, mesh.bounds_min, mesh.bounds_max));
+    city_min_ = mesh.bounds_min;
+    city_max_ = mesh.bounds_max;
+    frame_->replaceModule("buildings", createBuildingsModule(gpu, mesh));
+    if (!has_terrain_) replaceFlatGround();
+  }
+
+  void setGround(const GroundScene& ground) override {
+    GpuContext& gpu = frame_->gpuContext();
+    has_terrain_ = ground.terrain && !ground.terrain->empty();
+    has_layers_ = ground.layers && !ground.layers->indices.empty();
+    if (has_layers_) {
+      layers_min_ = ground.layers->bounds_min;
+      layers_max_ = ground.layers->bounds_max;
+    }
+    if (has_terrain_) {
+      frame_->replaceModule("ground", nullptr);
+      frame_->replaceModule("terrain", createTerrainModule(gpu, *ground.terrain));
+    } else {
+      frame_->replaceModule("terrain", nullptr);
+      replaceFlatGround();
+    }
+    frame_->replaceModule("ground layers",
+                          has_layers_ ? createGroundLayersModule(gpu, *ground.layers) : nullptr);
   }
 
   FrameResult render(const Camera& camera, const FrameOptions& options) override {
@@ -39,8 +66,19 @@ class VulkanRenderer final : public Renderer {
   uint32_t validationMessageCount() const override { return context_->validation_messages.load(); }
 
  private:
+  // The flat quad covers the city and its ground layers (which reach beyond the buildings).
+  void replaceFlatGround() {
+    const glm::vec3 lo = has_layers_ ? glm::min(city_min_, layers_min_) : city_min_;
+    const glm::vec3 hi = has_layers_ ? glm::max(city_max_, layers_max_) : city_max_;
+    frame_->replaceModule("ground", createGroundModule(frame_->gpuContext(), lo, hi));
+  }
+
   std::unique_ptr<VulkanContext> context_;
   std::unique_ptr<FramePipeline> frame_;
+  bool has_terrain_ = false;
+  bool has_layers_ = false;
+  glm::vec3 city_min_{0}, city_max_{0};
+  glm::vec3 layers_min_{0}, layers_max_{0};
 };
 
 }  // namespace

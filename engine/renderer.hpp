@@ -11,6 +11,9 @@
 
 namespace polis {
 
+struct TerrainChunk;  // city/terrain.hpp
+struct GroundMesh;    // city/ground_layers.hpp
+
 struct DeviceOptions {
   bool validate = false;  // enable VK_LAYER_KHRONOS_validation + debug messenger
   std::string gpu_name;   // substring of the device name; empty: discrete > integrated > CPU
@@ -52,6 +55,15 @@ struct FrameResult {
   uint64_t color_shaded_fragments = 0;
 };
 
+// The ground for Renderer::setGround. Both pointers need only stay valid during the call.
+struct GroundScene {
+  // Terrain chunks (a DEM's relief); nullptr or empty: the flat quad under the city.
+  const std::vector<TerrainChunk>* terrain = nullptr;
+  // Ground layers draped on that ground: areas, water, roads, paths, markings, bridges;
+  // nullptr: none. Each GroundDraw is drawn with its own depth bias, rising in draw order.
+  const GroundMesh* layers = nullptr;
+};
+
 class Renderer {
  public:
   // Aborts with a message on failure (no usable device, validation requested but missing).
@@ -60,8 +72,12 @@ class Renderer {
 
   virtual std::string deviceName() const = 0;
   // Uploads city geometry through the staging ring (chunked, no per-upload queue wait).
-  // Builds the buildings module and a ground module sized to the city's bounds.
+  // Builds the buildings module and, unless setGround gave terrain, a flat ground quad sized
+  // to the city's bounds.
   virtual void setCity(const CityMesh& mesh) = 0;
+  // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
+  // Uploads like setCity; may be called before or after it.
+  virtual void setGround(const GroundScene& ground) = 0;
   virtual FrameResult render(const Camera& camera, const FrameOptions& options) = 0;
   // Validation messages (warnings + errors) seen so far; tests require 0.
   virtual uint32_t validationMessageCount() const = 0;

@@ -1,5 +1,6 @@
 #version 450
-// Buildings: per-vertex albedo under daylight. Runs after the depth prepass with depth EQUAL.
+// Per-vertex albedo under daylight: buildings, terrain, ground layers. Runs after the depth
+// prepass with depth EQUAL.
 #extension GL_GOOGLE_include_directive : require
 
 #include "shared/frame_counters.glsl"

@@ -28,15 +28,25 @@ void destroyMeshBuffers(MemoryAllocator& allocator, MeshBuffers& mesh) {
   mesh = {};
 }
 
-void drawMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
+void bindMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
   if (mesh.index_count == 0) return;
   const VkDeviceSize offset = 0;
   vkCmdBindVertexBuffers(command_buffer, 0, 1, &mesh.vertices.buffer, &offset);
   vkCmdBindIndexBuffer(command_buffer, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
+}
+
+void drawIndexRange(VkCommandBuffer command_buffer, uint32_t first_index, uint32_t index_count) {
+  if (index_count > 0) vkCmdDrawIndexed(command_buffer, index_count, 1, first_index, 0, 0);
+}
+
+void drawMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
+  if (mesh.index_count == 0) return;
+  bindMesh(command_buffer, mesh);
   vkCmdDrawIndexed(command_buffer, mesh.index_count, 1, 0, 0, 0);
 }
 
-PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_shader) {
+PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_shader,
+                                        bool depth_bias) {
   VkDevice device = gpu.device.device;
   GraphicsPipelineDesc desc;
   desc.vertex = createShaderModule(device, "mesh.vert");
@@ -45,6 +55,7 @@ PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_sh
   desc.vertex_input = cityVertexInput();
   desc.color_format = gpu.color_format;
   desc.depth_format = gpu.depth_format;
+  desc.depth_bias = depth_bias;
   PassPipelines pipelines = createPassPipelines(device, desc);
   // Pipelines keep what they need; the modules are only inputs to creation.
   vkDestroyShaderModule(device, desc.vertex, nullptr);

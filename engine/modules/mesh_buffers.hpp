@@ -22,9 +22,15 @@ void destroyMeshBuffers(MemoryAllocator& allocator, MeshBuffers& mesh);
 
 // Binds both buffers and draws every index with one vkCmdDrawIndexed.
 void drawMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh);
+// Binds both buffers for drawIndexRange (a no-op for an empty mesh).
+void bindMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh);
+// Draws indices [first_index, first_index + index_count) of the bound mesh.
+void drawIndexRange(VkCommandBuffer command_buffer, uint32_t first_index, uint32_t index_count);
 
 // Depth, EQUAL-colour and writing-colour pipelines for CityVertex geometry: mesh.vert plus the
-// given fragment shader (a file name in shaders/), in the frame layout.
-PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_shader);
+// given fragment shader (a file name in shaders/), in the frame layout. depth_bias: see
+// GraphicsPipelineDesc::depth_bias (dynamic factors, the same in all three variants).
+PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_shader,
+                                        bool depth_bias = false);
 
 }  // namespace polis

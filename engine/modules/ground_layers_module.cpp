@@ -1,0 +1,68 @@
+#include "engine/modules/ground_layers_module.hpp"
+
+#include <vector>
+
+#include "engine/device.hpp"
+#include "engine/modules/mesh_buffers.hpp"
+
+namespace polis {
+namespace {
+
+struct LayerDraw {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+  float bias_constant = 0;
+  float bias_slope = 0;
+};
+
+class GroundLayersModule final : public RenderModule {
+ public:
+  GroundLayersModule(GpuContext& gpu, const GroundMesh& layers)
+      : gpu_(gpu),
+        pipelines_(createCityVertexPipelines(gpu, "mesh.frag", /*depth_bias=*/true)),
+        mesh_(uploadMesh(gpu, layers.vertices, layers.indices)) {
+    // Ranks follow the mesh's draw order (layer, then material: bottom to top). Only the
+    // order matters, so materials a scene lacks take no rank and the top bias stays small.
+    for (const GroundDraw& g : layers.draws) {
+      if (g.index_count == 0) continue;
+      const auto rank = static_cast<float>(draws_.size() + 1);
+      draws_.push_back(
+          {g.first_index, g.index_count, rank * kBiasConstantPerRank, rank * kBiasSlopePerRank});
+    }
+  }
+
+  ~GroundLayersModule() override {
+    destroyMeshBuffers(gpu_.allocator, mesh_);
+    destroyPassPipelines(gpu_.device.device, pipelines_);
+  }
+
+  const char* name() const override { return "ground layers"; }
+  void depth(PassContext& pass) override { draw(pass); }
+  void color(PassContext& pass) override { draw(pass); }
+
+ private:
+  // The same commands in every pass: EQUAL depends on it.
+  void draw(PassContext& pass) {
+    if (mesh_.index_count == 0 || draws_.empty()) return;
+    VkCommandBuffer cmd = pass.command_buffer;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.select(pipelines_));
+    bindMesh(cmd, mesh_);
+    for (const LayerDraw& d : draws_) {
+      vkCmdSetDepthBias(cmd, d.bias_constant, 0.0f, d.bias_slope);
+      drawIndexRange(cmd, d.first_index, d.index_count);
+    }
+  }
+
+  GpuContext& gpu_;
+  PassPipelines pipelines_;
+  MeshBuffers mesh_;
+  std::vector<LayerDraw> draws_;
+};
+
+}  // namespace
+
+std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const GroundMesh& layers) {
+  return std::make_unique<GroundLayersModule>(gpu, layers);
+}
+
+}  // namespace polis

@@ -1,0 +1,34 @@
+#pragma once
+// Ground layers (city/ground_layers.hpp): land use, water, roads, paths, markings and bridges,
+// lying a few centimetres above the terrain or the flat ground.
+//
+// Depth ordering. The layers' height offsets alone cannot keep them apart everywhere: the
+// lowest area lies exactly on the ground, area kinds are 0.5 mm apart, and far away at grazing
+// angles the depth of two nearly coplanar triangles differs by less than the rasteriser's
+// snapping error. So each GroundDraw (one layer and material; the mesh sorts them bottom to
+// top) gets its rank r = 1, 2, ... as depth bias: constant r * kBiasConstantPerRank plus
+// r * kBiasSlopePerRank times the triangle's depth slope, towards the camera. The bias is
+// dynamic state set before each draw, identically in the depth prepass and the colour pass,
+// so the colour pass's EQUAL test sees exactly the depth the prepass wrote and still shades
+// each pixel once. The terrain and the flat ground quad draw without bias (rank 0).
+#include <memory>
+
+#include "city/ground_layers.hpp"
+#include "engine/render_module.hpp"
+
+namespace polis {
+
+// Constant bias per rank, in units of the depth format's resolution at the triangle (float
+// depth: 2^(exponent - 23)): a relative depth step of ~5e-7 per rank, 1.4 cm at 1 km for the
+// top rank of a city's ~30 draws, which no wall or roof can notice.
+inline constexpr float kBiasConstantPerRank = 4.0f;
+// Slope-scaled bias per rank, in pixels' worth of the triangle's depth change: above the
+// sub-pixel snapping error (1/256 px) that separates two coplanar triangles' depths; the top
+// rank moves by well under a pixel's worth of depth, so ground never shows through the foot
+// of a wall.
+inline constexpr float kBiasSlopePerRank = 1.0f / 64.0f;
+
+// Uploads layers.vertices and layers.indices through gpu.staging. gpu must outlive the module.
+std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const GroundMesh& layers);
+
+}  // namespace polis

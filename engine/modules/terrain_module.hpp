@@ -1,0 +1,18 @@
+#pragma once
+// Terrain: the DEM relief as TerrainChunks (city/terrain.hpp), in place of the flat ground quad.
+// All chunks share one vertex and one index buffer and are drawn with one indexed draw: there
+// is no culling yet, and chunk ranges would only add draws. Shaded with per-vertex albedo
+// (grass to bare soil by slope, sea painted by the loader).
+#include <memory>
+#include <vector>
+
+#include "city/terrain.hpp"
+#include "engine/render_module.hpp"
+
+namespace polis {
+
+// Uploads every chunk through gpu.staging. gpu must outlive the module.
+std::unique_ptr<RenderModule> createTerrainModule(GpuContext& gpu,
+                                                  const std::vector<TerrainChunk>& chunks);
+
+}  // namespace polis
