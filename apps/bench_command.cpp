@@ -68,7 +68,7 @@ int runBench(const BenchArgs& args) {
 
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
   const auto t0 = std::chrono::steady_clock::now();
-  renderer->setCity(session->city.mesh);
+  uploadCity(*renderer, session->city);
   const double upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::json report;
@@ -80,9 +80,11 @@ int runBench(const BenchArgs& args) {
   report["triangles"] = session->city.mesh.indices.size() / 3;
   report["import_s"] = {{"parse", session->city.import.parse_seconds},
                         {"geometry", session->city.geometry_seconds},
+                        {"terrain", session->city.terrain_seconds},
+                        {"ground", session->city.ground_seconds},
                         {"upload", upload_s},
                         {"total", session->city.import.parse_seconds +
-                                      session->city.geometry_seconds + upload_s}};
+                                      session->city.generation_seconds + upload_s}};
   std::fprintf(stderr, "import: parse %.3f s, geometry %.3f s, upload %.3f s (%zu buildings, %zu triangles)\n",
                session->city.import.parse_seconds, session->city.geometry_seconds, upload_s,
                session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3);

@@ -3,7 +3,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <future>
+#include <glm/common.hpp>
+#include <limits>
+
+#include "city/terrain_drape.hpp"
 
 namespace polis {
 
@@ -33,7 +39,55 @@ class ProgressLine {
   std::chrono::steady_clock::time_point m_start;
 };
 
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// SRTM and most DEMs give the open sea as 0 m; terrain up to this high above it is drawn as sea.
+constexpr double kSeaLevelToleranceM = 1.0;
+
+// Terrain over the city plus kTerrainMarginM, grown to whole chunks: then every grid cell is
+// whole, and the ground layers cut along its lines lie exactly on it (city/terrain_drape.hpp).
+LocalBounds terrainExtent(const OsmImportResult& import, const TerrainOptions& options) {
+  const LocalBounds city = cityExtent(import).expanded(kTerrainMarginM);
+  const double chunk = options.chunk_size_m;
+  return {{std::floor(city.min.x / chunk) * chunk, std::floor(city.min.y / chunk) * chunk},
+          {std::ceil(city.max.x / chunk) * chunk, std::ceil(city.max.y / chunk) * chunk}};
+}
+
+GroundMesh buildGround(const OsmImportResult& import, const Terrain& terrain,
+                       Diagnostics& diagnostics) {
+  GroundLayerOptions options;
+  if (!terrain.isFlat()) {
+    options.ground_height = [&terrain](double x, double y) {
+      return terrain.surfaceHeightAt(x, y);
+    };
+    // Drape cells on the terrain's own grid lines: fewer cuts left for the fitting below.
+    options.drape_cell_m = terrain.spacingM();
+  }
+  GroundMesh ground = buildGroundLayers(import, diagnostics, options);
+  conformGroundToTerrain(ground, terrain);
+  return ground;
+}
+
 }  // namespace
+
+LocalBounds cityExtent(const OsmImportResult& import) {
+  glm::dvec2 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
+  auto add = [&](glm::dvec2 p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) return;
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
+  for (const BuildingRecord& b : import.buildings)
+    for (const Polygon& polygon : b.polygons)
+      for (const glm::dvec2& p : polygon.outer) add(p);
+  for (const StreetNode& n : import.street_nodes) add(n.position);
+  if (!(hi.x > lo.x && hi.y > lo.y)) return {{-0.5, -0.5}, {0.5, 0.5}};
+  return {lo, hi};
+}
 
 LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
                     Diagnostics& diagnostics, const CityOptions& city_options) {
@@ -45,22 +99,63 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
     options.progress = [&](double f) { progress.update(f); };
     city.import = importOsmBuildings(osm, options, diagnostics);
   }
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto start = Clock::now();
+
+  TerrainOptions terrain_options;
+  const LocalBounds extent = terrainExtent(city.import, terrain_options);
+  DemLoadOptions dem_options;
+  dem_options.area = extent;
+  city.dem = std::make_unique<DemMosaic>(
+      loadDemMosaic(city_options.dem_files, city.import.origin, diagnostics, dem_options));
+  city.terrain = std::make_unique<Terrain>(*city.dem, extent, diagnostics, terrain_options);
+  if (!city.terrain->isFlat()) {
+    city.terrain_chunks = city.terrain->buildChunks();
+    paintSea(city.terrain_chunks, kSeaLevelToleranceM - city.dem->originElevation(),
+             groundMaterialColour(GroundMaterial::Water));
+  }
+  city.terrain_seconds = secondsSince(start);
+
+  // Ground layers beside the buildings: they read streets and areas, the buildings stage
+  // writes only building records. Own diagnostics, appended after, keep the order stable.
+  Diagnostics ground_diagnostics;
+  std::future<std::pair<GroundMesh, double>> ground;
+  if (city_options.ground_layers) {
+    ground = std::async(std::launch::async, [&] {
+      const auto ground_start = Clock::now();
+      GroundMesh mesh = buildGround(city.import, *city.terrain, ground_diagnostics);
+      return std::make_pair(std::move(mesh), secondsSince(ground_start));
+    });
+  }
+
+  const auto geometry_start = Clock::now();
   city.estimated_heights = estimateMissingHeights(city.import.buildings);
   if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
-  city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats);
-  city.geometry_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats,
+                        city.terrain.get());
+  city.geometry_seconds = secondsSince(geometry_start);
+
+  if (ground.valid()) {
+    std::tie(city.ground, city.ground_seconds) = ground.get();
+    for (const Diagnostic& d : ground_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
+  }
+  city.generation_seconds = secondsSince(start);
   return city;
 }
 
 std::string generationSummary(const LoadedCity& city) {
-  char line[256];
-  std::snprintf(line, sizeof line,
-                "generated: %zu buildings, %zu heights estimated from neighbours, roofs inferred: "
-                "%zu gabled, %zu hipped; %zu roof fallbacks\n",
-                city.mesh.buildings.size(), city.estimated_heights, city.inferred_roofs.gabled,
-                city.inferred_roofs.hipped, city.stats.roof_fallbacks);
+  char line[512];
+  const int n = std::snprintf(
+      line, sizeof line,
+      "generated: %zu buildings, %zu heights estimated from neighbours, roofs inferred: "
+      "%zu gabled, %zu hipped; %zu roof fallbacks\n",
+      city.mesh.buildings.size(), city.estimated_heights, city.inferred_roofs.gabled,
+      city.inferred_roofs.hipped, city.stats.roof_fallbacks);
+  const bool flat = !city.terrain || city.terrain->isFlat();
+  std::snprintf(line + n, sizeof line - n,
+                "generated in %.2f s: terrain %s %.2f s, then buildings %.2f s beside ground "
+                "layers %.2f s (%zu triangles)\n",
+                city.generation_seconds, flat ? "flat" : "from DEM", city.terrain_seconds,
+                city.geometry_seconds, city.ground_seconds, city.ground.indices.size() / 3);
   return line;
 }
 

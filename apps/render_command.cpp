@@ -64,7 +64,7 @@ int runRender(const RenderArgs& args) {
   if (!camera) return kExitUnusable;
 
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
-  renderer->setCity(session->city.mesh);
+  uploadCity(*renderer, session->city);
 
   FrameOptions options;
   options.width = size->first;

@@ -16,8 +16,9 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// A camera given geographically. alt_m is metres above the scene's ground (flat ground at
-// the origin's level until terrain lands).
+// A camera given geographically. alt_m is metres above the ground under the camera: the
+// terrain surface where the scene has DEMs (so a view keeps its height over the streets
+// below whatever the relief), else flat ground at the origin's level.
 struct GeoCamera {
   double lat_deg = 0, lon_deg = 0, alt_m = 0;
   double heading_deg = 0;  // compass, 0 = north
@@ -30,6 +31,7 @@ struct Scene {
   std::filesystem::path file;  // scene file, empty for ad-hoc scenes
   std::optional<GeoPoint> origin;
   std::filesystem::path osm;  // as written; resolve with findDataFile
+  // DEM files as written, resolved like osm; empty: flat ground by choice (no notice).
   std::vector<std::filesystem::path> dem;
   std::map<std::string, GeoCamera> views;
   std::string default_view;

@@ -17,9 +17,10 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
       session->scene.name = std::filesystem::path(args.osm).stem().string();
       session->scene.osm = args.osm;
       if (!args.scene.empty()) {
-        // --osm with --scene: the scene's origin and views over another extract.
+        // --osm with --scene: the scene's origin, DEMs and views over another extract.
         Scene s = loadScene(args.scene);
         session->scene.origin = s.origin;
+        session->scene.dem = s.dem;
         session->scene.views = s.views;
         session->scene.default_view = s.default_view;
       }
@@ -42,9 +43,17 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
   }
   session->osm_file = *lookup.found;
 
+  CityOptions city_options;
+  city_options.infer_roofs = !args.no_roof_inference;
+  for (const auto& dem : session->scene.dem) {
+    DataLookup dem_lookup = findDataFile(dem, scene_dir);
+    // A missing DEM is not fatal: the mosaic reports it ("dem-missing") and the scene gets
+    // flat ground where nothing else covers it.
+    city_options.dem_files.push_back(dem_lookup.found ? *dem_lookup.found : dem);
+  }
   try {
-    session->city = loadCity(session->osm_file, session->scene.origin, session->diagnostics,
-                             {.infer_roofs = !args.no_roof_inference});
+    session->city =
+        loadCity(session->osm_file, session->scene.origin, session->diagnostics, city_options);
   } catch (const OsmImportError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     exit_code = kExitUnusable;
@@ -62,17 +71,23 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
   return session;
 }
 
-Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame) {
+void uploadCity(Renderer& renderer, const LoadedCity& city) {
+  renderer.setCity(city.mesh);
+  renderer.setGround({&city.terrain_chunks, &city.ground});
+}
+
+Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame, const Terrain* terrain) {
   Camera c;
   const glm::dvec2 xy = frame.toLocal2d(geo.lat_deg, geo.lon_deg);
-  c.position = {xy.x, xy.y, geo.alt_m};
+  const double ground = terrain ? terrain->surfaceHeightAt(xy.x, xy.y) : 0.0;
+  c.position = {xy.x, xy.y, ground + geo.alt_m};
   c.heading_deg = geo.heading_deg;
   c.pitch_deg = geo.pitch_deg;
   c.fov_deg = geo.fov_deg;
   return c;
 }
 
-Camera overviewCamera(const CityMesh& mesh) {
+Camera overviewCamera(const CityMesh& mesh, const Terrain* terrain) {
   const glm::dvec3 lo = mesh.bounds_min, hi = mesh.bounds_max;
   const glm::dvec3 centre = (lo + hi) * 0.5;
   const double extent = std::max({hi.x - lo.x, hi.y - lo.y, 50.0});
@@ -83,7 +98,10 @@ Camera overviewCamera(const CityMesh& mesh) {
   // Far enough south and up that the extent fits the vertical field of view.
   const double distance = 0.5 * extent / std::tan(glm::radians(c.fov_deg * 0.5)) + 0.5 * extent;
   const double pitch = glm::radians(-c.pitch_deg);
-  c.position = {centre.x, centre.y - distance * std::cos(pitch), distance * std::sin(pitch)};
+  // Heights from the ground under the city's centre, which the view looks at.
+  const double ground = terrain ? terrain->surfaceHeightAt(centre.x, centre.y) : 0.0;
+  c.position = {centre.x, centre.y - distance * std::cos(pitch),
+                ground + distance * std::sin(pitch)};
   return c;
 }
 
@@ -95,7 +113,8 @@ std::optional<Camera> resolveCamera(const SourceArgs& args, const Session& sessi
   if (!args.camera.empty()) {
     try {
       name("camera");
-      return toLocalCamera(parseCameraSpec(args.camera), *session.frame);
+      return toLocalCamera(parseCameraSpec(args.camera), *session.frame,
+                           session.city.terrain.get());
     } catch (const SceneError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
       return std::nullopt;
@@ -112,10 +131,10 @@ std::optional<Camera> resolveCamera(const SourceArgs& args, const Session& sessi
       return std::nullopt;
     }
     name(wanted);
-    return toLocalCamera(it->second, *session.frame);
+    return toLocalCamera(it->second, *session.frame, session.city.terrain.get());
   }
   name("overview");
-  return overviewCamera(session.city.mesh);
+  return overviewCamera(session.city.mesh, session.city.terrain.get());
 }
 
 }  // namespace polis

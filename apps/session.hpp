@@ -24,9 +24,15 @@ struct Session {
 // Loads scene + city. On failure prints the reason and returns nullptr with exit_code set.
 std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code);
 
-Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame);
-// A bird's-eye view that fits the whole city, for scenes without named views.
-Camera overviewCamera(const CityMesh& mesh);
+// Uploads the city's buildings, terrain and ground layers.
+void uploadCity(Renderer& renderer, const LoadedCity& city);
+
+// geo.alt_m is taken above `terrain`'s surface under the camera (nullptr: above z = 0).
+Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame,
+                     const Terrain* terrain = nullptr);
+// A bird's-eye view that fits the whole city, for scenes without named views; heights above
+// the terrain under the city's centre.
+Camera overviewCamera(const CityMesh& mesh, const Terrain* terrain = nullptr);
 
 // The camera the arguments ask for: --camera, else --view, else the scene's default view,
 // else the overview. Returns std::nullopt (and prints why) for an unknown view name.
