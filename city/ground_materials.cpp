@@ -20,8 +20,8 @@ struct MaterialInfo {
 
 // Indexed by GroundMaterial.
 constexpr MaterialInfo kMaterials[kGroundMaterialCount] = {
-    {"residential", 200, 196, 188},   {"commercial", 206, 192, 186},
-    {"industrial", 192, 188, 196},    {"railway", 158, 150, 140},
+    {"residential", 160, 158, 148},   {"commercial", 170, 160, 154},
+    {"industrial", 160, 156, 164},    {"railway", 150, 142, 132},
     {"farmland", 204, 194, 134},      {"meadow", 152, 176, 98},
     {"cemetery", 140, 166, 122},      {"allotments", 166, 182, 122},
     {"park", 122, 166, 92},           {"forest", 62, 96, 52},
