@@ -1,5 +1,6 @@
 // Renders hand-written scenes and Aachen on the Vulkan device (lavapipe in CI) with validation
 // on, and compares them with golden PNGs.
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 
@@ -36,7 +37,7 @@ Rendered renderScene(const SourceArgs& source, uint32_t width, uint32_t height, 
   EXPECT_TRUE(camera);
   if (!camera) return r;
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->setCity(r.session->city.mesh);
+  uploadCity(*renderer, r.session->city);
   FrameOptions options;
   options.width = width;
   options.height = height;
@@ -45,6 +46,37 @@ Rendered renderScene(const SourceArgs& source, uint32_t width, uint32_t height, 
   r.frame = renderer->render(*camera, options);
   r.validation_messages = renderer->validationMessageCount();
   return r;
+}
+
+// One scene loaded once, one view rendered with and without the prepass, statistics on.
+struct PrepassComparison {
+  FrameResult with, without;
+  uint32_t validation_messages = 0;
+  bool ok = false;
+};
+
+PrepassComparison renderWithAndWithoutPrepass(const SourceArgs& source, uint32_t width,
+                                              uint32_t height) {
+  PrepassComparison c;
+  int exit_code = 0;
+  auto session = openSession(source, exit_code);
+  EXPECT_TRUE(session) << "exit code " << exit_code;
+  if (!session) return c;
+  auto camera = resolveCamera(source, *session);
+  EXPECT_TRUE(camera);
+  if (!camera) return c;
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*renderer, session->city);
+  FrameOptions options;
+  options.width = width;
+  options.height = height;
+  options.pipeline_statistics = true;
+  c.with = renderer->render(*camera, options);
+  options.prepass = false;
+  c.without = renderer->render(*camera, options);
+  c.validation_messages = renderer->validationMessageCount();
+  c.ok = true;
+  return c;
 }
 
 void expectGolden(const std::string& name, Rendered& r) {
@@ -91,6 +123,91 @@ TEST(ImageRender, BadInputWarnsPerElementAndRendersTheRest) {
   expectGolden("bad_input_birdseye", r);
 }
 
+const GroundDraw* findDraw(const GroundMesh& mesh, GroundLayer layer, GroundMaterial material) {
+  for (const GroundDraw& d : mesh.draws)
+    if (d.layer == layer && d.material == material) return &d;
+  return nullptr;
+}
+
+double shadedPerCoveredPixel(const FrameResult& frame) {
+  return double(frame.color_shaded_fragments) / double(std::max<uint64_t>(frame.covered_pixels, 1));
+}
+
+// Every ground layer in one small scene: crossroads with signals, T-junction, zebra, sidewalks,
+// a park with a hole (a pavilion inside), a river under a bridge, residential land use.
+TEST(ImageRender, StreetsBirdsEye) {
+  Rendered r = renderScene({.scene = scenePath("streets")}, 320, 240);
+  ASSERT_TRUE(r.session);
+  const GroundMesh& ground = r.session->city.ground;
+  EXPECT_TRUE(r.session->city.terrain_chunks.empty()) << "no DEM: flat ground";
+  for (auto [layer, material] : {std::pair{GroundLayer::Areas, GroundMaterial::Residential},
+                                 {GroundLayer::Areas, GroundMaterial::Park},
+                                 {GroundLayer::Water, GroundMaterial::Water},
+                                 {GroundLayer::Roads, GroundMaterial::Asphalt},
+                                 {GroundLayer::Paths, GroundMaterial::Sidewalk},
+                                 {GroundLayer::Paths, GroundMaterial::Footway},
+                                 {GroundLayer::Markings, GroundMaterial::MarkingWhite}}) {
+    const GroundDraw* d = findDraw(ground, layer, material);
+    EXPECT_TRUE(d && d->index_count > 0)
+        << groundLayerName(layer) << " " << groundMaterialName(material) << " missing";
+  }
+  EXPECT_GE(ground.stats.crossings, 1u);
+  EXPECT_EQ(ground.stats.bridges, 1u);
+  EXPECT_EQ(r.session->city.mesh.buildings.size(), 6u);
+  expectGolden("streets_birdseye", r);
+}
+
+// The prepass promise with ground layers in view: their depth bias is the same in the depth
+// and colour pipelines, so EQUAL still matches and each covered pixel is shaded once, at eye
+// height (grazing angles over every layer) and from above.
+TEST(ImageRender, StreetsPrepassShadesEachCoveredPixelOnce) {
+  for (const char* view : {"street", "birdseye"}) {
+    const PrepassComparison c =
+        renderWithAndWithoutPrepass({.scene = scenePath("streets"), .view = view}, 256, 192);
+    ASSERT_TRUE(c.ok);
+    ASSERT_GT(c.with.covered_pixels, 10000u);
+    const double factor_with = shadedPerCoveredPixel(c.with);
+    const double factor_without = shadedPerCoveredPixel(c.without);
+    std::printf("streets %s 256x192: colour-pass shading per covered pixel %.3f with prepass, "
+                "%.3f without\n", view, factor_with, factor_without);
+    EXPECT_LE(factor_with, 1.05) << view;
+    EXPECT_GE(factor_with, 0.99) << view << ": EQUAL lost pixels (bias differs between passes?)";
+    EXPECT_GT(factor_without, factor_with) << view;
+    EXPECT_EQ(c.validation_messages, 0u) << view;
+    // Same picture either way: the bias orders the layers alike with and without a prepass.
+    ASSERT_EQ(c.with.rgba.size(), c.without.rgba.size());
+    std::size_t differing = 0;
+    for (std::size_t i = 0; i < c.with.rgba.size(); ++i)
+      differing += std::abs(int(c.with.rgba[i]) - int(c.without.rgba[i])) > 24;
+    EXPECT_LT(double(differing) / double(c.with.rgba.size()), 0.002) << view;
+  }
+}
+
+class MonacoImage : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const fs::path scenes = fs::path(POLIS_SOURCE_DIR) / "scenes";
+    if (!findDataFile("monaco.osm.pbf", scenes).found || !findDataFile("dem/N43E007.hgt", scenes).found)
+      GTEST_SKIP() << "monaco.osm.pbf or dem/N43E007.hgt not found (set POLIS_DATA)";
+  }
+};
+
+// Terrain from SRTM: the harbour with the sea, the quays and the town climbing the slopes;
+// buildings stand on the terrain and the layers lie on it.
+TEST_F(MonacoImage, HarbourOnTerrain) {
+  const std::string scene = (fs::path(POLIS_SOURCE_DIR) / "scenes" / "monaco.toml").string();
+  Rendered r = renderScene({.scene = scene, .view = "harbour"}, 320, 240);
+  ASSERT_TRUE(r.session);
+  const LoadedCity& city = r.session->city;
+  ASSERT_TRUE(city.terrain && !city.terrain->isFlat());
+  EXPECT_FALSE(city.terrain_chunks.empty());
+  EXPECT_EQ(r.session->diagnostics.count("terrain-flat"), 0u);
+  EXPECT_EQ(r.session->diagnostics.count("dem-no-coverage"), 0u);
+  // The slopes are real: buildings span tens of metres of base height.
+  EXPECT_GT(city.mesh.bounds_max.z - city.mesh.bounds_min.z, 100.0f);
+  expectGolden("monaco_harbour", r);
+}
+
 class AachenImage : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -103,6 +220,11 @@ TEST_F(AachenImage, DomView) {
   Rendered r = renderScene({.view = "dom"}, 320, 240);
   ASSERT_TRUE(r.session);
   EXPECT_GT(r.session->city.mesh.buildings.size(), 30000u);
+  // No DEM in the scene: flat ground by choice, without a notice.
+  EXPECT_TRUE(r.session->city.terrain->isFlat());
+  EXPECT_EQ(r.session->diagnostics.count("terrain-flat"), 0u);
+  EXPECT_EQ(r.session->diagnostics.count("dem-no-coverage"), 0u);
+  EXPECT_GT(r.session->city.ground.indices.size(), 300000u);
   expectGolden("aachen_dom", r);
 }
 
@@ -110,20 +232,16 @@ TEST_F(AachenImage, DomView) {
 // measured and printed. Counted by the colour shaders themselves: lavapipe's pipeline
 // statistic counts fragments before the depth test, so it cannot show what the prepass saves.
 TEST_F(AachenImage, PrepassShadesEachCoveredPixelOnce) {
-  SourceArgs source{.view = "markt"};
-  Rendered with = renderScene(source, 256, 256, true, true);
-  Rendered without = renderScene(source, 256, 256, false, true);
-  ASSERT_TRUE(with.session && without.session);
-  ASSERT_GT(with.frame.covered_pixels, 1000u);
-  const double factor_with =
-      double(with.frame.color_shaded_fragments) / double(with.frame.covered_pixels);
-  const double factor_without =
-      double(without.frame.color_shaded_fragments) / double(without.frame.covered_pixels);
+  const PrepassComparison c = renderWithAndWithoutPrepass({.view = "markt"}, 256, 256);
+  ASSERT_TRUE(c.ok);
+  ASSERT_GT(c.with.covered_pixels, 1000u);
+  const double factor_with = shadedPerCoveredPixel(c.with);
+  const double factor_without = shadedPerCoveredPixel(c.without);
   std::printf("markt 256x256: colour-pass shading per covered pixel %.3f with prepass, %.3f without\n",
               factor_with, factor_without);
   EXPECT_LE(factor_with, 1.05);
   EXPECT_GT(factor_without, factor_with);
-  EXPECT_EQ(with.validation_messages + without.validation_messages, 0u);
+  EXPECT_EQ(c.validation_messages, 0u);
 }
 
 }  // namespace

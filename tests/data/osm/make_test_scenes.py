@@ -28,6 +28,14 @@ class Osm:
         self.ways.append((wid, ids + [ids[0]], tags))
         return wid
 
+    def line(self, refs, tags, wid=None):
+        """An open way over node ids (shared nodes make junctions) or (x, y) points."""
+        ids = [r if isinstance(r, int) else self.node(*r) for r in refs]
+        wid = wid or self.next_way
+        self.next_way = max(self.next_way, wid) + 1
+        self.ways.append((wid, ids, tags))
+        return wid
+
     def relation(self, rid, members, tags):
         self.relations.append((rid, members, tags))
 
@@ -123,7 +131,52 @@ def bad_input():
     return osm
 
 
+def streets():
+    """Ground layers in one small scene: a crossroads with traffic signals, a T-junction, a zebra
+    crossing, sidewalks, a park multipolygon with a hole, a river under a bridge, residential
+    land use under everything, and a few buildings for scale."""
+    osm = Osm()
+    osm.way(rect(0, 0, 250, 190), {"landuse": "residential"}, wid=1)
+    # Secondary road west-east with sidewalks; the crossroads at x=-40 carries traffic signals,
+    # the T-junction is at x=50, the zebra crossing at x=10.
+    cross = osm.node(-40, 0, {"highway": "traffic_signals"})
+    zebra = osm.node(10, 0, {"highway": "crossing", "crossing": "zebra"})
+    tee = osm.node(50, 0)
+    osm.line([(-120, 0), cross, zebra, tee, (120, 0)],
+             {"highway": "secondary", "lanes": "2", "sidewalk": "both", "name": "Hauptstraße"},
+             wid=10)
+    # Residential road south-north through the crossroads, over the river on a bridge.
+    north, bridge_s, bridge_n = osm.node(-40, 90), osm.node(-40, 45), osm.node(-40, 80)
+    osm.line([(-40, -90), cross, bridge_s], {"highway": "residential"}, wid=11)
+    osm.line([bridge_s, bridge_n], {"highway": "residential", "bridge": "yes", "layer": "1"}, wid=12)
+    osm.line([bridge_n, north], {"highway": "residential"}, wid=13)
+    # Tertiary branch north from the T-junction, ending short of the river.
+    osm.line([tee, (50, 40)], {"highway": "tertiary", "sidewalk": "right"}, wid=14)
+    osm.line([(10, -14), zebra, (10, 14)],
+             {"highway": "footway", "footway": "crossing", "crossing": "zebra"}, wid=15)
+    # Park south of the road: a multipolygon whose hole holds a pavilion; a path through it.
+    outer = osm.way([(-5, -85), (105, -85), (105, -22), (-5, -22)], {}, wid=20)
+    inner = osm.way([(30, -68), (30, -42), (65, -42), (65, -68)], {}, wid=21)
+    osm.relation(2, [(outer, "outer"), (inner, "inner")],
+                 {"type": "multipolygon", "leisure": "park", "name": "Stadtpark"})
+    osm.way(rect(47.5, -55, 14, 10), {"building": "yes", "height": "5", "roof:shape": "pyramidal",
+                                      "roof:height": "3", "roof:colour": "#5a6470"}, wid=22)
+    osm.line([(10, -14), (10, -30), (80, -30), (100, -75)], {"highway": "footway"}, wid=23)
+    # River west-east across the north, 14 m wide.
+    osm.line([(-130, 55), (-40, 62), (40, 68), (130, 64)], {"waterway": "river", "width": "14"},
+             wid=30)
+    # Buildings in the blocks beside the roads.
+    for i, (cx, cy, h) in enumerate([(-85, 25, 12), (-85, -30, 9), (0, 28, 15), (85, 25, 10),
+                                     (-90, -70, 6)]):
+        osm.way(rect(cx, cy, 30, 18), {"building": "apartments", "height": str(h),
+                                        "roof:shape": "gabled" if i % 2 else "flat",
+                                        "roof:height": "4" if i % 2 else "0",
+                                        "building:colour": "#d8cbb0"}, wid=40 + i)
+    return osm
+
+
 if __name__ == "__main__":
     roof_gallery().write("scene_roof_gallery.osm")
     block().write("scene_block.osm")
     bad_input().write("scene_bad_input.osm")
+    streets().write("scene_streets.osm")
