@@ -21,6 +21,7 @@ add_library(polis_engine STATIC
   vulkan_context.cpp
   renderer.cpp
   modules/mesh_buffers.cpp
+  modules/static_mesh_module.cpp
   modules/buildings_module.cpp
   modules/ground_module.cpp
   modules/terrain_module.cpp

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <array>
 
-#include "engine/device.hpp"
-#include "engine/modules/mesh_buffers.hpp"
+#include "engine/modules/static_mesh_module.hpp"
 #include "engine/scene_look.hpp"
 
 namespace polis {
@@ -13,50 +12,22 @@ namespace {
 // Ground vertices carry this building index: "not a building".
 constexpr uint32_t kNoBuilding = UINT32_MAX;
 
-class GroundModule final : public RenderModule {
- public:
-  GroundModule(GpuContext& gpu, const glm::vec3& bounds_min, const glm::vec3& bounds_max)
-      : gpu_(gpu), pipelines_(createCityVertexPipelines(gpu, "ground.frag")) {
-    const float extent = std::max(bounds_max.x - bounds_min.x, bounds_max.y - bounds_min.y);
-    const float margin = std::max(kGroundMarginM, extent);
-    const float x0 = bounds_min.x - margin, x1 = bounds_max.x + margin;
-    const float y0 = bounds_min.y - margin, y1 = bounds_max.y + margin;
-    const glm::vec3 up{0, 0, 1};
-    auto corner = [&](float x, float y) {
-      return CityVertex{{x, y, kGroundZ}, up, kGroundAlbedo, {-1.0f, -1.0f}, kNoBuilding};
-    };
-    const std::array<CityVertex, 4> vertices{corner(x0, y0), corner(x1, y0), corner(x1, y1),
-                                             corner(x0, y1)};
-    const std::array<uint32_t, 6> indices{0, 1, 2, 0, 2, 3};  // counter-clockwise seen from above
-    mesh_ = uploadMesh(gpu, vertices, indices);
-  }
-
-  ~GroundModule() override {
-    destroyMeshBuffers(gpu_.allocator, mesh_);
-    destroyPassPipelines(gpu_.device.device, pipelines_);
-  }
-
-  const char* name() const override { return "ground"; }
-  void depth(PassContext& pass) override { draw(pass); }
-  void color(PassContext& pass) override { draw(pass); }
-
- private:
-  void draw(PassContext& pass) {
-    vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
-                      pass.select(pipelines_));
-    drawMesh(pass.command_buffer, mesh_);
-  }
-
-  GpuContext& gpu_;
-  PassPipelines pipelines_;
-  MeshBuffers mesh_;
-};
-
 }  // namespace
 
 std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec3& bounds_min,
                                                  const glm::vec3& bounds_max) {
-  return std::make_unique<GroundModule>(gpu, bounds_min, bounds_max);
+  const float extent = std::max(bounds_max.x - bounds_min.x, bounds_max.y - bounds_min.y);
+  const float margin = std::max(kGroundMarginM, extent);
+  const float x0 = bounds_min.x - margin, x1 = bounds_max.x + margin;
+  const float y0 = bounds_min.y - margin, y1 = bounds_max.y + margin;
+  const glm::vec3 up{0, 0, 1};
+  auto corner = [&](float x, float y) {
+    return CityVertex{{x, y, kGroundZ}, up, kGroundAlbedo, {-1.0f, -1.0f}, kNoBuilding};
+  };
+  const std::array<CityVertex, 4> vertices{corner(x0, y0), corner(x1, y0), corner(x1, y1),
+                                           corner(x0, y1)};
+  const std::array<uint32_t, 6> indices{0, 1, 2, 0, 2, 3};  // counter-clockwise seen from above
+  return createStaticMeshModule(gpu, "ground", "ground.frag", vertices, indices);
 }
 
 }  // namespace polis
