@@ -68,8 +68,15 @@ int runBench(const BenchArgs& args) {
 
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
   const auto t0 = std::chrono::steady_clock::now();
-  uploadCity(*renderer, session->city);
-  const double upload_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  renderer->setCity(session->city.mesh);
+  renderer->finishUploads();
+  const auto t1 = std::chrono::steady_clock::now();
+  renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
+  renderer->finishUploads();
+  const auto t2 = std::chrono::steady_clock::now();
+  const double upload_buildings_s = std::chrono::duration<double>(t1 - t0).count();
+  const double upload_ground_s = std::chrono::duration<double>(t2 - t1).count();
+  const double upload_s = upload_buildings_s + upload_ground_s;
 
   nlohmann::json report;
   report["device"] = renderer->deviceName();
@@ -82,12 +89,23 @@ int runBench(const BenchArgs& args) {
                         {"geometry", session->city.geometry_seconds},
                         {"terrain", session->city.terrain_seconds},
                         {"ground", session->city.ground_seconds},
+                        {"upload_buildings", upload_buildings_s},
+                        {"upload_ground", upload_ground_s},
                         {"upload", upload_s},
                         {"total", session->city.import.parse_seconds +
                                       session->city.generation_seconds + upload_s}};
-  std::fprintf(stderr, "import: parse %.3f s, geometry %.3f s, upload %.3f s (%zu buildings, %zu triangles)\n",
-               session->city.import.parse_seconds, session->city.geometry_seconds, upload_s,
-               session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3);
+  // Buildings alone (parse + heights/roofs/geometry + upload) is the figure the foundation
+  // targets; ground layers and terrain are reported beside it.
+  report["buildings_to_gpu_s"] =
+      session->city.import.parse_seconds + session->city.geometry_seconds + upload_buildings_s;
+  std::fprintf(stderr,
+               "import: parse %.3f s, building geometry %.3f s, building upload %.3f s -> buildings "
+               "GPU-resident after %.3f s (%zu buildings, %zu triangles); terrain %.3f s, ground "
+               "layers %.3f s, ground upload %.3f s\n",
+               session->city.import.parse_seconds, session->city.geometry_seconds,
+               upload_buildings_s, report["buildings_to_gpu_s"].get<double>(),
+               session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3,
+               session->city.terrain_seconds, session->city.ground_seconds, upload_ground_s);
 
   std::vector<std::string> views;
   if (!args.source.view.empty()) views.push_back(args.source.view);

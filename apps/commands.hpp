@@ -17,6 +17,7 @@ struct SourceArgs {
   std::string view;    // named view of the scene
   std::string camera;  // LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG
   bool no_roof_inference = false;  // draw untagged roofs flat, exactly as OSM says
+  bool buildings_only = false;     // no streets, land use or water (and no time spent on them)
 };
 
 struct DeviceArgs {

@@ -15,6 +15,8 @@ void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
       ->excludes(cmd.get_option("--view"));
   cmd.add_flag("--no-roof-inference", s.no_roof_inference,
                "Draw roofs OSM leaves untagged flat instead of inferring pitched roofs for houses");
+  cmd.add_flag("--buildings-only", s.buildings_only,
+               "Skip streets, land use and water: buildings on bare ground");
 }
 
 void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {

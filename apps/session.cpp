@@ -45,6 +45,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
 
   CityOptions city_options;
   city_options.infer_roofs = !args.no_roof_inference;
+  city_options.ground_layers = !args.buildings_only;
   for (const auto& dem : session->scene.dem) {
     DataLookup dem_lookup = findDataFile(dem, scene_dir);
     // A missing DEM is not fatal: the mosaic reports it ("dem-missing") and the scene gets

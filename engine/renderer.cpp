@@ -6,6 +6,7 @@
 #include "city/ground_layers.hpp"
 #include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
+#include "engine/staging.hpp"
 #include "engine/modules/buildings_module.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
@@ -29,6 +30,8 @@ class VulkanRenderer final : public Renderer {
   }
 
   std::string deviceName() const override { return context_->device.properties.deviceName; }
+
+  void finishUploads() override { waitStaging(context_->staging, flushStaging(context_->staging)); }
 
   // Modules by name, each in its place: buildings before the ground (without a prepass they
   // occlude much of it), then the terrain or the flat quad, then the layers on top of it.

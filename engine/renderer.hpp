@@ -79,6 +79,9 @@ class Renderer {
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;
   virtual FrameResult render(const Camera& camera, const FrameOptions& options) = 0;
+  // Host wait until every staged upload has reached device memory. Frames never need it (they
+  // wait on the GPU); benchmarks call it to time "imported to GPU-resident".
+  virtual void finishUploads() = 0;
   // Validation messages (warnings + errors) seen so far; tests require 0.
   virtual uint32_t validationMessageCount() const = 0;
 };
