@@ -109,3 +109,19 @@ TEST(Cli, TruncatedPbfStillRenders) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, EvalHeightsBeatsTheTypeDefaultOnAachen) {
+  const fs::path source = fs::path(POLIS_SOURCE_DIR) / ".." / "shared" / "data" / "aachen.osm.pbf";
+  if (!fs::exists(source)) GTEST_SKIP() << "aachen.osm.pbf not available";
+  PolisRun r = polis("eval heights --osm " + source.string() + " --holdout 0.2 --seed 1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto at = r.output.find("MAE estimator/baseline ");
+  ASSERT_NE(at, std::string::npos) << r.output;
+  const double ratio = std::stod(r.output.substr(at + 23));
+  EXPECT_LT(ratio, 0.7) << "the neighbourhood estimate must be at least 30% better:\n" << r.output;
+  EXPECT_EQ(polis("eval heights --osm " + source.string() + " --holdout 1.5").exit_code, 2);
+}
+
+}  // namespace
