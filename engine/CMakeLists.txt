@@ -17,6 +17,7 @@ add_library(polis_engine STATIC
   pipeline.cpp
   camera.cpp
   render_targets.cpp
+  barriers.cpp
   frame_pipeline.cpp
   vulkan_context.cpp
   renderer.cpp

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <glm/geometric.hpp>
 
+#include "engine/barriers.hpp"
 #include "engine/camera.hpp"
 #include "engine/device.hpp"
 #include "engine/scene_look.hpp"
@@ -18,19 +19,6 @@ constexpr uint32_t kMaxTimedPasses = 8;
 constexpr uint32_t kDepthStatistics = 0;
 constexpr uint32_t kColorStatistics = 1;
 
-void recordMemoryDependency(VkCommandBuffer command_buffer, VkPipelineStageFlags2 src_stage,
-                            VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
-                            VkAccessFlags2 dst_access) {
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = src_stage;
-  barrier.srcAccessMask = src_access;
-  barrier.dstStageMask = dst_stage;
-  barrier.dstAccessMask = dst_access;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(command_buffer, &dependency);
-}
 
 VkClearValue skyClear() {
   VkClearValue clear{};

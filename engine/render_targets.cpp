@@ -1,5 +1,7 @@
 #include "engine/render_targets.hpp"
 
+#include "engine/barriers.hpp"
+
 namespace polis {
 namespace {
 
@@ -98,15 +100,9 @@ void recordReadback(VkCommandBuffer command_buffer, const RenderTargets& targets
   vkCmdCopyImageToBuffer(command_buffer, targets.depth.image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                          targets.depth_readback.buffer, 1, &region);
 
-  VkMemoryBarrier2 to_host{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  to_host.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
-  to_host.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
-  to_host.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
-  to_host.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
-  VkDependencyInfo host_dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  host_dependency.memoryBarrierCount = 1;
-  host_dependency.pMemoryBarriers = &to_host;
-  vkCmdPipelineBarrier2(command_buffer, &host_dependency);
+  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                         VK_ACCESS_2_HOST_READ_BIT);
 }
 
 }  // namespace polis
