@@ -131,7 +131,7 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
   city.estimated_heights = estimateMissingHeights(city.import.buildings);
   if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
   city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats,
-                        city.terrain.get());
+                        city.terrain.get(), city_options.on_building_chunk);
   city.geometry_seconds = secondsSince(geometry_start);
 
   if (ground.valid()) {

@@ -46,6 +46,8 @@ struct CityOptions {
   // city: flat ground and one "dem-no-coverage" notice (loadDemMosaic).
   std::vector<std::filesystem::path> dem_files;
   bool ground_layers = true;  // streets, areas, water, markings (city/ground_layers.hpp)
+  // Receives building geometry in pieces while the rest is generated (Renderer::appendCity).
+  CityChunkSink on_building_chunk;
 };
 
 LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,

@@ -52,8 +52,15 @@ int runRender(const RenderArgs& args) {
     std::fprintf(stderr, "error: --size '%s' is not WxH with both in [16, 16384]\n", args.size.c_str());
     return kExitUnusable;
   }
+  // The device first, so building geometry streams into device buffers while the rest of the
+  // city is still being generated.
+  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
+  renderer->beginCity();
   int exit_code = kExitOk;
-  auto session = openSession(args.source, exit_code);
+  auto session = openSession(args.source, exit_code,
+                             [&](const CityMesh& mesh, const CityMeshRange& range) {
+                               renderer->appendCity(mesh, range);
+                             });
   if (!session) return exit_code;
   if (!args.quiet)
     std::fprintf(stderr, "%s%s", importSummary(session->city.import, session->diagnostics).c_str(),
@@ -63,8 +70,7 @@ int runRender(const RenderArgs& args) {
   const auto camera = resolveCamera(args.source, *session, &view_name);
   if (!camera) return kExitUnusable;
 
-  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
-  uploadCity(*renderer, session->city);
+  renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
 
   FrameOptions options;
   options.width = size->first;

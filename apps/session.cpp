@@ -10,7 +10,8 @@
 
 namespace polis {
 
-std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
+std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
+                                     const CityChunkSink& on_building_chunk) {
   auto session = std::make_unique<Session>();
   try {
     if (!args.osm.empty()) {
@@ -46,6 +47,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code) {
   CityOptions city_options;
   city_options.infer_roofs = !args.no_roof_inference;
   city_options.ground_layers = !args.buildings_only;
+  city_options.on_building_chunk = on_building_chunk;
   for (const auto& dem : session->scene.dem) {
     DataLookup dem_lookup = findDataFile(dem, scene_dir);
     // A missing DEM is not fatal: the mosaic reports it ("dem-missing") and the scene gets

@@ -22,7 +22,9 @@ struct Session {
 };
 
 // Loads scene + city. On failure prints the reason and returns nullptr with exit_code set.
-std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code);
+// `on_building_chunk`, when set, receives the buildings in pieces while they are generated.
+std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
+                                     const CityChunkSink& on_building_chunk = {});
 
 // Uploads the city's buildings, terrain and ground layers.
 void uploadCity(Renderer& renderer, const LoadedCity& city);

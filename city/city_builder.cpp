@@ -348,7 +348,8 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
 }
 
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
-                   Diagnostics& diagnostics, CityBuildStats* stats, const Terrain* terrain) {
+                   Diagnostics& diagnostics, CityBuildStats* stats, const Terrain* terrain,
+                   const CityChunkSink& on_chunk, std::size_t chunk_buildings) {
   CityMesh mesh;
   CityBuildStats local;
   CityBuildStats& s = stats ? *stats : local;
@@ -359,6 +360,15 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
   mesh.buildings.reserve(records.size());
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
   const std::vector<double> bases = buildingBaseHeights(records, terrain);
+  CityMeshRange pending;
+  std::size_t pending_buildings = 0;
+  auto flush = [&] {
+    pending.vertex_count = mesh.vertices.size() - pending.first_vertex;
+    pending.index_count = mesh.indices.size() - pending.first_index;
+    if (on_chunk && pending.index_count > 0) on_chunk(mesh, pending);
+    pending = {mesh.vertices.size(), 0, mesh.indices.size(), 0};
+    pending_buildings = 0;
+  };
   for (std::size_t r = 0; r < records.size(); ++r) {
     const BuildingRecord& record = records[r];
     const std::string where = source + (record.osm_type == OsmType::Way ? " way " : " relation ") +
@@ -399,7 +409,9 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
     mesh.buildings.push_back(draw);
     ++s.buildings;
     if (spec.unknown_roof_shape) ++s.unknown_roof_shapes;
+    if (on_chunk && ++pending_buildings >= chunk_buildings) flush();
   }
+  flush();
   if (!mesh.buildings.empty()) {
     mesh.bounds_min = lo;
     mesh.bounds_max = hi;

@@ -1,5 +1,6 @@
 #pragma once
 // Footprints -> walls with facade frames + roofs, appended to one CityMesh.
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,9 +26,17 @@ struct CityBuildStats {
 // (Terrain::minHeightUnder), so that walls reach the ground all round on slopes and sink into
 // it uphill instead of floating downhill. Building parts that touch share one base (the lowest
 // of the group): parts are one building whose heights are measured from one ground.
+//
+// `on_chunk`, when set, is called on the calling thread every `chunk_buildings` buildings and
+// once at the end with the range of vertices and indices added since the previous call, so a
+// consumer can upload geometry while the rest is still being generated. Indices in the range
+// refer to the whole mesh's vertex array.
+using CityChunkSink = std::function<void(const CityMesh& mesh, const CityMeshRange& range)>;
+
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
                    Diagnostics& diagnostics, CityBuildStats* stats = nullptr,
-                   const Terrain* terrain = nullptr);
+                   const Terrain* terrain = nullptr, const CityChunkSink& on_chunk = {},
+                   std::size_t chunk_buildings = 4096);
 
 // The base height buildCity gives each record (0 everywhere on flat or no terrain).
 std::vector<double> buildingBaseHeights(const std::vector<BuildingRecord>& records,

@@ -2,6 +2,7 @@
 // The generated city as GPU-ready triangle data (still CPU-side, no Vulkan here).
 // Coordinates are float32 metres in the scene's local ENU frame (x east, y north, z up);
 // a later tiling step rebases them on tile origins.
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -43,6 +44,13 @@ struct BuildingDraw {
   uint32_t index_count = 0;
   glm::vec3 bounds_min{0};
   glm::vec3 bounds_max{0};
+};
+
+// A contiguous piece of a CityMesh: whole buildings whose indices refer only to vertices in
+// [first_vertex, first_vertex + vertex_count), numbered as in the whole mesh.
+struct CityMeshRange {
+  std::size_t first_vertex = 0, vertex_count = 0;
+  std::size_t first_index = 0, index_count = 0;
 };
 
 struct CityMesh {

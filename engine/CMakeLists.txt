@@ -23,7 +23,6 @@ add_library(polis_engine STATIC
   renderer.cpp
   modules/mesh_buffers.cpp
   modules/static_mesh_module.cpp
-  modules/buildings_module.cpp
   modules/ground_module.cpp
   modules/terrain_module.cpp
   modules/ground_layers_module.cpp

@@ -1,15 +1,19 @@
 // Renderer: the public face (renderer.hpp) over the Vulkan context and the frame pipeline.
 #include "engine/renderer.hpp"
 
+#include <limits>
+#include <span>
+#include <vector>
+
 #include <glm/common.hpp>
 
 #include "city/ground_layers.hpp"
 #include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/staging.hpp"
-#include "engine/modules/buildings_module.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/static_mesh_module.hpp"
 #include "engine/modules/terrain_module.hpp"
 #include "engine/vulkan_context.hpp"
 
@@ -36,11 +40,34 @@ class VulkanRenderer final : public Renderer {
   // Modules by name, each in its place: buildings before the ground (without a prepass they
   // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
   void setCity(const CityMesh& mesh) override {
-    GpuContext& gpu = frame_->gpuContext();
-    city_min_ = mesh.bounds_min;
-    city_max_ = mesh.bounds_max;
-    frame_->replaceModule("buildings", createBuildingsModule(gpu, mesh));
-    if (!has_terrain_) replaceFlatGround();
+    beginCity();
+    appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size()});
+  }
+
+  void beginCity() override {
+    auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag");
+    buildings_ = module.get();
+    frame_->replaceModule("buildings", std::move(module));
+    city_min_ = glm::vec3(std::numeric_limits<float>::max());
+    city_max_ = glm::vec3(-std::numeric_limits<float>::max());
+    ground_stale_ = true;
+  }
+
+  void appendCity(const CityMesh& mesh, const CityMeshRange& range) override {
+    if (!buildings_) beginCity();
+    const std::span<const CityVertex> vertices(mesh.vertices.data() + range.first_vertex,
+                                               range.vertex_count);
+    // Each piece is its own vertex buffer, so its indices are rebased onto it.
+    std::vector<uint32_t> indices(range.index_count);
+    const auto base = static_cast<uint32_t>(range.first_vertex);
+    for (std::size_t i = 0; i < range.index_count; ++i)
+      indices[i] = mesh.indices[range.first_index + i] - base;
+    buildings_->append(vertices, indices);
+    for (const CityVertex& v : vertices) {
+      city_min_ = glm::min(city_min_, v.position);
+      city_max_ = glm::max(city_max_, v.position);
+    }
+    ground_stale_ = true;
   }
 
   void setGround(const GroundScene& ground) override {
@@ -63,6 +90,9 @@ class VulkanRenderer final : public Renderer {
   }
 
   FrameResult render(const Camera& camera, const FrameOptions& options) override {
+    // The flat quad is sized once the city stopped growing, not once per streamed piece.
+    if (ground_stale_ && !has_terrain_) replaceFlatGround();
+    ground_stale_ = false;
     return frame_->render(camera, options);
   }
 
@@ -71,13 +101,17 @@ class VulkanRenderer final : public Renderer {
  private:
   // The flat quad covers the city and its ground layers (which reach beyond the buildings).
   void replaceFlatGround() {
-    const glm::vec3 lo = has_layers_ ? glm::min(city_min_, layers_min_) : city_min_;
-    const glm::vec3 hi = has_layers_ ? glm::max(city_max_, layers_max_) : city_max_;
+    const bool has_city = city_min_.x <= city_max_.x;  // an empty city has inverted bounds
+    const glm::vec3 city_lo = has_city ? city_min_ : glm::vec3(0), city_hi = has_city ? city_max_ : glm::vec3(0);
+    const glm::vec3 lo = has_layers_ ? glm::min(city_lo, layers_min_) : city_lo;
+    const glm::vec3 hi = has_layers_ ? glm::max(city_hi, layers_max_) : city_hi;
     frame_->replaceModule("ground", createGroundModule(frame_->gpuContext(), lo, hi));
   }
 
   std::unique_ptr<VulkanContext> context_;
   std::unique_ptr<FramePipeline> frame_;
+  StaticMeshModule* buildings_ = nullptr;  // owned by frame_
+  bool ground_stale_ = false;
   bool has_terrain_ = false;
   bool has_layers_ = false;
   glm::vec3 city_min_{0}, city_max_{0};

@@ -75,6 +75,11 @@ class Renderer {
   // Builds the buildings module and, unless setGround gave terrain, a flat ground quad sized
   // to the city's bounds.
   virtual void setCity(const CityMesh& mesh) = 0;
+  // Streaming form of setCity: beginCity() drops the current city, then each appendCity()
+  // uploads one range of `mesh` (whole buildings, as buildCity's chunk sink reports them) through
+  // the staging ring without waiting, while the caller goes on generating the rest.
+  virtual void beginCity() = 0;
+  virtual void appendCity(const CityMesh& mesh, const CityMeshRange& range) = 0;
   // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;

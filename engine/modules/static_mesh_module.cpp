@@ -1,23 +1,26 @@
 #include "engine/modules/static_mesh_module.hpp"
 
+#include <vector>
+
 #include "engine/device.hpp"
 #include "engine/modules/mesh_buffers.hpp"
 
 namespace polis {
 namespace {
 
-class StaticMeshModule final : public RenderModule {
+class StaticMeshModuleImpl final : public StaticMeshModule {
  public:
-  StaticMeshModule(GpuContext& gpu, const char* name, const char* fragment_shader,
-                   std::span<const CityVertex> vertices, std::span<const uint32_t> indices)
-      : gpu_(gpu),
-        name_(name),
-        pipelines_(createCityVertexPipelines(gpu, fragment_shader)),
-        mesh_(uploadMesh(gpu, vertices, indices)) {}
+  StaticMeshModuleImpl(GpuContext& gpu, const char* name, const char* fragment_shader)
+      : gpu_(gpu), name_(name), pipelines_(createCityVertexPipelines(gpu, fragment_shader)) {}
 
-  ~StaticMeshModule() override {
-    destroyMeshBuffers(gpu_.allocator, mesh_);
+  ~StaticMeshModuleImpl() override {
+    for (MeshBuffers& piece : pieces_) destroyMeshBuffers(gpu_.allocator, piece);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+  }
+
+  void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices) override {
+    if (indices.empty()) return;
+    pieces_.push_back(uploadMesh(gpu_, vertices, indices));
   }
 
   const char* name() const override { return name_; }
@@ -26,25 +29,27 @@ class StaticMeshModule final : public RenderModule {
 
  private:
   void draw(PassContext& pass) {
-    if (mesh_.index_count == 0) return;
+    if (pieces_.empty()) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
-    drawMesh(pass.command_buffer, mesh_);
+    for (const MeshBuffers& piece : pieces_) drawMesh(pass.command_buffer, piece);
   }
 
   GpuContext& gpu_;
   const char* name_;
   PassPipelines pipelines_;
-  MeshBuffers mesh_;
+  std::vector<MeshBuffers> pieces_;
 };
 
 }  // namespace
 
-std::unique_ptr<RenderModule> createStaticMeshModule(GpuContext& gpu, const char* name,
-                                                     const char* fragment_shader,
-                                                     std::span<const CityVertex> vertices,
-                                                     std::span<const uint32_t> indices) {
-  return std::make_unique<StaticMeshModule>(gpu, name, fragment_shader, vertices, indices);
+std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
+                                                         const char* fragment_shader,
+                                                         std::span<const CityVertex> vertices,
+                                                         std::span<const uint32_t> indices) {
+  auto module = std::make_unique<StaticMeshModuleImpl>(gpu, name, fragment_shader);
+  module->append(vertices, indices);
+  return module;
 }
 
 }  // namespace polis

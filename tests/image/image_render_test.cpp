@@ -112,6 +112,39 @@ TEST(ImageRender, BlockWithCourtyardPartsAndColours) {
   expectGolden("block_birdseye", r);
 }
 
+// Buildings streamed into device buffers in small pieces while they are generated draw exactly
+// what one upload of the finished mesh draws.
+TEST(ImageRender, StreamedCityMatchesOneUpload) {
+  const SourceArgs source{.scene = scenePath("block")};
+  int exit_code = 0;
+  auto session = openSession(source, exit_code);
+  ASSERT_TRUE(session);
+  const auto camera = resolveCamera(source, *session);
+  ASSERT_TRUE(camera);
+  FrameOptions options;
+  options.width = 192;
+  options.height = 144;
+
+  auto whole = Renderer::create({.validate = true, .gpu_name = {}});
+  whole->setCity(session->city.mesh);
+  const FrameResult expected = whole->render(*camera, options);
+
+  auto streamed = Renderer::create({.validate = true, .gpu_name = {}});
+  streamed->beginCity();
+  Diagnostics diagnostics;
+  std::size_t pieces = 0;
+  buildCity(session->city.import.buildings, "block", diagnostics, nullptr, nullptr,
+            [&](const CityMesh& mesh, const CityMeshRange& range) {
+              streamed->appendCity(mesh, range);
+              ++pieces;
+            },
+            2);
+  const FrameResult actual = streamed->render(*camera, options);
+  EXPECT_GE(pieces, 4u);
+  EXPECT_EQ(actual.rgba, expected.rgba);
+  EXPECT_EQ(whole->validationMessageCount() + streamed->validationMessageCount(), 0u);
+}
+
 TEST(ImageRender, BadInputWarnsPerElementAndRendersTheRest) {
   Rendered r = renderScene({.scene = scenePath("bad_input")}, 256, 192);
   ASSERT_TRUE(r.session);
