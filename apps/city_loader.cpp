@@ -147,9 +147,9 @@ std::string generationSummary(const LoadedCity& city) {
   const int n = std::snprintf(
       line, sizeof line,
       "generated: %zu buildings, %zu heights estimated from neighbours, roofs inferred: "
-      "%zu gabled, %zu hipped; %zu roof fallbacks\n",
+      "%zu gabled (%zu terraced), %zu hipped; %zu roof fallbacks\n",
       city.mesh.buildings.size(), city.estimated_heights, city.inferred_roofs.gabled,
-      city.inferred_roofs.hipped, city.stats.roof_fallbacks);
+      city.inferred_roofs.terraced, city.inferred_roofs.hipped, city.stats.roof_fallbacks);
   const bool flat = !city.terrain || city.terrain->isFlat();
   std::snprintf(line + n, sizeof line - n,
                 "generated in %.2f s: terrain %s %.2f s, then buildings %.2f s beside ground "

@@ -38,3 +38,29 @@ TEST(RoofInference, CommercialTallTinyHugePartsAndCourtyardsStayFlat) {
 
 }  // namespace
 }  // namespace polis
+
+namespace polis {
+namespace {
+
+BuildingRecord boxAt(double x0, double w, double d) {
+  BuildingRecord r;
+  r.building_type = "house";
+  r.polygons.push_back({{{x0, 0}, {x0 + w, 0}, {x0 + w, d}, {x0, d}}, {}});
+  return r;
+}
+
+TEST(RoofInference, TerracedHousesTurnTheirRidgeAlongTheStreet) {
+  // Three 6 m wide, 12 m deep houses in a row sharing their long side walls, and one detached.
+  std::vector<BuildingRecord> records{boxAt(0, 6, 12), boxAt(6, 6, 12), boxAt(12, 6, 12),
+                                      boxAt(40, 6, 12)};
+  const auto stats = inferMissingRoofShapes(records);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(records[i].roof_shape, "gabled");
+    EXPECT_EQ(records[i].roof_orientation, RoofOrientation::Across) << i;
+  }
+  EXPECT_EQ(records[3].roof_orientation, RoofOrientation::Unspecified);
+  EXPECT_EQ(stats.terraced, 3u);
+}
+
+}  // namespace
+}  // namespace polis
