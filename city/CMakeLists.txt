@@ -13,6 +13,8 @@ add_library(polis_city STATIC
   roof_profile.cpp
   roof_skeleton.cpp
   roof_round.cpp
+  vegetation.cpp
+  tree_mesh.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)

@@ -18,6 +18,7 @@ add_library(polis_importers STATIC
   osm_building_handler.cpp
   street_tags.cpp
   osm_street_handler.cpp
+  osm_tree_handler.cpp
   osm_import.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
@@ -35,3 +36,8 @@ target_sources(polis_importers PRIVATE
   dem_writer.cpp
 )
 target_link_libraries(polis_importers PRIVATE GDAL::GDAL)
+
+# glTF models (tree meshes) through Debian's shared tinygltf; private to importers/.
+find_package(TinyGLTF CONFIG REQUIRED)
+target_sources(polis_importers PRIVATE gltf_model.cpp)
+target_link_libraries(polis_importers PRIVATE TinyGLTF::TinyGLTF)

@@ -15,6 +15,7 @@
 #include "importers/diagnostics.hpp"
 #include "importers/local_frame.hpp"
 #include "importers/street_record.hpp"
+#include "importers/tree_record.hpp"
 
 namespace polis {
 
@@ -45,6 +46,8 @@ struct OsmImportResult {
   std::vector<StreetNode> street_nodes;   // every node a street uses; StreetWay::nodes index it
   std::vector<AreaRecord> areas;          // land use, natural, leisure, parking, water areas
   std::vector<WaterwayRecord> waterways;  // river, stream, canal, ditch, drain lines
+  std::vector<TreeRecord> trees;          // natural=tree nodes
+  std::vector<TreeRowRecord> tree_rows;   // natural=tree_row ways
   double parse_seconds = 0;
   bool truncated = false;  // the reader hit an error and stopped early
 };

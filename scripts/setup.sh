@@ -17,6 +17,8 @@ packages=(
   # images, text, windowing, config, CLI, tests
   libopenimageio-dev openimageio-tools libstb-dev libglfw3-dev
   libtomlplusplus-dev libcli11-dev libgtest-dev nlohmann-json3-dev
+  # glTF models (trees)
+  libtinygltf-dev
 )
 
 missing=()

@@ -1,0 +1,69 @@
+#include "importers/gltf_model.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
+
+namespace polis {
+namespace {
+
+const std::filesystem::path kModels =
+    std::filesystem::path(POLIS_SOURCE_DIR) / "../shared/data/models/kenney-cc0/retro_urban_kit";
+
+// Kenney's trees are alpha-blended picture cards: loaded, but flagged.
+TEST(GltfModel, FlagsAlphaCardTrees) {
+  const auto file = kModels / "tree-large.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  Diagnostics diagnostics;
+  const auto mesh = loadGltfModel(file, diagnostics);
+  ASSERT_TRUE(mesh);
+  EXPECT_TRUE(mesh->uses_alpha);
+  EXPECT_EQ(mesh->indices.size() % 3, 0u);
+}
+
+// The park tree's planter is solid geometry with palette textures (tiles, dirt).
+TEST(GltfModel, LoadsKenneyModelWithPaletteColours) {
+  const auto file = kModels / "tree-park-large.glb";
+  if (!std::filesystem::exists(file)) GTEST_SKIP() << "no " << file;
+  Diagnostics diagnostics;
+  auto mesh = loadGltfModel(file, diagnostics);
+  ASSERT_TRUE(mesh) << diagnostics.count();
+  EXPECT_EQ(diagnostics.count(), 0u);
+  EXPECT_GT(mesh->indices.size(), 36u);
+  EXPECT_EQ(mesh->indices.size() % 3, 0u);
+  EXPECT_EQ(mesh->normals.size(), mesh->positions.size());
+  EXPECT_EQ(mesh->colours.size(), mesh->positions.size());
+  // Kenney's kits are about one unit tall.
+  const glm::vec3 size = mesh->bounds_max - mesh->bounds_min;
+  EXPECT_GT(size.y, 0.2f);
+  EXPECT_LT(size.y, 10.0f);
+  bool varied = false;
+  for (const glm::vec3& c : mesh->colours) {
+    EXPECT_TRUE(c.r >= 0 && c.r <= 1 && c.g >= 0 && c.g <= 1 && c.b >= 0 && c.b <= 1);
+    if (glm::any(glm::greaterThan(glm::abs(c - mesh->colours.front()), glm::vec3(0.02f))))
+      varied = true;
+  }
+  EXPECT_TRUE(varied) << "palette texture not sampled: every vertex has the same colour";
+
+  normalizeModelUpright(*mesh);
+  EXPECT_NEAR(mesh->bounds_min.z, 0.0f, 1e-5);
+  EXPECT_NEAR(mesh->bounds_max.z, 1.0f, 1e-5);
+  for (uint32_t i : mesh->indices) ASSERT_LT(i, mesh->positions.size());
+}
+
+TEST(GltfModel, MissingOrBadFileWarns) {
+  Diagnostics diagnostics;
+  EXPECT_FALSE(loadGltfModel("/nonexistent/tree.glb", diagnostics));
+  const auto bad = std::filesystem::temp_directory_path() / "polis_bad_model.glb";
+  std::ofstream(bad) << "not a glb";
+  EXPECT_FALSE(loadGltfModel(bad, diagnostics));
+  std::filesystem::remove(bad);
+  EXPECT_EQ(diagnostics.count("bad-model"), 2u);
+}
+
+}  // namespace
+}  // namespace polis
