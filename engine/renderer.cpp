@@ -13,6 +13,7 @@
 #include "engine/staging.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/instanced_module.hpp"
 #include "engine/modules/static_mesh_module.hpp"
 #include "engine/modules/terrain_module.hpp"
 #include "engine/vulkan_context.hpp"
@@ -87,6 +88,12 @@ class VulkanRenderer final : public Renderer {
     }
     frame_->replaceModule("ground layers",
                           has_layers_ ? createGroundLayersModule(gpu, *ground.layers) : nullptr);
+  }
+
+  void setInstances(std::span<const InstancedMesh> meshes) override {
+    frame_->replaceModule("trees", meshes.empty() ? nullptr
+                                                  : createInstancedModule(frame_->gpuContext(),
+                                                                          "trees", meshes));
   }
 
   FrameResult render(const Camera& camera, const FrameOptions& options) override {

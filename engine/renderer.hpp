@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -64,6 +65,23 @@ struct GroundScene {
   const GroundMesh* layers = nullptr;
 };
 
+// One placed copy of an instanced model.
+struct InstancePlacement {
+  glm::vec3 position{0};       // local metres: where the model's origin (its base) goes
+  float height_m = 1;          // vertical scale
+  float horizontal_scale_m = 1;  // scale across
+  float rotation_rad = 0;      // about +Z
+};
+
+// A model drawn many times (trees): CityVertex geometry normalised to a base at the origin,
+// 1 unit tall, Z-up; facade_uv and building are ignored. The spans need only stay valid during
+// Renderer::setInstances.
+struct InstancedMesh {
+  std::span<const CityVertex> vertices;
+  std::span<const uint32_t> indices;
+  std::span<const InstancePlacement> instances;
+};
+
 class Renderer {
  public:
   // Aborts with a message on failure (no usable device, validation requested but missing).
@@ -83,6 +101,9 @@ class Renderer {
   // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;
+  // Replaces every instanced model (trees) with `meshes`: one instanced draw per mesh in the
+  // depth and colour passes. An empty span removes them. Uploads like setCity.
+  virtual void setInstances(std::span<const InstancedMesh> meshes) = 0;
   virtual FrameResult render(const Camera& camera, const FrameOptions& options) = 0;
   // Host wait until every staged upload has reached device memory. Frames never need it (they
   // wait on the GPU); benchmarks call it to time "imported to GPU-resident".

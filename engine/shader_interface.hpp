@@ -8,6 +8,7 @@
 
 #include "city/city_mesh.hpp"
 #include "shaders/shared/frame_data.h"
+#include "shaders/shared/instance_layout.h"
 #include "shaders/shared/vertex_layout.h"
 
 namespace polis {
@@ -25,6 +26,9 @@ static_assert(offsetof(gpu::FrameUniforms, flags) == 176);
 static_assert(sizeof(gpu::FrameCounters) == 16);
 static_assert(offsetof(gpu::FrameCounters, shaded_fragments) == 0);
 
+static_assert(sizeof(gpu::InstanceData) == 32);
+static_assert(offsetof(gpu::InstanceData, shape) == 16);
+
 static_assert(sizeof(CityVertex) == 48);
 static_assert(sizeof(CityVertex) == gpu::kVertexStride);
 static_assert(offsetof(CityVertex, position) == gpu::kVertexPositionOffset);
@@ -40,5 +44,8 @@ struct VertexInput {
 
 // CityVertex in binding 0, locations as in vertex_layout.h.
 VertexInput cityVertexInput();
+// CityVertex position, normal and colour at binding 0 plus gpu::InstanceData at
+// gpu::kInstanceBinding, stepped per instance (shaders/instanced.vert).
+VertexInput instancedVertexInput();
 
 }  // namespace polis
