@@ -16,6 +16,7 @@ add_library(polis_app STATIC
   render_command.cpp
   scene.cpp
   session.cpp
+  tree_models.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -134,6 +134,18 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
                         city.terrain.get(), city_options.on_building_chunk);
   city.geometry_seconds = secondsSince(geometry_start);
 
+  if (city_options.trees) {
+    const auto trees_start = Clock::now();
+    const Terrain* terrain = city.terrain.get();
+    GroundHeightFn ground_height;
+    if (!terrain->isFlat())
+      ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
+    city.trees = placeVegetation(city.import.trees, city.import.tree_rows, city.import.areas, {},
+                                 ground_height, &city.tree_stats);
+    if (!city.trees.empty()) city.tree_models = loadTreeModels(city_options.scene_dir, diagnostics);
+    city.trees_seconds = secondsSince(trees_start);
+  }
+
   if (ground.valid()) {
     std::tie(city.ground, city.ground_seconds) = ground.get();
     for (const Diagnostic& d : ground_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
@@ -156,7 +168,16 @@ std::string generationSummary(const LoadedCity& city) {
                 "layers %.2f s (%zu triangles)\n",
                 city.generation_seconds, flat ? "flat" : "from DEM", city.terrain_seconds,
                 city.geometry_seconds, city.ground_seconds, city.ground.indices.size() / 3);
-  return line;
+  std::string summary = line;
+  if (!city.trees.empty()) {
+    std::snprintf(line, sizeof line,
+                  "trees: %zu (%zu mapped, %zu in rows, %zu in forests%s) in %.2f s\n",
+                  city.trees.size(), city.tree_stats.mapped, city.tree_stats.in_rows,
+                  city.tree_stats.in_forests, city.tree_stats.capped ? ", capped" : "",
+                  city.trees_seconds);
+    summary += line;
+  }
+  return summary;
 }
 
 }  // namespace polis

@@ -12,6 +12,8 @@
 #include "city/height_estimator.hpp"
 #include "city/roof_inference.hpp"
 #include "city/terrain.hpp"
+#include "city/vegetation.hpp"
+#include "apps/tree_models.hpp"
 #include "importers/dem_reader.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/osm_import.hpp"
@@ -32,6 +34,10 @@ struct LoadedCity {
   CityBuildStats stats;
   std::size_t estimated_heights = 0;  // buildings without height/levels, height from neighbours
   RoofInferenceStats inferred_roofs;
+  std::vector<TreeInstance> trees;  // mapped trees, tree rows and forests, on the terrain
+  VegetationStats tree_stats;
+  TreeModelMeshes tree_models;
+  double trees_seconds = 0;     // tree placement and model loading
   double geometry_seconds = 0;  // buildings: heights, roofs, meshes
   double terrain_seconds = 0;   // DEM reading, terrain grid and chunks
   double ground_seconds = 0;    // ground layers, fitted to the terrain (beside the buildings)
@@ -46,6 +52,8 @@ struct CityOptions {
   // city: flat ground and one "dem-no-coverage" notice (loadDemMosaic).
   std::vector<std::filesystem::path> dem_files;
   bool ground_layers = true;  // streets, areas, water, markings (city/ground_layers.hpp)
+  bool trees = true;          // trees, tree rows and forests (city/vegetation.hpp)
+  std::filesystem::path scene_dir;  // where the data lookup starts for the tree models
   // Receives building geometry in pieces while the rest is generated (Renderer::appendCity).
   CityChunkSink on_building_chunk;
 };

@@ -72,6 +72,8 @@ int runRender(const RenderArgs& args) {
 
   renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
 
+  uploadTrees(*renderer, session->city.tree_models, session->city.trees);
+
   FrameOptions options;
   options.width = size->first;
   options.height = size->second;

@@ -216,6 +216,35 @@ TEST(ImageRender, StreetsPrepassShadesEachCoveredPixelOnce) {
   }
 }
 
+// Mapped trees, a tree row and a wood with a clearing, drawn as instanced glTF models that stand
+// on the ground at their tagged heights; the prepass still shades each covered pixel once.
+TEST(ImageRender, TreesBirdsEye) {
+  Rendered r = renderScene({.scene = scenePath("trees")}, 320, 240);
+  ASSERT_TRUE(r.session);
+  const LoadedCity& city = r.session->city;
+  if (city.tree_models.indices[0].empty()) GTEST_SKIP() << "Kenney tree models not found";
+  EXPECT_EQ(city.tree_stats.mapped, 5u);
+  EXPECT_EQ(city.tree_stats.in_rows, 11u);  // 80 m every 8 m
+  EXPECT_GT(city.tree_stats.in_forests, 10u);
+  for (const TreeInstance& tree : city.trees) {
+    // Nothing in the clearing (the multipolygon's inner ring).
+    EXPECT_FALSE(tree.position.x > 28 && tree.position.x < 42 && tree.position.y > 26 &&
+                 tree.position.y < 38);
+  }
+  EXPECT_EQ(r.session->diagnostics.count(), 0u);
+  expectGolden("trees_birdseye", r);
+
+  const PrepassComparison c =
+      renderWithAndWithoutPrepass({.scene = scenePath("trees")}, 256, 192);
+  ASSERT_TRUE(c.ok);
+  const double factor_with = shadedPerCoveredPixel(c.with);
+  std::printf("trees 256x192: colour-pass shading per covered pixel %.3f with prepass, %.3f "
+              "without\n", factor_with, shadedPerCoveredPixel(c.without));
+  EXPECT_LE(factor_with, 1.05);
+  EXPECT_GE(factor_with, 0.99);
+  EXPECT_EQ(c.validation_messages, 0u);
+}
+
 class MonacoImage : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -175,8 +175,28 @@ def streets():
     return osm
 
 
+def trees():
+    """Mapped trees with height, girth and leaf type, a tree row, and a small wood with a
+    clearing (a multipolygon with an inner ring) beside one house."""
+    osm = Osm()
+    osm.way(rect(-25, 20, 14, 10), {"building": "house", "height": "7", "roof:shape": "gabled",
+                                    "roof:height": "3"}, wid=1)
+    osm.node(-10, 0, {"natural": "tree", "height": "14", "leaf_type": "broadleaved"})
+    osm.node(0, 4, {"natural": "tree", "circumference": "0.9"})
+    osm.node(10, -2, {"natural": "tree", "genus": "Pinus", "height": "12"})
+    osm.node(-20, -8, {"natural": "tree", "species": "Picea abies", "height": "6"})
+    osm.node(18, 8, {"natural": "tree"})
+    osm.line([(-40, -20), (40, -20)], {"natural": "tree_row", "height": "9"}, wid=2)
+    outer = osm.way([(15, 15), (55, 15), (55, 50), (15, 50)], {}, wid=3)
+    inner = osm.way([(28, 26), (28, 38), (42, 38), (42, 26)], {}, wid=4)
+    osm.relation(5, [(outer, "outer"), (inner, "inner")], {"type": "multipolygon",
+                                                            "natural": "wood"})
+    return osm
+
+
 if __name__ == "__main__":
     roof_gallery().write("scene_roof_gallery.osm")
     block().write("scene_block.osm")
     bad_input().write("scene_bad_input.osm")
     streets().write("scene_streets.osm")
+    trees().write("scene_trees.osm")

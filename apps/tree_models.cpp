@@ -1,0 +1,61 @@
+#include "apps/tree_models.hpp"
+
+#include "apps/data_paths.hpp"
+#include "city/tree_mesh.hpp"
+#include "importers/gltf_model.hpp"
+
+namespace polis {
+namespace {
+
+// Indexed by TreeModel.
+constexpr std::array<const char*, kTreeModelCount> kModelFiles{
+    "tree-large.glb", "tree-small.glb", "tree-park-large.glb", "tree-pine-large.glb",
+    "tree-pine-small.glb"};
+constexpr const char* kModelDir = "models/kenney-cc0/retro_urban_kit";
+
+}  // namespace
+
+TreeModelMeshes loadTreeModels(const std::filesystem::path& scene_dir, Diagnostics& diagnostics) {
+  TreeModelMeshes models;
+  for (std::size_t kind = 0; kind < kTreeModelCount; ++kind) {
+    const std::filesystem::path name = std::filesystem::path(kModelDir) / kModelFiles[kind];
+    const DataLookup lookup = findDataFile(name, scene_dir);
+    std::optional<ModelMesh> mesh;
+    if (lookup.found) mesh = loadGltfModel(*lookup.found, diagnostics);
+    auto& vertices = models.vertices[kind];
+    if (!mesh || mesh->uses_alpha) {
+      // No model, or one whose shape is an alpha texture: the built-in low-poly tree.
+      TreeMesh built = buildTreeMesh(static_cast<TreeModel>(kind));
+      vertices = std::move(built.vertices);
+      models.indices[kind] = std::move(built.indices);
+      continue;
+    }
+    normalizeModelUpright(*mesh);
+    vertices.reserve(mesh->positions.size());
+    for (std::size_t i = 0; i < mesh->positions.size(); ++i)
+      vertices.push_back({mesh->positions[i], mesh->normals[i], mesh->colours[i], glm::vec2(-1), 0});
+    models.indices[kind] = std::move(mesh->indices);
+  }
+  return models;
+}
+
+void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
+                 const std::vector<TreeInstance>& trees) {
+  std::array<std::vector<InstancePlacement>, kTreeModelCount> placements;
+  for (const TreeInstance& tree : trees) {
+    InstancePlacement p;
+    p.position = tree.position;
+    p.height_m = tree.height_m;
+    p.horizontal_scale_m = tree.height_m * tree.crown_scale;
+    p.rotation_rad = tree.rotation_rad;
+    placements[static_cast<std::size_t>(tree.model)].push_back(p);
+  }
+  std::vector<InstancedMesh> meshes;
+  for (std::size_t kind = 0; kind < kTreeModelCount; ++kind) {
+    if (models.indices[kind].empty() || placements[kind].empty()) continue;
+    meshes.push_back({models.vertices[kind], models.indices[kind], placements[kind]});
+  }
+  renderer.setInstances(meshes);
+}
+
+}  // namespace polis
