@@ -127,6 +127,24 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
     });
   }
 
+  Diagnostics tree_diagnostics;
+  // Trees beside the buildings too: they read areas and the terrain, write only their own.
+  std::future<double> trees;
+  if (city_options.trees) {
+    trees = std::async(std::launch::async, [&] {
+      const auto trees_start = Clock::now();
+      const Terrain* terrain = city.terrain.get();
+      GroundHeightFn ground_height;
+      if (!terrain->isFlat())
+        ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
+      city.trees = placeVegetation(city.import.trees, city.import.tree_rows, city.import.areas,
+                                   {}, ground_height, &city.tree_stats);
+      if (!city.trees.empty())
+        city.tree_models = loadTreeModels(city_options.scene_dir, tree_diagnostics);
+      return secondsSince(trees_start);
+    });
+  }
+
   const auto geometry_start = Clock::now();
   city.estimated_heights = estimateMissingHeights(city.import.buildings);
   if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
@@ -134,18 +152,10 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
                         city.terrain.get(), city_options.on_building_chunk);
   city.geometry_seconds = secondsSince(geometry_start);
 
-  if (city_options.trees) {
-    const auto trees_start = Clock::now();
-    const Terrain* terrain = city.terrain.get();
-    GroundHeightFn ground_height;
-    if (!terrain->isFlat())
-      ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
-    city.trees = placeVegetation(city.import.trees, city.import.tree_rows, city.import.areas, {},
-                                 ground_height, &city.tree_stats);
-    if (!city.trees.empty()) city.tree_models = loadTreeModels(city_options.scene_dir, diagnostics);
-    city.trees_seconds = secondsSince(trees_start);
+  if (trees.valid()) {
+    city.trees_seconds = trees.get();
+    for (const Diagnostic& d : tree_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
   }
-
   if (ground.valid()) {
     std::tie(city.ground, city.ground_seconds) = ground.get();
     for (const Diagnostic& d : ground_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);

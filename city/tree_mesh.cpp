@@ -9,8 +9,8 @@ namespace polis {
 namespace {
 
 // Few segments: thousands of trees are drawn, and at city distances a crown is a few pixels.
-constexpr int kSegments = 8;
-constexpr int kCrownRings = 5;
+constexpr int kSegments = 6;
+constexpr int kCrownRings = 4;
 const glm::vec3 kBark(0.22f, 0.15f, 0.09f);
 
 struct Shape {
