@@ -17,6 +17,7 @@ add_library(polis_app STATIC
   scene.cpp
   session.cpp
   tree_models.cpp
+  furniture_models.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -72,7 +72,7 @@ int runBench(const BenchArgs& args) {
   renderer->finishUploads();
   const auto t1 = std::chrono::steady_clock::now();
   renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
-  uploadTrees(*renderer, session->city.tree_models, session->city.trees);
+  uploadInstances(*renderer, session->city);
   renderer->finishUploads();
   const auto t2 = std::chrono::steady_clock::now();
   const double upload_buildings_s = std::chrono::duration<double>(t1 - t0).count();

@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 #include <limits>
 
+#include "apps/data_paths.hpp"
 #include "city/terrain_drape.hpp"
 
 namespace polis {
@@ -145,6 +146,29 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
     });
   }
 
+  Diagnostics furniture_diagnostics;
+  // Furniture beside the buildings as well: it reads streets and the terrain.
+  std::future<double> furniture;
+  if (city_options.furniture && !city.import.furniture.empty()) {
+    furniture = std::async(std::launch::async, [&] {
+      const auto furniture_start = Clock::now();
+      const Terrain* terrain = city.terrain.get();
+      GroundHeightFn ground_height;
+      if (!terrain->isFlat())
+        ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
+      const DataLookup lookup = findDataFile(kFurnitureCatalogueName, city_options.scene_dir);
+      const FurnitureCatalogue catalogue =
+          lookup.found ? loadFurnitureCatalogue(*lookup.found, furniture_diagnostics)
+                       : defaultFurnitureCatalogue();
+      city.furniture = placeFurniture(city.import.furniture, city.import.streets,
+                                      city.import.street_nodes, catalogue.styles, ground_height,
+                                      &city.furniture_stats);
+      city.furniture_models =
+          loadFurnitureModels(catalogue, city_options.scene_dir, furniture_diagnostics);
+      return secondsSince(furniture_start);
+    });
+  }
+
   const auto geometry_start = Clock::now();
   city.estimated_heights = estimateMissingHeights(city.import.buildings);
   if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
@@ -155,6 +179,11 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
   if (trees.valid()) {
     city.trees_seconds = trees.get();
     for (const Diagnostic& d : tree_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
+  }
+  if (furniture.valid()) {
+    city.furniture_seconds = furniture.get();
+    for (const Diagnostic& d : furniture_diagnostics.all())
+      diagnostics.warn(d.kind, d.where, d.message);
   }
   if (ground.valid()) {
     std::tie(city.ground, city.ground_seconds) = ground.get();
@@ -187,7 +216,24 @@ std::string generationSummary(const LoadedCity& city) {
                   city.trees_seconds);
     summary += line;
   }
+  if (!city.furniture.empty()) {
+    summary += "furniture: " + std::to_string(city.furniture.size()) + " (";
+    bool first = true;
+    for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind) {
+      if (city.furniture_stats.per_kind[kind] == 0) continue;
+      summary += (first ? "" : ", ") + std::to_string(city.furniture_stats.per_kind[kind]) + " " +
+                 std::string(kFurnitureKindNames[kind]);
+      first = false;
+    }
+    std::snprintf(line, sizeof line, ") in %.2f s\n", city.furniture_seconds);
+    summary += line;
+  }
   return summary;
+}
+
+void uploadInstances(Renderer& renderer, const LoadedCity& city) {
+  const FurnitureDraws furniture = furnitureDraws(city.furniture_models, city.furniture);
+  uploadTrees(renderer, city.tree_models, city.trees, furniture.meshes);
 }
 
 }  // namespace polis

@@ -13,7 +13,9 @@
 #include "city/roof_inference.hpp"
 #include "city/terrain.hpp"
 #include "city/vegetation.hpp"
+#include "apps/furniture_models.hpp"
 #include "apps/tree_models.hpp"
+#include "city/street_furniture.hpp"
 #include "importers/dem_reader.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/osm_import.hpp"
@@ -38,6 +40,10 @@ struct LoadedCity {
   VegetationStats tree_stats;
   TreeModelMeshes tree_models;
   double trees_seconds = 0;     // tree placement and model loading
+  std::vector<FurnitureInstance> furniture;  // lamps, signals, benches, ... on the terrain
+  FurnitureStats furniture_stats;
+  FurnitureModelMeshes furniture_models;
+  double furniture_seconds = 0;  // catalogue, placement and model loading
   double geometry_seconds = 0;  // buildings: heights, roofs, meshes
   double terrain_seconds = 0;   // DEM reading, terrain grid and chunks
   double ground_seconds = 0;    // ground layers, fitted to the terrain (beside the buildings)
@@ -53,6 +59,7 @@ struct CityOptions {
   std::vector<std::filesystem::path> dem_files;
   bool ground_layers = true;  // streets, areas, water, markings (city/ground_layers.hpp)
   bool trees = true;          // trees, tree rows and forests (city/vegetation.hpp)
+  bool furniture = true;      // street furniture (city/street_furniture.hpp)
   std::filesystem::path scene_dir;  // where the data lookup starts for the tree models
   // Receives building geometry in pieces while the rest is generated (Renderer::appendCity).
   CityChunkSink on_building_chunk;
@@ -67,5 +74,8 @@ LocalBounds cityExtent(const OsmImportResult& import);
 
 // One line: estimated heights and inferred roofs; a second: terrain and ground timings.
 std::string generationSummary(const LoadedCity& city);
+
+// The city's trees and street furniture to the renderer, in one setInstances call.
+void uploadInstances(Renderer& renderer, const LoadedCity& city);
 
 }  // namespace polis

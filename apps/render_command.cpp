@@ -72,7 +72,7 @@ int runRender(const RenderArgs& args) {
 
   renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
 
-  uploadTrees(*renderer, session->city.tree_models, session->city.trees);
+  uploadInstances(*renderer, session->city);
 
   FrameOptions options;
   options.width = size->first;

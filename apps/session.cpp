@@ -48,6 +48,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
   city_options.infer_roofs = !args.no_roof_inference;
   city_options.ground_layers = !args.buildings_only;
   city_options.trees = !args.buildings_only;
+  city_options.furniture = !args.buildings_only;
   city_options.scene_dir = scene_dir;
   city_options.on_building_chunk = on_building_chunk;
   for (const auto& dem : session->scene.dem) {
@@ -79,7 +80,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
 void uploadCity(Renderer& renderer, const LoadedCity& city) {
   renderer.setCity(city.mesh);
   renderer.setGround({&city.terrain_chunks, &city.ground});
-  uploadTrees(renderer, city.tree_models, city.trees);
+  uploadInstances(renderer, city);
 }
 
 Camera toLocalCamera(const GeoCamera& geo, const LocalFrame& frame, const Terrain* terrain) {

@@ -40,7 +40,7 @@ TreeModelMeshes loadTreeModels(const std::filesystem::path& scene_dir, Diagnosti
 }
 
 void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
-                 const std::vector<TreeInstance>& trees) {
+                 const std::vector<TreeInstance>& trees, std::span<const InstancedMesh> also) {
   std::array<std::vector<InstancePlacement>, kTreeModelCount> placements;
   for (const TreeInstance& tree : trees) {
     InstancePlacement p;
@@ -55,6 +55,7 @@ void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
     if (models.indices[kind].empty() || placements[kind].empty()) continue;
     meshes.push_back({models.vertices[kind], models.indices[kind], placements[kind]});
   }
+  meshes.insert(meshes.end(), also.begin(), also.end());
   renderer.setInstances(meshes);
 }
 

@@ -3,6 +3,7 @@
 // OSM file, and the upload of a city's tree instances as one instanced mesh per model.
 #include <array>
 #include <filesystem>
+#include <span>
 #include <vector>
 
 #include "city/city_mesh.hpp"
@@ -23,8 +24,9 @@ struct TreeModelMeshes {
 
 TreeModelMeshes loadTreeModels(const std::filesystem::path& scene_dir, Diagnostics& diagnostics);
 
-// Replaces the renderer's instanced trees with `trees` drawn with `models`.
+// Replaces the renderer's instanced models with `trees` drawn with `models`, and `also` (the
+// street furniture) in the same call.
 void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
-                 const std::vector<TreeInstance>& trees);
+                 const std::vector<TreeInstance>& trees, std::span<const InstancedMesh> also = {});
 
 }  // namespace polis

@@ -15,9 +15,15 @@ add_library(polis_city STATIC
   roof_round.cpp
   vegetation.cpp
   tree_mesh.cpp
+  street_furniture.cpp
+  furniture_mesh.cpp
+  furniture_catalogue.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)
+# The furniture catalogue is TOML, like the scene files.
+find_package(tomlplusplus REQUIRED)
+target_link_libraries(polis_city PRIVATE tomlplusplus::tomlplusplus)
 
 # Terrain ground mesh from DEMs (importers/dem_reader.hpp); ground layers fitted onto it.
 target_sources(polis_city PRIVATE terrain.cpp terrain_drape.cpp)

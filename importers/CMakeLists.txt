@@ -19,6 +19,7 @@ add_library(polis_importers STATIC
   street_tags.cpp
   osm_street_handler.cpp
   osm_tree_handler.cpp
+  osm_furniture_handler.cpp
   osm_import.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})

@@ -30,6 +30,7 @@
 #include "importers/building_parts.hpp"
 #include "importers/osm_building_handler.hpp"
 #include "importers/osm_street_handler.hpp"
+#include "importers/osm_furniture_handler.hpp"
 #include "importers/osm_tree_handler.hpp"
 #include "importers/osm_tags.hpp"
 
@@ -195,6 +196,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   OsmBuildingHandler handler(label, origin, problems, diagnostics);
   OsmStreetHandler streets(label, problems, diagnostics);
   OsmTreeHandler trees(label, diagnostics);
+  OsmFurnitureHandler furniture;
   {
     LocationIndex positive_ids;
     LocationIndex negative_ids;
@@ -210,7 +212,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
       osmium::io::Reader reader{input,
                                 osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
       error = readAll(reader, kFirstPassShare, 1.0, options, [&](osmium::memory::Buffer& buffer) {
-        osmium::apply(buffer, locations, handler, streets, trees, areas);
+        osmium::apply(buffer, locations, handler, streets, trees, furniture, areas);
       });
     } catch (const std::exception& e) {
       error = e.what();
@@ -230,6 +232,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   result.origin = handler.origin().value_or(streets.firstLocation().value_or(GeoPoint{}));
   streets.finish(LocalFrame(result.origin), result);
   trees.finish(LocalFrame(result.origin), result.trees, result.tree_rows);
+  furniture.finish(LocalFrame(result.origin), result.furniture);
   result.parse_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.progress) options.progress(1.0);

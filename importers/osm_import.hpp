@@ -14,6 +14,7 @@
 #include "importers/building_record.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/local_frame.hpp"
+#include "importers/furniture_record.hpp"
 #include "importers/street_record.hpp"
 #include "importers/tree_record.hpp"
 
@@ -48,6 +49,7 @@ struct OsmImportResult {
   std::vector<WaterwayRecord> waterways;  // river, stream, canal, ditch, drain lines
   std::vector<TreeRecord> trees;          // natural=tree nodes
   std::vector<TreeRowRecord> tree_rows;   // natural=tree_row ways
+  std::vector<FurnitureRecord> furniture;  // lamps, signals, benches, ... (furniture_record.hpp)
   double parse_seconds = 0;
   bool truncated = false;  // the reader hit an error and stopped early
 };

@@ -245,6 +245,37 @@ TEST(ImageRender, TreesBirdsEye) {
   EXPECT_EQ(c.validation_messages, 0u);
 }
 
+// Street furniture along an east-west street, at street level: lamps, a bench, a post box, a
+// phone, bollards, a hydrant, signals and bus stops, one instanced draw per kind beside the
+// trees' draws; the prepass still shades each covered pixel once.
+TEST(ImageRender, FurnitureStreetLevel) {
+  Rendered r = renderScene({.scene = scenePath("furniture")}, 320, 240);
+  ASSERT_TRUE(r.session);
+  const LoadedCity& city = r.session->city;
+  ASSERT_EQ(city.furniture.size(), 14u);
+  auto count = [&](FurnitureKind kind) {
+    return city.furniture_stats.per_kind[static_cast<std::size_t>(kind)];
+  };
+  EXPECT_EQ(count(FurnitureKind::StreetLamp), 3u);
+  EXPECT_EQ(count(FurnitureKind::TrafficSignals), 2u);
+  EXPECT_EQ(count(FurnitureKind::Bollard), 2u);
+  EXPECT_EQ(count(FurnitureKind::BusShelter), 1u);
+  EXPECT_EQ(count(FurnitureKind::BusStop), 1u);
+  EXPECT_EQ(city.furniture_stats.without_road, 0u);
+  EXPECT_EQ(r.session->diagnostics.count(), 0u);
+  expectGolden("furniture_street", r);
+
+  const PrepassComparison c =
+      renderWithAndWithoutPrepass({.scene = scenePath("furniture")}, 256, 192);
+  ASSERT_TRUE(c.ok);
+  const double factor_with = shadedPerCoveredPixel(c.with);
+  std::printf("furniture 256x192: colour-pass shading per covered pixel %.3f with prepass, %.3f "
+              "without\n", factor_with, shadedPerCoveredPixel(c.without));
+  EXPECT_LE(factor_with, 1.05);
+  EXPECT_GE(factor_with, 0.99);
+  EXPECT_EQ(c.validation_messages, 0u);
+}
+
 class MonacoImage : public ::testing::Test {
  protected:
   void SetUp() override {

@@ -194,9 +194,33 @@ def trees():
     return osm
 
 
+def furniture():
+    """An east-west street with lamps, a bench, a post box, a phone, a waste basket, bollards, a
+    hydrant, traffic signals (one for the backward direction) and two bus stops, one with a
+    shelter, beside a house."""
+    osm = Osm()
+    osm.way(rect(0, 22, 16, 10), {"building": "house", "height": "8"}, wid=1)
+    osm.line([(-60, 0), (0, 0), (60, 0)], {"highway": "residential", "name": "Teststrasse"}, wid=2)
+    for x in (-24, 0, 24):
+        osm.node(x, 6, {"highway": "street_lamp"})
+    osm.node(-10, 5, {"amenity": "bench"})
+    osm.node(-6, 5, {"amenity": "waste_basket"})
+    osm.node(6, 5, {"amenity": "post_box"})
+    osm.node(10, -6, {"amenity": "telephone"})
+    osm.node(-4, -5, {"barrier": "bollard"})
+    osm.node(-2, -5, {"barrier": "bollard"})
+    osm.node(14, -5, {"emergency": "fire_hydrant"})
+    osm.node(18, 5, {"highway": "traffic_signals", "traffic_signals:direction": "forward"})
+    osm.node(18, -5, {"highway": "traffic_signals", "traffic_signals:direction": "backward"})
+    osm.node(-18, -6, {"highway": "bus_stop", "shelter": "yes"})
+    osm.node(-28, 5, {"highway": "bus_stop"})
+    return osm
+
+
 if __name__ == "__main__":
     roof_gallery().write("scene_roof_gallery.osm")
     block().write("scene_block.osm")
     bad_input().write("scene_bad_input.osm")
     streets().write("scene_streets.osm")
     trees().write("scene_trees.osm")
+    furniture().write("scene_furniture.osm")

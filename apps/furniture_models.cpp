@@ -1,0 +1,55 @@
+#include "apps/furniture_models.hpp"
+
+#include "apps/data_paths.hpp"
+#include "city/furniture_mesh.hpp"
+#include "importers/gltf_model.hpp"
+
+namespace polis {
+
+FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
+                                         const std::filesystem::path& scene_dir,
+                                         Diagnostics& diagnostics) {
+  FurnitureModelMeshes models;
+  for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind) {
+    const std::string& name = catalogue.models[kind];
+    std::optional<ModelMesh> mesh;
+    if (!name.empty() && !name.starts_with(kBuiltinModelPrefix)) {
+      const DataLookup lookup = findDataFile(name, scene_dir);
+      if (lookup.found) mesh = loadGltfModel(*lookup.found, diagnostics);
+    }
+    auto& vertices = models.vertices[kind];
+    if (!mesh || mesh->uses_alpha) {
+      // Built in, or a model that is missing or draws its shape with alpha (no textures here).
+      FurnitureMesh built = buildFurnitureMesh(static_cast<FurnitureKind>(kind));
+      vertices = std::move(built.vertices);
+      models.indices[kind] = std::move(built.indices);
+      continue;
+    }
+    normalizeModelUpright(*mesh);
+    vertices.reserve(mesh->positions.size());
+    for (std::size_t i = 0; i < mesh->positions.size(); ++i)
+      vertices.push_back({mesh->positions[i], mesh->normals[i], mesh->colours[i], glm::vec2(-1), 0});
+    models.indices[kind] = std::move(mesh->indices);
+  }
+  return models;
+}
+
+FurnitureDraws furnitureDraws(const FurnitureModelMeshes& models,
+                              const std::vector<FurnitureInstance>& furniture) {
+  FurnitureDraws draws;
+  for (const FurnitureInstance& f : furniture) {
+    InstancePlacement p;
+    p.position = f.position;
+    p.height_m = f.height_m;
+    p.horizontal_scale_m = f.height_m;  // the model's own proportions
+    p.rotation_rad = f.rotation_rad;
+    draws.placements[static_cast<std::size_t>(f.kind)].push_back(p);
+  }
+  for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind) {
+    if (models.indices[kind].empty() || draws.placements[kind].empty()) continue;
+    draws.meshes.push_back({models.vertices[kind], models.indices[kind], draws.placements[kind]});
+  }
+  return draws;
+}
+
+}  // namespace polis
