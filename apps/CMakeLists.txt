@@ -15,6 +15,7 @@ add_library(polis_app STATIC
   image_output.cpp
   render_command.cpp
   scene.cpp
+  solid_model.cpp
   session.cpp
   tree_models.cpp
   furniture_models.cpp

@@ -1,6 +1,7 @@
 #include "apps/furniture_models.hpp"
 
 #include "apps/data_paths.hpp"
+#include "apps/solid_model.hpp"
 #include "city/furniture_mesh.hpp"
 #include "importers/gltf_model.hpp"
 
@@ -12,24 +13,18 @@ FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
   FurnitureModelMeshes models;
   for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind) {
     const std::string& name = catalogue.models[kind];
-    std::optional<ModelMesh> mesh;
+    bool loaded = false;
     if (!name.empty() && !name.starts_with(kBuiltinModelPrefix)) {
       const DataLookup lookup = findDataFile(name, scene_dir);
-      if (lookup.found) mesh = loadGltfModel(*lookup.found, diagnostics);
+      loaded = lookup.found && loadSolidModel(*lookup.found, diagnostics, models.vertices[kind],
+                                              models.indices[kind]);
     }
-    auto& vertices = models.vertices[kind];
-    if (!mesh || mesh->uses_alpha) {
+    if (!loaded) {
       // Built in, or a model that is missing or draws its shape with alpha (no textures here).
       FurnitureMesh built = buildFurnitureMesh(static_cast<FurnitureKind>(kind));
-      vertices = std::move(built.vertices);
+      models.vertices[kind] = std::move(built.vertices);
       models.indices[kind] = std::move(built.indices);
-      continue;
     }
-    normalizeModelUpright(*mesh);
-    vertices.reserve(mesh->positions.size());
-    for (std::size_t i = 0; i < mesh->positions.size(); ++i)
-      vertices.push_back({mesh->positions[i], mesh->normals[i], mesh->colours[i], glm::vec2(-1), 0});
-    models.indices[kind] = std::move(mesh->indices);
   }
   return models;
 }

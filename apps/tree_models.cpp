@@ -1,6 +1,7 @@
 #include "apps/tree_models.hpp"
 
 #include "apps/data_paths.hpp"
+#include "apps/solid_model.hpp"
 #include "city/tree_mesh.hpp"
 #include "importers/gltf_model.hpp"
 
@@ -20,21 +21,13 @@ TreeModelMeshes loadTreeModels(const std::filesystem::path& scene_dir, Diagnosti
   for (std::size_t kind = 0; kind < kTreeModelCount; ++kind) {
     const std::filesystem::path name = std::filesystem::path(kModelDir) / kModelFiles[kind];
     const DataLookup lookup = findDataFile(name, scene_dir);
-    std::optional<ModelMesh> mesh;
-    if (lookup.found) mesh = loadGltfModel(*lookup.found, diagnostics);
-    auto& vertices = models.vertices[kind];
-    if (!mesh || mesh->uses_alpha) {
+    if (!lookup.found ||
+        !loadSolidModel(*lookup.found, diagnostics, models.vertices[kind], models.indices[kind])) {
       // No model, or one whose shape is an alpha texture: the built-in low-poly tree.
       TreeMesh built = buildTreeMesh(static_cast<TreeModel>(kind));
-      vertices = std::move(built.vertices);
+      models.vertices[kind] = std::move(built.vertices);
       models.indices[kind] = std::move(built.indices);
-      continue;
     }
-    normalizeModelUpright(*mesh);
-    vertices.reserve(mesh->positions.size());
-    for (std::size_t i = 0; i < mesh->positions.size(); ++i)
-      vertices.push_back({mesh->positions[i], mesh->normals[i], mesh->colours[i], glm::vec2(-1), 0});
-    models.indices[kind] = std::move(mesh->indices);
   }
   return models;
 }
