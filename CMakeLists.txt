@@ -21,8 +21,9 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 
 # Targets follow folders; dependencies point one way:
-# apps -> engine, city -> importers -> (libraries)
+# apps -> engine, city -> importers, grammar -> (libraries)
 add_subdirectory(importers)
+add_subdirectory(grammar)
 add_subdirectory(city)
 if(POLIS_WITH_VULKAN)
   add_subdirectory(shaders)

@@ -20,7 +20,7 @@ add_library(polis_city STATIC
   furniture_catalogue.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(polis_city PUBLIC polis_records PRIVATE CGAL::CGAL)
+target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)
 # The furniture catalogue is TOML, like the scene files.
 find_package(tomlplusplus REQUIRED)
 target_link_libraries(polis_city PRIVATE tomlplusplus::tomlplusplus)

@@ -11,6 +11,7 @@
 
 #include "importers/building_record.hpp"
 #include "importers/diagnostics.hpp"
+#include "grammar/facade_attributes.hpp"
 
 namespace polis {
 
@@ -34,6 +35,10 @@ struct FacadeFrame {
   double base_m = 0;     // wall base above ground (min_height)
   uint32_t building = 0;
   float levels = 0;      // floors on this wall (building:levels - building:min_level)
+  glm::vec3 wall_colour{0.8f};  // linear RGB (building:colour or the type's default)
+  uint32_t grammar = 0;  // facade grammar id in the loaded grammar library (0 = default)
+  // Everything the grammar may ask: size, storeys, seed, class, shop, material, entrances.
+  grammar::FacadeAttributes attributes;
 };
 
 struct BuildingDraw {
