@@ -23,6 +23,7 @@ endfunction()
 
 polis_unit_tests(importers polis_importers)
 polis_unit_tests(city polis_city)
+polis_unit_tests(grammar polis_grammar)
 if(POLIS_WITH_VULKAN)
   polis_unit_tests(engine polis_engine)
   add_subdirectory(image)
