@@ -67,6 +67,7 @@ struct Grammar {
   std::vector<NameAt> classes;  // may include "default"
   std::vector<Rule> rules;
   std::vector<Terminal> terminals;
+  std::vector<std::string> broken;  // rules and terminals that failed to parse
 };
 
 struct File {

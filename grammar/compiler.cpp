@@ -3,6 +3,7 @@
 // rejected, suspicious sizes reported, unused rules and terminals warned about.
 #include "grammar/compiler.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -90,14 +91,14 @@ class GrammarLowering {
     for (size_t i = 0; i < m_g.rules.size(); ++i) {
       const auto& body = m_g.rules[i].body;
       if (body.kind == ast::Body::Kind::Ref) {
-        if (!m_rules.count(body.ref) && !m_terminals.count(body.ref))
+        if (!known(body.ref))
           m_sink.error(body.loc, "undefined rule or terminal '" + body.ref + "'");
         continue;
       }
       m_rule_root[i] = lowerBody(m_g.rules[i].body);
       m_ir->nodes[m_rule_root[i].value].rule = m_g.rules[i].name;
     }
-    if (!acyclic || m_sink.errorCount() != errors_before) return std::nullopt;
+    if (!acyclic || !m_g.broken.empty() || m_sink.errorCount() != errors_before) return std::nullopt;
     for (auto& [node, part, name] : m_patches) m_ir->nodes[node].parts[part].child = resolve(name);
     out.ir.root = resolve(m_g.rules[0].name);
     warnUnused();
@@ -284,9 +285,15 @@ class GrammarLowering {
     return id;
   }
 
+  bool known(const std::string& name) const {
+    if (m_rules.count(name) || m_terminals.count(name)) return true;
+    // Already reported as a syntax error; the grammar is dropped anyway.
+    return std::find(m_g.broken.begin(), m_g.broken.end(), name) != m_g.broken.end();
+  }
+
   NodeId lowerChild(const ast::Body& b, NodeId parent, size_t part) {
     if (b.kind != ast::Body::Kind::Ref) return lowerBody(b);
-    if (!m_rules.count(b.ref) && !m_terminals.count(b.ref)) {
+    if (!known(b.ref)) {
       m_sink.error(b.loc, "undefined rule or terminal '" + b.ref + "'");
       return NodeId{};
     }
@@ -376,11 +383,13 @@ class GrammarLowering {
         auto it = kFns.find(e.text);
         if (it == kFns.end()) {
           m_sink.error(e.loc, "unknown function '" + e.text + "' (expected min, max, floor, ceil or abs)");
+          n.op = ExprOp::Attr;  // not a constant: no follow-up "must be positive" error
           return addExpr(n);
         }
         if (e.args.size() != it->second.second) {
           m_sink.error(e.loc, "function '" + e.text + "' takes " + std::to_string(it->second.second) +
                                   " argument(s), found " + std::to_string(e.args.size()));
+          n.op = ExprOp::Attr;
           return addExpr(n);
         }
         n.op = it->second.first;

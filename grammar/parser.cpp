@@ -105,13 +105,12 @@ std::vector<Token> lex(std::string_view s, DiagnosticSink& sink) {
       const std::string_view body = s.substr(i + 1, j - i - 1);
       bool ok = body.size() == 6;
       for (char h : body) ok = ok && hexDigit(h);
-      if (ok) {
-        t.kind = Tok::Colour;
-        t.text = std::string(s.substr(i, j - i));
-        out.push_back(std::move(t));
-      } else {
-        sink.error(loc, "invalid colour '" + std::string(s.substr(i, j - i)) + "' (expected #RRGGBB)");
-      }
+      // A malformed colour still becomes a (black) colour token, so the parser does not
+      // report a second error for the same mistake.
+      t.kind = Tok::Colour;
+      t.text = ok ? std::string(s.substr(i, j - i)) : "#000000";
+      if (!ok) sink.error(loc, "invalid colour '" + std::string(s.substr(i, j - i)) + "' (expected #RRGGBB)");
+      out.push_back(std::move(t));
       advance(j - i);
       continue;
     }
@@ -192,6 +191,8 @@ class Parser {
   Token take() {
     Token t = peek();
     if (m_pos < m_toks.size() - 1) ++m_pos;
+    if (t.kind == Tok::LBrace) ++m_depth;
+    if (t.kind == Tok::RBrace) --m_depth;
     return t;
   }
   bool isWord(std::string_view w, size_t k = 0) const {
@@ -229,22 +230,24 @@ class Parser {
   void skipToGrammar() {
     if (peek().kind != Tok::End) take();
     while (peek().kind != Tok::End && !isWord("grammar")) take();
+    m_depth = 0;
   }
-  // Resume at the next item of the enclosing grammar: `Name ->`, `terminal Name`, the
-  // grammar's closing brace, or a new grammar.
-  void skipToItem() {
-    int depth = 0;
+  // Resume at the next item of the enclosing grammar (whose body is at brace depth
+  // `body_depth`): `Name ->` or `terminal Name {` at any depth, since neither can occur
+  // inside a rule (an unclosed brace must not swallow the rest of the grammar), the
+  // grammar's own closing brace, or a new grammar.
+  void skipToItem(int body_depth) {
     while (peek().kind != Tok::End) {
-      if (isWord("grammar") && peek(1).kind == Tok::Ident) return;
-      if (depth == 0) {
-        if (peek().kind == Tok::Ident && peek(1).kind == Tok::Arrow) return;
-        if (isWord("terminal") && peek(1).kind == Tok::Ident) return;
-        if (peek().kind == Tok::RBrace) return;
+      if (isWord("grammar") && peek(1).kind == Tok::Ident) break;
+      if ((peek().kind == Tok::Ident && peek(1).kind == Tok::Arrow) ||
+          (isWord("terminal") && peek(1).kind == Tok::Ident && peek(2).kind == Tok::LBrace)) {
+        m_depth = body_depth;
+        return;
       }
-      if (peek().kind == Tok::LBrace) ++depth;
-      if (peek().kind == Tok::RBrace) --depth;
+      if (peek().kind == Tok::RBrace && m_depth <= body_depth) return;
       take();
     }
+    m_depth = body_depth;
   }
 
   ast::Grammar grammar() {
@@ -260,12 +263,13 @@ class Parser {
       } while (accept(Tok::Comma));
     }
     expect(Tok::LBrace, "'{'");
+    const int body_depth = m_depth;
     while (peek().kind != Tok::RBrace && peek().kind != Tok::End && !(isWord("grammar") && peek(1).kind == Tok::Ident)) {
       const size_t before = m_pos;
       try {
         item(g);
       } catch (const SyntaxFailure&) {
-        skipToItem();
+        skipToItem(body_depth);
         if (m_pos == before) take();
       }
     }
@@ -274,21 +278,33 @@ class Parser {
   }
 
   void item(ast::Grammar& g) {
+    // A broken item's name is remembered so its uses do not add "undefined" errors.
     if (isWord("terminal")) {
-      g.terminals.push_back(terminal());
+      ast::Terminal t;
+      try {
+        terminal(t);
+      } catch (const SyntaxFailure&) {
+        if (!t.name.empty()) g.broken.push_back(t.name);
+        throw;
+      }
+      g.terminals.push_back(std::move(t));
       return;
     }
     ast::Rule r;
     r.loc = peek().loc;
     r.name = name("rule name or 'terminal'");
-    expect(Tok::Arrow, "'->'");
-    r.body = body();
+    try {
+      expect(Tok::Arrow, "'->'");
+      r.body = body();
+    } catch (const SyntaxFailure&) {
+      g.broken.push_back(r.name);
+      throw;
+    }
     g.rules.push_back(std::move(r));
   }
 
-  ast::Terminal terminal() {
+  void terminal(ast::Terminal& t) {
     take();
-    ast::Terminal t;
     t.loc = peek().loc;
     t.name = name("terminal name");
     expect(Tok::LBrace, "'{'");
@@ -333,7 +349,6 @@ class Parser {
       }
       expect(Tok::Semi, "';'");
     }
-    return t;
   }
 
   struct Nest {
@@ -529,6 +544,7 @@ class Parser {
   std::vector<Token> m_toks;
   size_t m_pos = 0;
   int m_nesting = 0;
+  int m_depth = 0;  // braces taken minus braces closed
   DiagnosticSink& m_sink;
 };
 
