@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "apps/data_paths.hpp"
+#include "apps/tile_streamer.hpp"
 #include "city/terrain_drape.hpp"
 
 namespace polis {
@@ -52,10 +53,7 @@ constexpr double kSeaLevelToleranceM = 1.0;
 // Terrain over the city plus kTerrainMarginM, grown to whole chunks: then every grid cell is
 // whole, and the ground layers cut along its lines lie exactly on it (city/terrain_drape.hpp).
 LocalBounds terrainExtent(const OsmImportResult& import, const TerrainOptions& options) {
-  const LocalBounds city = cityExtent(import).expanded(kTerrainMarginM);
-  const double chunk = options.chunk_size_m;
-  return {{std::floor(city.min.x / chunk) * chunk, std::floor(city.min.y / chunk) * chunk},
-          {std::ceil(city.max.x / chunk) * chunk, std::ceil(city.max.y / chunk) * chunk}};
+  return terrainExtentFor(cityExtent(import), options);
 }
 
 GroundMesh buildGround(const OsmImportResult& import, const Terrain& terrain,
@@ -90,18 +88,16 @@ LocalBounds cityExtent(const OsmImportResult& import) {
   return {lo, hi};
 }
 
-LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
-                    Diagnostics& diagnostics, const CityOptions& city_options) {
-  LoadedCity city;
-  {
-    ProgressLine progress("importing " + osm.filename().string());
-    OsmImportOptions options;
-    options.origin = origin;
-    options.progress = [&](double f) { progress.update(f); };
-    city.import = importOsmBuildings(osm, options, diagnostics);
-  }
-  const auto start = Clock::now();
+LocalBounds terrainExtentFor(const LocalBounds& city_bounds, const TerrainOptions& options) {
+  const LocalBounds city = city_bounds.expanded(kTerrainMarginM);
+  const double chunk = options.chunk_size_m;
+  return {{std::floor(city.min.x / chunk) * chunk, std::floor(city.min.y / chunk) * chunk},
+          {std::ceil(city.max.x / chunk) * chunk, std::ceil(city.max.y / chunk) * chunk}};
+}
 
+void buildTerrainStage(LoadedCity& city, const CityOptions& city_options,
+                       Diagnostics& diagnostics) {
+  const auto start = Clock::now();
   TerrainOptions terrain_options;
   const LocalBounds extent = terrainExtent(city.import, terrain_options);
   DemLoadOptions dem_options;
@@ -115,24 +111,29 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
              groundMaterialColour(GroundMaterial::Water));
   }
   city.terrain_seconds = secondsSince(start);
+  city.memory.push_back(sampleRss("terrain"));
+}
 
-  // Ground layers beside the buildings: they read streets and areas, the buildings stage
-  // writes only building records. Own diagnostics, appended after, keep the order stable.
-  Diagnostics ground_diagnostics;
-  std::future<std::pair<GroundMesh, double>> ground;
+void finishBuildingRecords(LoadedCity& city, const CityOptions& options) {
+  auto start = Clock::now();
+  city.estimated_heights = estimateMissingHeights(city.import.buildings);
+  city.heights_seconds = secondsSince(start);
+  start = Clock::now();
+  if (options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
+  city.roofs_seconds = secondsSince(start);
+}
+
+void SideStages::start(LoadedCity& city, const CityOptions& city_options) {
+  // Own diagnostics per stage, appended after the buildings', keep the order stable.
   if (city_options.ground_layers) {
-    ground = std::async(std::launch::async, [&] {
+    m_ground = std::async(std::launch::async, [&] {
       const auto ground_start = Clock::now();
-      GroundMesh mesh = buildGround(city.import, *city.terrain, ground_diagnostics);
+      GroundMesh mesh = buildGround(city.import, *city.terrain, m_ground_diagnostics);
       return std::make_pair(std::move(mesh), secondsSince(ground_start));
     });
   }
-
-  Diagnostics tree_diagnostics;
-  // Trees beside the buildings too: they read areas and the terrain, write only their own.
-  std::future<double> trees;
   if (city_options.trees) {
-    trees = std::async(std::launch::async, [&] {
+    m_trees = std::async(std::launch::async, [&] {
       const auto trees_start = Clock::now();
       const Terrain* terrain = city.terrain.get();
       GroundHeightFn ground_height;
@@ -141,16 +142,12 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
       city.trees = placeVegetation(city.import.trees, city.import.tree_rows, city.import.areas,
                                    {}, ground_height, &city.tree_stats);
       if (!city.trees.empty())
-        city.tree_models = loadTreeModels(city_options.scene_dir, tree_diagnostics);
+        city.tree_models = loadTreeModels(city_options.scene_dir, m_tree_diagnostics);
       return secondsSince(trees_start);
     });
   }
-
-  Diagnostics furniture_diagnostics;
-  // Furniture beside the buildings as well: it reads streets and the terrain.
-  std::future<double> furniture;
   if (city_options.furniture && !city.import.furniture.empty()) {
-    furniture = std::async(std::launch::async, [&] {
+    m_furniture = std::async(std::launch::async, [&] {
       const auto furniture_start = Clock::now();
       const Terrain* terrain = city.terrain.get();
       GroundHeightFn ground_height;
@@ -158,37 +155,65 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
         ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
       const DataLookup lookup = findDataFile(kFurnitureCatalogueName, city_options.scene_dir);
       const FurnitureCatalogue catalogue =
-          lookup.found ? loadFurnitureCatalogue(*lookup.found, furniture_diagnostics)
+          lookup.found ? loadFurnitureCatalogue(*lookup.found, m_furniture_diagnostics)
                        : defaultFurnitureCatalogue();
       city.furniture = placeFurniture(city.import.furniture, city.import.streets,
                                       city.import.street_nodes, catalogue.styles, ground_height,
                                       &city.furniture_stats);
       city.furniture_models =
-          loadFurnitureModels(catalogue, city_options.scene_dir, furniture_diagnostics);
+          loadFurnitureModels(catalogue, city_options.scene_dir, m_furniture_diagnostics);
       return secondsSince(furniture_start);
     });
   }
+}
+
+void SideStages::join(LoadedCity& city, Diagnostics& diagnostics) {
+  auto append = [&](const Diagnostics& from) {
+    for (const Diagnostic& d : from.all()) diagnostics.warn(d.kind, d.where, d.message);
+  };
+  if (m_trees.valid()) {
+    city.trees_seconds = m_trees.get();
+    append(m_tree_diagnostics);
+  }
+  if (m_furniture.valid()) {
+    city.furniture_seconds = m_furniture.get();
+    append(m_furniture_diagnostics);
+  }
+  if (m_ground.valid()) {
+    std::tie(city.ground, city.ground_seconds) = m_ground.get();
+    append(m_ground_diagnostics);
+  }
+  city.memory.push_back(sampleRss("ground layers, trees, furniture"));
+}
+
+LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
+                    Diagnostics& diagnostics, const CityOptions& city_options) {
+  if (city_options.tile_size_m > 0 && city_options.on_tile_piece)
+    return loadCityTiled(osm, origin, diagnostics, city_options);
+  LoadedCity city;
+  {
+    ProgressLine progress("importing " + osm.filename().string());
+    OsmImportOptions options;
+    options.origin = origin;
+    options.progress = [&](double f) { progress.update(f); };
+    city.import = importOsmBuildings(osm, options, diagnostics);
+  }
+  city.memory.push_back(sampleRss("parse"));
+  const auto start = Clock::now();
+  buildTerrainStage(city, city_options, diagnostics);
+  SideStages side;
+  side.start(city, city_options);
 
   const auto geometry_start = Clock::now();
-  city.estimated_heights = estimateMissingHeights(city.import.buildings);
-  if (city_options.infer_roofs) city.inferred_roofs = inferMissingRoofShapes(city.import.buildings);
+  finishBuildingRecords(city, city_options);
+  const auto buildings_start = Clock::now();
   city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats,
                         city.terrain.get(), city_options.on_building_chunk);
+  city.buildings_seconds = secondsSince(buildings_start);
   city.geometry_seconds = secondsSince(geometry_start);
+  city.memory.push_back(sampleRss("buildings"));
 
-  if (trees.valid()) {
-    city.trees_seconds = trees.get();
-    for (const Diagnostic& d : tree_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
-  }
-  if (furniture.valid()) {
-    city.furniture_seconds = furniture.get();
-    for (const Diagnostic& d : furniture_diagnostics.all())
-      diagnostics.warn(d.kind, d.where, d.message);
-  }
-  if (ground.valid()) {
-    std::tie(city.ground, city.ground_seconds) = ground.get();
-    for (const Diagnostic& d : ground_diagnostics.all()) diagnostics.warn(d.kind, d.where, d.message);
-  }
+  side.join(city, diagnostics);
   city.generation_seconds = secondsSince(start);
   return city;
 }
@@ -208,6 +233,7 @@ std::string generationSummary(const LoadedCity& city) {
                 city.generation_seconds, flat ? "flat" : "from DEM", city.terrain_seconds,
                 city.geometry_seconds, city.ground_seconds, city.ground.indices.size() / 3);
   std::string summary = line;
+  summary += streamingSummary(city.streaming);
   if (!city.trees.empty()) {
     std::snprintf(line, sizeof line,
                   "trees: %zu (%zu mapped, %zu in rows, %zu in forests%s) in %.2f s\n",

@@ -2,12 +2,15 @@
 // OSM file (+ DEMs) -> records -> terrain, ground layers and city mesh, with timings, a
 // progress line and the import summary.
 #include <filesystem>
+#include <future>
 #include <memory>
 #include <optional>
 #include <vector>
 
+#include "apps/memory_usage.hpp"
 #include "city/city_builder.hpp"
 #include "city/city_mesh.hpp"
+#include "city/city_tiles.hpp"
 #include "city/ground_layers.hpp"
 #include "city/height_estimator.hpp"
 #include "city/roof_inference.hpp"
@@ -25,6 +28,33 @@ namespace polis {
 // Terrain reaches this far beyond the city's buildings and streets: far enough that views
 // from outside the city (Monaco's from the sea) stand over terrain and its edge lies in haze.
 inline constexpr double kTerrainMarginM = 3000;
+
+// What a tiled load did when (apps/tile_streamer.hpp), for --timings and the tests.
+struct TileStreamEvent {
+  enum class Kind : uint8_t {
+    TileHandedOver,   // parser thread: a tile's batch left for generation
+    WaySectionEnded,  // parser thread: the last building batch came, partial tiles follow
+    ParseFinished,    // parser thread: the import returned
+    TileUploaded,     // generation thread: the batch's piece was handed to the renderer
+    TilesFixed,       // generation thread: fix-ups done
+  };
+  Kind kind = Kind::TileHandedOver;
+  uint64_t key = 0;  // tilePieceKey for tile events
+  double at_s = 0;   // since the load began
+};
+
+struct StreamTimings {
+  bool tiled = false;
+  double tile_size_m = 0;
+  // Seconds since the load began; -1: never happened.
+  double first_tile_handed_s = -1;    // a tile left the parser for generation
+  double first_tile_uploaded_s = -1;  // its piece was staged for the GPU: drawable from here
+  double parse_finished_s = -1;
+  double all_done_s = -1;  // fix-ups done, every tile final
+  std::size_t batches = 0;  // tile pieces generated while the file was read
+  TileFixUpStats fixup;
+  std::vector<TileStreamEvent> events;  // in the order they happened
+};
 
 struct LoadedCity {
   OsmImportResult import;
@@ -45,9 +75,14 @@ struct LoadedCity {
   FurnitureModelMeshes furniture_models;
   double furniture_seconds = 0;  // catalogue, placement and model loading
   double geometry_seconds = 0;  // buildings: heights, roofs, meshes
+  double heights_seconds = 0;   // of which: heights estimated from neighbours
+  double roofs_seconds = 0;     //           roof shapes inferred
+  double buildings_seconds = 0; //           bases and meshes (tiled: the fix-up)
   double terrain_seconds = 0;   // DEM reading, terrain grid and chunks
   double ground_seconds = 0;    // ground layers, fitted to the terrain (beside the buildings)
   double generation_seconds = 0;  // all of it, wall clock after the import
+  StreamTimings streaming;
+  std::vector<RssSample> memory;  // host memory at the end of each stage
 };
 
 // Throws OsmImportError when the file is unusable. Prints a progress line on stderr for
@@ -63,6 +98,34 @@ struct CityOptions {
   std::filesystem::path scene_dir;  // where the data lookup starts for the tree models
   // Receives building geometry in pieces while the rest is generated (Renderer::appendCity).
   CityChunkSink on_building_chunk;
+  // Tiled load (apps/tile_streamer.hpp) when > 0 and on_tile_piece is set: the parse runs on a
+  // worker thread and tiles are generated and handed over while it reads the file.
+  double tile_size_m = 0;
+  std::size_t tile_flush_buildings = kDefaultTileFlushBuildings;
+  TiledCity::PieceSink on_tile_piece;       // Renderer::setCityPiece
+  TiledCity::PieceRemover on_tile_removed;  // Renderer::removeCityPiece
+};
+
+// The stages after the parse, shared by loadCity and the tiled load.
+// Terrain for the whole import (DEM mosaic, grid, chunks, sea); sets terrain_seconds.
+void buildTerrainStage(LoadedCity& city, const CityOptions& options, Diagnostics& diagnostics);
+// The terrain extent for a city within `city_bounds`: kTerrainMarginM more, whole chunks.
+LocalBounds terrainExtentFor(const LocalBounds& city_bounds, const TerrainOptions& options);
+// Heights from neighbours, then roof inference, over the import's buildings (timed).
+void finishBuildingRecords(LoadedCity& city, const CityOptions& options);
+
+// Ground layers, trees and furniture on their own threads beside the buildings: they read
+// streets, areas and the terrain and write only their own parts of `city`.
+class SideStages {
+ public:
+  void start(LoadedCity& city, const CityOptions& options);
+  // Waits; their warnings follow `diagnostics`' own, in a fixed order.
+  void join(LoadedCity& city, Diagnostics& diagnostics);
+
+ private:
+  Diagnostics m_ground_diagnostics, m_tree_diagnostics, m_furniture_diagnostics;
+  std::future<std::pair<GroundMesh, double>> m_ground;
+  std::future<double> m_trees, m_furniture;
 };
 
 LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,

@@ -11,7 +11,8 @@
 namespace polis {
 
 std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
-                                     const CityChunkSink& on_building_chunk) {
+                                     const CityChunkSink& on_building_chunk,
+                                     const CityTileSinks& tiles) {
   auto session = std::make_unique<Session>();
   try {
     if (!args.osm.empty()) {
@@ -51,6 +52,9 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
   city_options.furniture = !args.buildings_only;
   city_options.scene_dir = scene_dir;
   city_options.on_building_chunk = on_building_chunk;
+  city_options.tile_size_m = args.tile_size_m;
+  city_options.on_tile_piece = tiles.on_piece;
+  city_options.on_tile_removed = tiles.on_removed;
   for (const auto& dem : session->scene.dem) {
     DataLookup dem_lookup = findDataFile(dem, scene_dir);
     // A missing DEM is not fatal: the mosaic reports it ("dem-missing") and the scene gets

@@ -23,8 +23,15 @@ struct Session {
 
 // Loads scene + city. On failure prints the reason and returns nullptr with exit_code set.
 // `on_building_chunk`, when set, receives the buildings in pieces while they are generated.
+// `tiles`, when its on_piece is set and args.tile_size_m > 0, receives the city tile by tile
+// while the file is still read (tile_streamer.hpp), and on_building_chunk nothing.
+struct CityTileSinks {
+  TiledCity::PieceSink on_piece;
+  TiledCity::PieceRemover on_removed;
+};
 std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
-                                     const CityChunkSink& on_building_chunk = {});
+                                     const CityChunkSink& on_building_chunk = {},
+                                     const CityTileSinks& tiles = {});
 
 // Uploads the city's buildings, terrain and ground layers.
 void uploadCity(Renderer& renderer, const LoadedCity& city);

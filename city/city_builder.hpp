@@ -1,6 +1,7 @@
 #pragma once
 // Footprints -> walls with facade frames + roofs, appended to one CityMesh.
 #include <functional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,14 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
                    Diagnostics& diagnostics, CityBuildStats* stats = nullptr,
                    const Terrain* terrain = nullptr, const CityChunkSink& on_chunk = {},
                    std::size_t chunk_buildings = 4096);
+
+// buildCity with each record's base given (bases.size() == records.size()): a tile of a
+// city stands its buildings on the bases buildingBaseHeights gave the whole city, where parts
+// share a base with touching parts in other tiles.
+CityMesh buildCityOnBases(const std::vector<BuildingRecord>& records,
+                          std::span<const double> bases, const std::string& source,
+                          Diagnostics& diagnostics, CityBuildStats* stats = nullptr,
+                          const CityChunkSink& on_chunk = {}, std::size_t chunk_buildings = 4096);
 
 // The base height buildCity gives each record (0 everywhere on flat or no terrain).
 std::vector<double> buildingBaseHeights(const std::vector<BuildingRecord>& records,

@@ -166,14 +166,17 @@ std::size_t estimateMissingHeights(std::vector<BuildingRecord>& records,
   if (missing.empty()) return 0;
   HeightEstimator estimator(std::move(known), std::move(heights), options);
   for (size_t i : missing) {
-    BuildingRecord& r = records[i];
-    double h = estimator.estimate(heightSample(r));
-    // An estimate must not bury a tagged base (min_height) or roof.
-    if (r.min_height_m) h = std::max(h, *r.min_height_m + kLevelHeightM);
-    if (r.roof_height_m) h = std::max(h, *r.roof_height_m + kLevelHeightM);
-    r.height_m = h;
+    records[i].height_m = estimatedHeight(estimator, records[i]);
   }
   return missing.size();
+}
+
+double estimatedHeight(const HeightEstimator& estimator, const BuildingRecord& r) {
+  double h = estimator.estimate(heightSample(r));
+  // An estimate must not bury a tagged base (min_height) or roof.
+  if (r.min_height_m) h = std::max(h, *r.min_height_m + kLevelHeightM);
+  if (r.roof_height_m) h = std::max(h, *r.roof_height_m + kLevelHeightM);
+  return h;
 }
 
 }  // namespace polis

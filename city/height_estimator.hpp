@@ -49,6 +49,10 @@ class HeightEstimator {
   std::vector<std::pair<long, uint32_t>> m_grid;  // (cell key, sample index), sorted by key
 };
 
+// The height estimateMissingHeights gives `record` (no height, no levels): the estimate, kept
+// above a tagged min_height or roof height.
+double estimatedHeight(const HeightEstimator& estimator, const BuildingRecord& record);
+
 // Fills height_m of every record without height and levels; returns how many were estimated.
 std::size_t estimateMissingHeights(std::vector<BuildingRecord>& records,
                                    HeightEstimatorOptions options = {});

@@ -64,6 +64,16 @@ VkDeviceMemory allocateDeviceMemory(MemoryAllocator& allocator, VkDeviceSize siz
   return memory;
 }
 
+void countAllocation(MemoryAllocator& allocator, Allocation& allocation) {
+  allocation.kind = allocator.current_kind;
+  const auto k = static_cast<int>(allocation.kind);
+  allocator.live_bytes[k] += allocation.size;
+  allocator.peak_bytes[k] = std::max(allocator.peak_bytes[k], allocator.live_bytes[k]);
+  VkDeviceSize total = 0;
+  for (VkDeviceSize bytes : allocator.live_bytes) total += bytes;
+  allocator.peak_total_bytes = std::max(allocator.peak_total_bytes, total);
+}
+
 }  // namespace
 
 MemoryAllocator createMemoryAllocator(const Device& device, VkDeviceSize block_size) {
@@ -97,6 +107,7 @@ Allocation allocateMemory(MemoryAllocator& allocator, const VkMemoryRequirements
         allocateDeviceMemory(allocator, requirements.size, type, &allocation.mapped);
     ++allocator.dedicated_count;
     ++allocator.live_count;
+    countAllocation(allocator, allocation);
     return allocation;
   }
 
@@ -115,6 +126,7 @@ Allocation allocateMemory(MemoryAllocator& allocator, const VkMemoryRequirements
   for (uint32_t i = 0; i < allocator.blocks.size(); ++i)
     if (place(i)) {
       ++allocator.live_count;
+      countAllocation(allocator, allocation);
       return allocation;
     }
 
@@ -125,6 +137,7 @@ Allocation allocateMemory(MemoryAllocator& allocator, const VkMemoryRequirements
   const bool placed = place(static_cast<uint32_t>(allocator.blocks.size() - 1));
   ENGINE_REQUIRE(placed, "allocateMemory: a fresh block could not hold the allocation");
   ++allocator.live_count;
+  countAllocation(allocator, allocation);
   return allocation;
 }
 
@@ -137,6 +150,7 @@ void freeMemory(MemoryAllocator& allocator, Allocation& allocation) {
     allocator.blocks[allocation.block]->ranges.free(allocation.offset, allocation.size);
   }
   --allocator.live_count;
+  allocator.live_bytes[static_cast<int>(allocation.kind)] -= allocation.size;
   allocation = {};
 }
 

@@ -28,12 +28,22 @@ enum class ResourceKind : uint8_t { Linear, Optimal };
 
 inline constexpr uint32_t kDedicatedBlock = UINT32_MAX;
 
+// What an allocation holds, for the GPU memory report (polis render --timings). Set per scope
+// with MemoryKindScope: the renderer knows what it is uploading, the allocator does not.
+enum class MemoryKind : uint8_t {
+  Other, Buildings, Terrain, GroundLayers, Instances, Staging, Targets
+};
+inline constexpr int kMemoryKindCount = 7;
+inline constexpr const char* kMemoryKindNames[kMemoryKindCount] = {
+    "other", "buildings", "terrain", "ground_layers", "instances", "staging", "targets"};
+
 struct Allocation {
   VkDeviceMemory memory = VK_NULL_HANDLE;
   VkDeviceSize offset = 0;
   VkDeviceSize size = 0;
   void* mapped = nullptr;            // host-visible usages: CPU address of `offset`
   uint32_t block = kDedicatedBlock;  // index into MemoryAllocator::blocks
+  MemoryKind kind = MemoryKind::Other;
 };
 
 struct MemoryBlock {
@@ -51,6 +61,26 @@ struct MemoryAllocator {
   std::vector<std::unique_ptr<MemoryBlock>> blocks;  // kept until destroy, reused when freed
   uint32_t dedicated_count = 0;                      // live dedicated allocations
   uint32_t live_count = 0;                           // live allocations of either kind
+  MemoryKind current_kind = MemoryKind::Other;       // given to new allocations
+  VkDeviceSize live_bytes[kMemoryKindCount] = {};    // requested sizes of live allocations
+  VkDeviceSize peak_bytes[kMemoryKindCount] = {};
+  VkDeviceSize peak_total_bytes = 0;  // peak of the sum over kinds
+};
+
+// Allocations made while it lives are counted as `kind`; restores the previous kind.
+class MemoryKindScope {
+ public:
+  MemoryKindScope(MemoryAllocator& allocator, MemoryKind kind)
+      : m_allocator(allocator), m_previous(allocator.current_kind) {
+    allocator.current_kind = kind;
+  }
+  ~MemoryKindScope() { m_allocator.current_kind = m_previous; }
+  MemoryKindScope(const MemoryKindScope&) = delete;
+  MemoryKindScope& operator=(const MemoryKindScope&) = delete;
+
+ private:
+  MemoryAllocator& m_allocator;
+  MemoryKind m_previous;
 };
 
 struct MemoryStats {

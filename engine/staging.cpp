@@ -152,6 +152,12 @@ uint64_t flushStaging(StagingRing& ring) {
   return ring.last_submitted;
 }
 
+uint64_t stagingPendingValue(const StagingRing& ring) {
+  return ring.last_submitted + (ring.recording ? 1 : 0);
+}
+
+uint64_t stagingCompleted(const StagingRing& ring) { return completedValue(ring); }
+
 void waitStaging(StagingRing& ring, uint64_t value) {
   if (value == 0) return;
   VkSemaphoreWaitInfo info{VK_STRUCTURE_TYPE_SEMAPHORE_WAIT_INFO};

@@ -68,6 +68,13 @@ void stageBufferUpload(StagingRing& ring, VkBuffer destination, VkDeviceSize des
 // so far (0 when nothing was ever staged).
 uint64_t flushStaging(StagingRing& ring);
 
+// The timeline value whose completion covers everything staged so far, without submitting: the
+// open batch's value-to-be when one is recording. A resource staged into may be destroyed once
+// stagingCompleted() reaches it (deferred destruction, no host wait).
+uint64_t stagingPendingValue(const StagingRing& ring);
+// The value the GPU has reached (vkGetSemaphoreCounterValue).
+uint64_t stagingCompleted(const StagingRing& ring);
+
 // Host wait until the timeline reaches `value`; for shutdown, tests and resource replacement.
 void waitStaging(StagingRing& ring, uint64_t value);
 

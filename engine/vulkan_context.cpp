@@ -12,6 +12,7 @@ std::unique_ptr<VulkanContext> createVulkanContext(const DeviceOptions& options,
       createInstance(validationWanted(options.validate), &context->validation_messages);
   context->device = createDevice(pickPhysicalDevice(context->instance.instance, options.gpu_name));
   context->allocator = createMemoryAllocator(context->device);
+  const MemoryKindScope kind(context->allocator, MemoryKind::Staging);
   context->staging =
       createStagingRing(context->device, context->allocator, staging_size, staging_chunk);
   return context;

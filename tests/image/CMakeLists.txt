@@ -19,3 +19,9 @@ target_compile_definitions(test_image_cli PRIVATE
   POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
 add_dependencies(test_image_cli polis)
 gtest_discover_tests(test_image_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Tile streaming: the parser hands tiles over while reading; the final image equals the
+# whole-file load's.
+add_executable(test_image_tile_stream tile_stream_test.cpp)
+target_link_libraries(test_image_tile_stream PRIVATE polis_app GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_image_tile_stream PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

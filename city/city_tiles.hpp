@@ -1,0 +1,120 @@
+#pragma once
+// A city generated tile by tile while its OSM file is still being read (apps/tile_streamer).
+// Tiles are squares of the local frame; a building belongs to the tile holding its outline's
+// centroid. Tiles are first generated provisionally from what is known so far, then, once the
+// file is read, compared with the final records and regenerated only where they changed, so
+// the final city is the one buildCity makes from the whole file.
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "city/city_builder.hpp"
+#include "city/height_estimator.hpp"
+
+namespace polis {
+
+class Terrain;
+
+inline constexpr double kDefaultTileSizeM = 250;
+// A tile is handed to generation once it holds this many buildings: big enough that a piece
+// is worth a draw, small enough that the first tiles come early in the way section.
+inline constexpr std::size_t kDefaultTileFlushBuildings = 256;
+
+// Tile of a record: floor(centroid / tile_size_m) of its outer rings' area centroid.
+glm::ivec2 tileOf(const BuildingRecord& record, double tile_size_m);
+// Piece key of a tile's batch: x and y in 24 bits each (tiles of ±8 M), batch in 16.
+uint64_t tilePieceKey(glm::ivec2 tile, uint32_t batch);
+
+struct TileBatch {
+  glm::ivec2 tile{0};
+  uint32_t batch = 0;                   // 0, 1, ... within the tile
+  std::vector<BuildingRecord> records;  // file order
+};
+
+// Producer side: buckets records by tile and hands a tile over when it is full.
+class TileBucketer {
+ public:
+  TileBucketer(double tile_size_m, std::size_t flush_buildings);
+  // Appends the tiles that reached flush_buildings to `ready`.
+  void add(std::span<const BuildingRecord> records, std::vector<TileBatch>& ready);
+  // Every tile still holding records, in key order.
+  void flushAll(std::vector<TileBatch>& ready);
+
+ private:
+  double m_tile_size_m;
+  std::size_t m_flush_buildings;
+  std::map<std::pair<int, int>, TileBatch> m_open;
+  std::map<std::pair<int, int>, uint32_t> m_next_batch;
+};
+
+struct TiledCityOptions {
+  double tile_size_m = kDefaultTileSizeM;
+  bool infer_roofs = true;
+  std::string source;  // file name in warnings
+};
+
+struct TileFixUpStats {
+  std::size_t tiles = 0;        // tiles with buildings at the end
+  std::size_t regenerated = 0;  // tiles whose records or bases changed after the parse
+  std::size_t removed = 0;      // tiles left without buildings (their outlines were dropped)
+  std::size_t pieces_removed = 0;
+};
+
+// Consumer side; one thread.
+class TiledCity {
+ public:
+  using PieceSink = std::function<void(uint64_t key, const CityMesh& mesh)>;
+  using PieceRemover = std::function<void(uint64_t key)>;
+
+  explicit TiledCity(TiledCityOptions options);
+
+  // Tagged heights of records read so far (flushed or not), for provisional estimates.
+  void learnHeights(std::span<const HeightSample> samples, std::span<const double> heights_m);
+  // Generates a batch with provisional heights (tags, else neighbours known so far, else the
+  // type's default), roofs inferred within the batch and bases on `terrain` (may be null).
+  // Returns the piece for tilePieceKey(batch.tile, batch.batch), valid until the next call.
+  const CityMesh& generate(TileBatch batch, const Terrain* terrain);
+
+  // The file is read: `records` are the final buildings with heights and roofs filled as
+  // loadCity fills them, `bases` their bases on the final terrain. Regenerates the tiles
+  // whose records or bases differ from the provisional ones (replacing their pieces through
+  // `set`, removing surplus batches through `remove`); tiles that match keep their pieces.
+  TileFixUpStats finish(const std::vector<BuildingRecord>& records, std::span<const double> bases,
+                        const PieceSink& set, const PieceRemover& remove);
+
+  // The whole city as one mesh, tiles in key order, buildings in file order within a tile;
+  // sums the tiles' stats and appends their warnings. Empties this object.
+  CityMesh takeMesh(CityBuildStats& stats, Diagnostics& diagnostics);
+
+  std::size_t batchesGenerated() const { return m_batches_generated; }
+
+ private:
+  struct Batch {
+    CityMesh mesh;
+    CityBuildStats stats;
+    std::vector<Diagnostic> warnings;
+  };
+  struct Tile {
+    std::vector<BuildingRecord> records;  // as generated, all batches in order
+    std::vector<double> bases;
+    std::vector<Batch> batches;
+  };
+  Batch build(const std::vector<BuildingRecord>& records, std::span<const double> bases) const;
+
+  TiledCityOptions m_options;
+  std::map<std::pair<int, int>, Tile> m_tiles;
+  std::vector<HeightSample> m_known;
+  std::vector<double> m_known_heights;
+  std::unique_ptr<HeightEstimator> m_estimator;
+  std::size_t m_estimator_size = 0;  // known samples when the estimator was built
+  std::size_t m_batches_generated = 0;
+};
+
+}  // namespace polis
