@@ -42,3 +42,9 @@ target_link_libraries(polis_importers PRIVATE GDAL::GDAL)
 find_package(TinyGLTF CONFIG REQUIRED)
 target_sources(polis_importers PRIVATE gltf_model.cpp)
 target_link_libraries(polis_importers PRIVATE TinyGLTF::TinyGLTF)
+
+# Facade detail assets: glTF meshes in cell space and their TOML catalogue (assets/facade/).
+# Vertex materials are grammar::Material ids, checked against grammar/terminal_info.hpp.
+find_package(tomlplusplus REQUIRED)
+target_sources(polis_importers PRIVATE facade_asset_gltf.cpp facade_assets.cpp)
+target_link_libraries(polis_importers PRIVATE tomlplusplus::tomlplusplus polis_grammar)

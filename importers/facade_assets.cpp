@@ -1,0 +1,155 @@
+// The facade asset catalogue (TOML) and the library it lists.
+#include "importers/facade_assets.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <optional>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace polis {
+namespace {
+
+constexpr std::array<std::string_view, 3> kAnchorNames = {"stretch", "bottom", "top"};
+
+// Shortest text that reads back as the same float, always with a decimal point so TOML
+// keeps it a float.
+std::string formatFloat(float v) {
+  char text[32];
+  const auto r = std::to_chars(text, text + sizeof(text), v);
+  std::string s(text, r.ptr);
+  if (s.find_first_of(".e") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::optional<float> positiveNumber(const toml::node* node) {
+  if (!node) return std::nullopt;
+  const std::optional<double> v = node->value<double>();
+  if (!v || !(*v > 0) || !std::isfinite(*v)) return std::nullopt;
+  return static_cast<float>(*v);
+}
+
+// One catalogue table -> entry; false (after a warning) when the asset cannot be used.
+bool readEntry(const std::string& name, const toml::table& table, const std::string& where,
+               FacadeAssetEntry& entry, Diagnostics& diagnostics) {
+  auto warn = [&](const std::string& what) {
+    diagnostics.warn("bad-asset", where, "asset '" + name + "': " + what);
+  };
+  entry.name = name;
+  const std::optional<std::string> file = table["file"].value<std::string>();
+  if (!file || file->empty()) {
+    warn("no file; the asset is left out");
+    return false;
+  }
+  entry.file = *file;
+  if (const toml::node* anchor = table.get("anchor")) {
+    const std::optional<std::string> text = anchor->value<std::string>();
+    if (!text || !assetAnchorFromName(*text, entry.anchor))
+      warn("anchor must be stretch, bottom or top; using stretch");
+  }
+  if (const toml::node* size = table.get("nominal_size_m")) {
+    const toml::array* a = size->as_array();
+    const auto w = a && a->size() == 2 ? positiveNumber(a->get(0)) : std::nullopt;
+    const auto h = a && a->size() == 2 ? positiveNumber(a->get(1)) : std::nullopt;
+    if (w && h) {
+      entry.nominal_size_m = {*w, *h};
+    } else {
+      warn("nominal_size_m must be two positive numbers [width, height]; using [1, 1]");
+    }
+  }
+  if (const toml::node* lod = table.get("lod_distance_m")) {
+    if (const auto d = positiveNumber(lod)) {
+      entry.lod_distance_m = *d;
+    } else {
+      warn("lod_distance_m must be a positive number; using " + formatFloat(entry.lod_distance_m));
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string_view assetAnchorName(AssetAnchor anchor) {
+  const auto i = static_cast<std::size_t>(anchor);
+  return i < kAnchorNames.size() ? kAnchorNames[i] : "stretch";
+}
+
+bool assetAnchorFromName(std::string_view name, AssetAnchor& out) {
+  for (std::size_t i = 0; i < kAnchorNames.size(); ++i)
+    if (kAnchorNames[i] == name) {
+      out = static_cast<AssetAnchor>(i);
+      return true;
+    }
+  return false;
+}
+
+const FacadeAsset* FacadeAssetLibrary::find(std::string_view name) const {
+  for (const FacadeAsset& a : assets)
+    if (a.entry.name == name) return &a;
+  return nullptr;
+}
+
+FacadeAssetLibrary loadFacadeAssets(const std::filesystem::path& catalogue,
+                                    Diagnostics& diagnostics) {
+  FacadeAssetLibrary library;
+  const std::string where = catalogue.string();
+  std::ifstream in(catalogue, std::ios::binary);
+  if (!in) {
+    diagnostics.warn("bad-asset", where, "cannot read the asset catalogue; no facade assets");
+    return library;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  toml::table root;
+  try {
+    root = toml::parse(text.str(), where);
+  } catch (const toml::parse_error& e) {
+    const auto& at = e.source().begin;
+    diagnostics.warn("bad-asset", where + ":" + std::to_string(at.line) + ":" + std::to_string(at.column),
+                     std::string(e.description()) + "; no facade assets");
+    return library;
+  }
+  const std::filesystem::path folder = catalogue.parent_path();
+  for (const auto& [key, node] : root) {
+    const std::string name(key.str());
+    const toml::table* table = node.as_table();
+    if (!table) {
+      diagnostics.warn("bad-asset", where, "'" + name + "' is not a table; ignored");
+      continue;
+    }
+    FacadeAsset asset;
+    if (!readEntry(name, *table, where, asset.entry, diagnostics)) continue;
+    std::optional<FacadeAssetMesh> mesh = loadFacadeAssetGltf(folder / asset.entry.file, diagnostics);
+    if (!mesh) continue;
+    asset.mesh = std::move(*mesh);
+    library.assets.push_back(std::move(asset));
+  }
+  return library;
+}
+
+std::string facadeAssetCatalogueToml(const std::vector<FacadeAssetEntry>& entries) {
+  std::string out =
+      "# Facade detail assets, instanced by the engine over grammar terminals that name them\n"
+      "# (`asset NAME;` in grammar/library/*.fgr). Generated by `polis assets facades --out\n"
+      "# assets/facade`; edit city/facade_asset_*.cpp, not these files.\n"
+      "#   file            glTF 2.0 in asset space: x, y in [0, 1] across and up the cell, z\n"
+      "#                   metres out of the wall (negative: recessed); _MATERIAL per vertex\n"
+      "#   anchor          stretch: x, y scaled to the cell; bottom / top: x scaled to the cell\n"
+      "#                   width, y to nominal_size_m[1] metres from the cell's bottom / top\n"
+      "#   nominal_size_m  [width, height] of the cell the asset was designed for\n"
+      "#   lod_distance_m  beyond this distance the terminal is shaded flat instead\n";
+  for (const FacadeAssetEntry& e : entries) {
+    out += "\n[" + e.name + "]\n";
+    out += "file = \"" + e.file + "\"\n";
+    out += "anchor = \"" + std::string(assetAnchorName(e.anchor)) + "\"\n";
+    out += "nominal_size_m = [" + formatFloat(e.nominal_size_m.x) + ", " +
+           formatFloat(e.nominal_size_m.y) + "]\n";
+    out += "lod_distance_m = " + formatFloat(e.lod_distance_m) + "\n";
+  }
+  return out;
+}
+
+}  // namespace polis
