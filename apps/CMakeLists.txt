@@ -19,11 +19,12 @@ add_library(polis_app STATIC
   session.cpp
   tree_models.cpp
   furniture_models.cpp
+  grammar_command.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(polis_app
-  PUBLIC polis_engine polis_city polis_importers PkgConfig::OIIO
+  PUBLIC polis_engine polis_grammar polis_city polis_importers PkgConfig::OIIO
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(polis main.cpp)

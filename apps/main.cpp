@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/grammar_command.hpp"
 
 namespace {
 
@@ -64,6 +65,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   heights_cmd->add_option("--seed", eval_heights.seed, "Random seed of the split")->capture_default_str();
 
+  polis::GrammarCommand grammar;
+  polis::addGrammarCommand(app, grammar);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -73,5 +77,6 @@ int main(int argc, char** argv) {
   if (render_cmd->parsed()) return polis::runRender(render);
   if (bench_cmd->parsed()) return polis::runBench(bench);
   if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
+  if (grammar.parsed()) return grammar.run();
   return polis::kExitUnusable;
 }

@@ -27,5 +27,11 @@ polis_unit_tests(grammar polis_grammar)
 if(POLIS_WITH_VULKAN)
   polis_unit_tests(engine polis_engine)
   add_subdirectory(image)
+  # `polis grammar check`: the shipped library is valid (exit 0), a broken file is not (exit 2).
+  add_test(NAME cli.grammar_check_library COMMAND polis grammar check ${PROJECT_SOURCE_DIR}/grammar/library)
+  add_test(NAME cli.grammar_check_invalid
+           COMMAND sh -c "$<TARGET_FILE:polis> grammar check \"$1\"; test $? -eq 2" sh
+                   ${CMAKE_CURRENT_SOURCE_DIR}/data/grammar/invalid/recursion.fgr)
+  set_tests_properties(cli.grammar_check_library cli.grammar_check_invalid PROPERTIES LABELS "unit;grammar")
 endif()
 add_subdirectory(fuzz)
