@@ -15,6 +15,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
   const LibraryResult r = compileSources({{"fuzz.fgr", text}});
   if (r.ok == hasErrors(r.diagnostics)) std::abort();
+  for (const auto& d : r.diagnostics)
+    if (d.message.rfind("internal error", 0) == 0) std::abort();  // an exception escaped a pass
   if (!r.ok) return 0;
   if (generateGlsl(r.library).find("evalFacade(uint grammar") == std::string::npos) std::abort();
   const float sizes[][2] = {{0.0f, 0.0f}, {1.5f, 2.0f}, {12.0f, 9.5f}, {70.0f, 30.0f}};
