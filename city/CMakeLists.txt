@@ -4,6 +4,7 @@ find_package(CGAL REQUIRED)
 add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
+  facade_attributes.cpp
   height_estimator.cpp
   roof_inference.cpp
   footprint.cpp

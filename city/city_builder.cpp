@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
+#include "city/facade_attributes.hpp"
 #include "city/footprint.hpp"
 #include "city/roof_geometry.hpp"
 #include "city/terrain.hpp"
@@ -86,7 +87,9 @@ class Emitter {
     }
   }
 
-  void walls(const Polygon& polygon, const BuildingSpec& spec) {
+  // `attributes`: what all the building's walls share (buildingFacadeAttributes).
+  void walls(const Polygon& polygon, const BuildingSpec& spec,
+             const grammar::FacadeAttributes& attributes) {
     const double height = spec.wall_top_m - spec.base_m;
     if (height < kMinWallM) return;
     auto ring = [&](const Ring& r) {
@@ -120,6 +123,9 @@ class Emitter {
         frame.base_m = spec.base_m;
         frame.building = m_building;
         frame.levels = spec.levels;
+        frame.wall_colour = spec.wall_colour;
+        frame.attributes = attributes;
+        frame.attributes.width_m = static_cast<float>(len);
         m_mesh.facades.push_back(frame);
       }
     };
@@ -291,6 +297,7 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
   const std::size_t first_facade = mesh.facades.size();
   bool produced = false;
   bool fell_back = false;
+  const grammar::FacadeAttributes attributes = buildingFacadeAttributes(record, spec);
   for (const Polygon& source : record.polygons) {
     Polygon polygon = source;
     std::vector<std::string> problems;
@@ -323,13 +330,16 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
     fell_back = !buildRoof(input, where, diagnostics, roof_surfaces) || fell_back;
 
     Emitter emit(mesh, building_index, offset);
-    emit.walls(polygon, spec);
+    emit.walls(polygon, spec, attributes);
     emit.surface(floorSurface(tri, spec.base_m), spec.wall_colour);
     for (const auto& s : roof_surfaces) {
       emit.surface(s, s.kind == roof::SurfaceKind::Wall ? spec.wall_colour : spec.roof_colour);
     }
     produced = true;
   }
+  // Entrances and shops go to the walls actually built (after ring repair, which merges the
+  // collinear edges a door node splits a wall into).
+  placeEntrancesAndShops(record, std::span(mesh.facades).subspan(first_facade));
   for (std::size_t v = first_vertex; v < mesh.vertices.size(); ++v) {
     const CityVertex& cv = mesh.vertices[v];
     if (!finite(glm::dvec3(cv.position)) || !finite(glm::dvec3(cv.normal))) {

@@ -21,11 +21,15 @@ add_library(polis_importers STATIC
   osm_tree_handler.cpp
   osm_furniture_handler.cpp
   osm_import.cpp
+  osm_facade_tags.cpp
+  facade_placement.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(polis_importers
   PUBLIC polis_records
   PRIVATE ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB)
+# Shop kinds (grammar/shop_kinds.hpp) decide which shop=* / amenity=* tags make a shop front.
+target_link_libraries(polis_importers PRIVATE polis_grammar)
 
 # DEMs (SRTM .hgt, GeoTIFF, ASCII grid) through GDAL; GDAL stays private to importers/.
 find_package(GDAL CONFIG REQUIRED)

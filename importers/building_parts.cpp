@@ -71,7 +71,8 @@ class PointGrid {
 
 }  // namespace
 
-std::size_t removeOutlinesReplacedByParts(std::vector<BuildingRecord>& buildings) {
+std::size_t removeOutlinesReplacedByParts(std::vector<BuildingRecord>& buildings,
+                                          std::vector<BuildingRecord>* removed) {
   PointGrid part_points;
   for (const auto& record : buildings) {
     if (!record.is_part) continue;
@@ -105,6 +106,8 @@ std::size_t removeOutlinesReplacedByParts(std::vector<BuildingRecord>& buildings
     if (!replaced[i]) {
       if (out != i) buildings[out] = std::move(buildings[i]);
       ++out;
+    } else if (removed) {
+      removed->push_back(std::move(buildings[i]));
     }
   }
   buildings.resize(out);

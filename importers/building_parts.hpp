@@ -16,6 +16,9 @@ inline constexpr double kPartContainmentToleranceM = 0.05;
 // point (inside its outer ring, not in its holes, within kPartContainmentToleranceM). Parts and
 // all other outlines keep their relative order. Returns the number of outlines removed.
 // Uses a uniform grid over the parts' interior points: O(outlines + parts) for city extracts.
-std::size_t removeOutlinesReplacedByParts(std::vector<BuildingRecord>& buildings);
+// `removed`, when given, receives the removed outlines (their entrances and use tags still
+// matter to the parts).
+std::size_t removeOutlinesReplacedByParts(std::vector<BuildingRecord>& buildings,
+                                          std::vector<BuildingRecord>* removed = nullptr);
 
 }  // namespace polis

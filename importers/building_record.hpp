@@ -25,6 +25,26 @@ enum class OsmType : uint8_t { Way, Relation };
 
 enum class RoofOrientation : uint8_t { Unspecified, Along, Across };
 
+enum class EntranceKind : uint8_t { Main, Service, Other };
+
+// A door in the building's wall: an entrance=* node (or door=* without entrance=*) that is a
+// vertex of one of the building's rings, or of the outline it replaces (then moved onto this
+// part's nearest wall).
+struct EntranceRecord {
+  glm::dvec2 position{0};  // local frame, metres: the node's location
+  EntranceKind kind = EntranceKind::Other;  // main; service (service, emergency, garage, ...); other
+  int64_t osm_node_id = 0;
+};
+
+// A shop inside the footprint: a shop=* or shop-front amenity=* node, or the centre of a small
+// closed way with such tags that is not itself a building.
+struct ShopRecord {
+  glm::dvec2 position{0};  // local frame, metres
+  uint32_t kind = 0;       // shop kind id from grammar/shop_kinds.hpp, >= 1
+  int64_t osm_id = 0;
+  bool from_way = false;   // osm_id names a way (small shop area), else a node
+};
+
 struct BuildingRecord {
   OsmType osm_type = OsmType::Way;
   int64_t osm_id = 0;
@@ -47,6 +67,19 @@ struct BuildingRecord {
   std::optional<glm::vec3> roof_colour;      // linear RGB in [0,1]
   std::string building_material;
   std::string roof_material;
+
+  // Facade hints (importers/osm_facade_tags.hpp). A part without its own use hints takes those
+  // of the outline it replaces, and that outline's building=* value as `outline_type`.
+  std::string building_use;  // building:use=*
+  std::string amenity;       // amenity=*
+  std::string religion;      // religion=*
+  std::string outline_type;  // parts only: building=* of the replaced outline, else empty
+  // Shop kind (grammar/shop_kinds.hpp) of shop=* or a shop-front amenity=* on the building
+  // itself, 0 when none: then every street wall is a shop front. Inherited by ground-level
+  // parts of a replaced outline.
+  uint32_t shop_kind = 0;
+  std::vector<ShopRecord> shops;          // shops inside the footprint, in file order
+  std::vector<EntranceRecord> entrances;  // unique node ids, in ring order
 };
 
 }  // namespace polis

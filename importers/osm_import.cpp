@@ -29,6 +29,7 @@
 
 #include "importers/building_parts.hpp"
 #include "importers/osm_building_handler.hpp"
+#include "importers/osm_facade_tags.hpp"
 #include "importers/osm_street_handler.hpp"
 #include "importers/osm_furniture_handler.hpp"
 #include "importers/osm_tree_handler.hpp"
@@ -197,14 +198,15 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
   OsmStreetHandler streets(label, problems, diagnostics);
   OsmTreeHandler trees(label, diagnostics);
   OsmFurnitureHandler furniture;
+  OsmFacadeHandler facades;  // entrances, shops and use tags for the facades
   {
     LocationIndex positive_ids;
     LocationIndex negative_ids;
     LocationHandler locations{positive_ids, negative_ids};
     // Missing nodes are reported per way by the handler instead of aborting the whole read.
     locations.ignore_errors();
-    auto areas = manager.handler([&handler, &streets](osmium::memory::Buffer&& buffer) {
-      osmium::apply(buffer, handler, streets);
+    auto areas = manager.handler([&](osmium::memory::Buffer&& buffer) {
+      osmium::apply(buffer, handler, streets, facades);
     });
 
     std::optional<std::string> error;
@@ -212,7 +214,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
       osmium::io::Reader reader{input,
                                 osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
       error = readAll(reader, kFirstPassShare, 1.0, options, [&](osmium::memory::Buffer& buffer) {
-        osmium::apply(buffer, locations, handler, streets, trees, furniture, areas);
+        osmium::apply(buffer, locations, handler, streets, trees, furniture, facades, areas);
       });
     } catch (const std::exception& e) {
       error = e.what();
@@ -228,8 +230,12 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
 
   result.buildings = std::move(handler.buildings());
   outer_ways.removeDuplicateOutlines(result.buildings, handler, diagnostics);
-  result.outlines_replaced_by_parts = removeOutlinesReplacedByParts(result.buildings);
+  std::vector<BuildingRecord> replaced_outlines;
+  result.outlines_replaced_by_parts =
+      removeOutlinesReplacedByParts(result.buildings, &replaced_outlines);
   result.origin = handler.origin().value_or(streets.firstLocation().value_or(GeoPoint{}));
+  facades.finish(LocalFrame(result.origin), result.buildings, replaced_outlines,
+                 result.facade_counts);
   streets.finish(LocalFrame(result.origin), result);
   trees.finish(LocalFrame(result.origin), result.trees, result.tree_rows);
   furniture.finish(LocalFrame(result.origin), result.furniture);
@@ -266,6 +272,7 @@ std::string importSummary(const OsmImportResult& result, const Diagnostics& diag
                 result.streets.size(), result.street_nodes.size(), signals, crossings,
                 result.areas.size(), result.waterways.size());
   out += line;
+  out += facadeSummary(result.facade_counts);
   out += "roof shapes:";
   for (std::size_t i = 0; i < shapes.size(); ++i) {
     out += (i == 0 ? " " : ", ") + shapes[i].first + " " + std::to_string(shapes[i].second);

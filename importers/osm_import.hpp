@@ -13,6 +13,7 @@
 #include "importers/area_record.hpp"
 #include "importers/building_record.hpp"
 #include "importers/diagnostics.hpp"
+#include "importers/facade_counts.hpp"
 #include "importers/local_frame.hpp"
 #include "importers/furniture_record.hpp"
 #include "importers/street_record.hpp"
@@ -50,6 +51,7 @@ struct OsmImportResult {
   std::vector<TreeRecord> trees;          // natural=tree nodes
   std::vector<TreeRowRecord> tree_rows;   // natural=tree_row ways
   std::vector<FurnitureRecord> furniture;  // lamps, signals, benches, ... (furniture_record.hpp)
+  FacadeTagCounts facade_counts;  // entrances and shops found and put on buildings
   double parse_seconds = 0;
   bool truncated = false;  // the reader hit an error and stopped early
 };
