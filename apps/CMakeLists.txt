@@ -20,6 +20,8 @@ add_library(polis_app STATIC
   tree_models.cpp
   furniture_models.cpp
   grammar_command.cpp
+  assets_command.cpp
+  asset_preview.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

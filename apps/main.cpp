@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "apps/assets_command.hpp"
 #include "apps/commands.hpp"
 #include "apps/grammar_command.hpp"
 
@@ -65,6 +66,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   heights_cmd->add_option("--seed", eval_heights.seed, "Random seed of the split")->capture_default_str();
 
+  polis::AssetsCommand assets;
+  polis::addAssetsCommand(app, assets);
+
   polis::GrammarCommand grammar;
   polis::addGrammarCommand(app, grammar);
 
@@ -77,6 +81,7 @@ int main(int argc, char** argv) {
   if (render_cmd->parsed()) return polis::runRender(render);
   if (bench_cmd->parsed()) return polis::runBench(bench);
   if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
+  if (assets.parsed()) return assets.run();
   if (grammar.parsed()) return grammar.run();
   return polis::kExitUnusable;
 }

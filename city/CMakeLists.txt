@@ -4,7 +4,6 @@ find_package(CGAL REQUIRED)
 add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
-  facade_attributes.cpp
   height_estimator.cpp
   roof_inference.cpp
   footprint.cpp
@@ -44,3 +43,12 @@ target_sources(polis_city PRIVATE
   ground_layers.cpp
 )
 target_link_libraries(polis_city PRIVATE ${POLYCLIPPING_LIBRARY})
+# Facade detail assets (assets/facade/) and the shop sign icon atlas, generated on the CPU.
+target_sources(polis_city PRIVATE
+  facade_asset_builder.cpp
+  facade_asset_openings.cpp
+  facade_asset_trim.cpp
+  facade_asset_generator.cpp
+  shop_icon_atlas.cpp
+  shop_icon_shapes.cpp
+)
