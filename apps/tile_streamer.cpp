@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <deque>
 #include <exception>
+#include <glm/common.hpp>
+#include <limits>
 #include <mutex>
 #include <thread>
 
@@ -76,17 +78,39 @@ double firstAt(const std::vector<TileStreamEvent>& events, TileStreamEvent::Kind
   return -1;
 }
 
-// Terrain for provisional bases before the city's extent is known: over every node read
-// (the city lies inside). Its warnings are dropped: the final terrain repeats them.
+// Provisional terrain reaches this far beyond the first tiles' buildings. Not the node bounds:
+// extracts carry nodes of far-away relations (Monaco's reach tens of km, 5 s of DEM work).
+constexpr double kProvisionalTerrainMarginM = 1000;
+
+// Terrain for provisional bases before the city's extent is known, around the first tiles;
+// buildings beyond it see its edge continued until the fix-up. Its warnings are dropped: the
+// final terrain repeats them.
 struct ProvisionalTerrain {
   std::unique_ptr<DemMosaic> dem;
   std::unique_ptr<Terrain> terrain;
 
-  void build(const CityOptions& options, GeoPoint origin, const LocalBounds& node_bounds) {
-    if (options.dem_files.empty() || !node_bounds.valid()) return;  // flat: bases are 0
+  void build(const CityOptions& options, GeoPoint origin, const std::vector<TileBatch>& tiles,
+             const LocalBounds& node_bounds) {
+    if (options.dem_files.empty()) return;  // flat: bases are 0
+    LocalBounds around{glm::dvec2(std::numeric_limits<double>::max()),
+                       glm::dvec2(-std::numeric_limits<double>::max())};
+    for (const TileBatch& t : tiles)
+      for (const BuildingRecord& r : t.records)
+        for (const Polygon& p : r.polygons)
+          for (const glm::dvec2& q : p.outer) {
+            around.min = glm::min(around.min, q);
+            around.max = glm::max(around.max, q);
+          }
+    if (!around.valid()) return;
+    around = around.expanded(kProvisionalTerrainMarginM);
+    if (node_bounds.valid())
+      around = {glm::max(around.min, node_bounds.min), glm::min(around.max, node_bounds.max)};
+    if (!around.valid()) return;
     Diagnostics scratch;
     TerrainOptions terrain_options;
-    const LocalBounds extent = terrainExtentFor(node_bounds, terrain_options);
+    const double chunk = terrain_options.chunk_size_m;
+    const LocalBounds extent{glm::floor(around.min / chunk) * chunk,
+                             glm::ceil(around.max / chunk) * chunk};
     DemLoadOptions dem_options;
     dem_options.area = extent;
     dem = std::make_unique<DemMosaic>(loadDemMosaic(options.dem_files, origin, scratch, dem_options));
@@ -146,7 +170,7 @@ LoadedCity loadCityTiled(const std::filesystem::path& osm, std::optional<GeoPoin
   for (Message message = queue.pop(); !message.finished; message = queue.pop()) {
     tiled.learnHeights(message.samples, message.heights_m);
     if (!terrain_built && !message.tiles.empty()) {
-      provisional.build(options, stream_origin, message.node_bounds);
+      provisional.build(options, stream_origin, message.tiles, message.node_bounds);
       terrain_built = true;
     }
     for (TileBatch& batch : message.tiles) {
