@@ -55,16 +55,23 @@ std::vector<Triangle> sceneOf(const FacadeAsset& asset) {
     t.colour = kColours[std::min<uint32_t>(v0.material, grammar::kMaterialCount - 1)];
     out.push_back(t);
   }
-  auto quad = [&](float x0, float y0, float x1, float y1) {
-    const glm::vec3 a(x0, y0, 0), b(x1, y0, 0), c(x1, y1, 0), d(x0, y1, 0);
-    out.push_back({{a, b, c}, {0, 0, 1}, kColours[0] * 0.92f});
-    out.push_back({{a, c, d}, {0, 0, 1}, kColours[0] * 0.92f});
+  auto quad = [&](float x0, float y0, float x1, float y1, float z) {
+    const glm::vec3 a(x0, y0, z), b(x1, y0, z), c(x1, y1, z), d(x0, y1, z);
+    out.push_back({{a, b, c}, {0, 0, 1}, kColours[0]});
+    out.push_back({{a, c, d}, {0, 0, 1}, kColours[0]});
   };
   const float m = kWallMarginM;
-  quad(-m, -m, size.x + m, 0);
-  quad(-m, size.y, size.x + m, size.y + m);
-  quad(-m, 0, 0, size.y);
-  quad(size.x, 0, size.x + m, size.y);
+  quad(-m, -m, size.x + m, 0, 0);
+  quad(-m, size.y, size.x + m, size.y + m, 0);
+  quad(-m, 0, 0, size.y, 0);
+  quad(size.x, 0, size.x + m, size.y, 0);
+  // Trim stands on the wall, which the engine still draws inside the cell (hiding the parts
+  // anchored in it); openings (glass or a door) replace the wall inside their cell.
+  const bool opening = std::any_of(mesh.vertices.begin(), mesh.vertices.end(), [](const FacadeAssetVertex& v) {
+    return v.material == static_cast<uint32_t>(grammar::Material::Glass) ||
+           v.material == static_cast<uint32_t>(grammar::Material::Door);
+  });
+  if (!opening) quad(0, 0, size.x, size.y, 0);
   return out;
 }
 

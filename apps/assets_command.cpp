@@ -51,7 +51,8 @@ int writeIcons(const std::filesystem::path& file, uint32_t cell_px) {
   return writeImage(file, atlas.rgba, atlas.width, atlas.height);
 }
 
-int writePreview(const std::filesystem::path& catalogue, const std::filesystem::path& file) {
+int writePreview(const std::filesystem::path& catalogue, const std::filesystem::path& file,
+                 uint32_t tile_px) {
   Diagnostics diagnostics;
   const FacadeAssetLibrary library = loadFacadeAssets(catalogue, diagnostics);
   diagnostics.print(stderr);
@@ -59,7 +60,7 @@ int writePreview(const std::filesystem::path& catalogue, const std::filesystem::
     std::fprintf(stderr, "error: no asset could be loaded from %s\n", catalogue.string().c_str());
     return kExitUnusable;
   }
-  const PreviewImage image = renderAssetPreview(library);
+  const PreviewImage image = renderAssetPreview(library, tile_px);
   const int code = writeImage(file, image.rgba, image.width, image.height);
   return code == kExitOk && diagnostics.count() > 0 ? kExitWarnings : code;
 }
@@ -73,7 +74,7 @@ bool AssetsCommand::parsed() const {
 int AssetsCommand::run() const {
   if (facades && facades->parsed()) return writeFacades(facades_out);
   if (icons && icons->parsed()) return writeIcons(icons_out, icon_cell_px);
-  if (preview && preview->parsed()) return writePreview(preview_catalogue, preview_out);
+  if (preview && preview->parsed()) return writePreview(preview_catalogue, preview_out, preview_tile_px);
   return kExitUnusable;
 }
 
@@ -90,6 +91,9 @@ void addAssetsCommand(CLI::App& app, AssetsCommand& cmd) {
   cmd.preview = a->add_subcommand("preview", "Draw a catalogue's facade assets into a PNG (CPU)");
   cmd.preview->add_option("--catalogue", cmd.preview_catalogue, "catalogue.toml")->capture_default_str();
   cmd.preview->add_option("--out", cmd.preview_out, "PNG file")->capture_default_str();
+  cmd.preview->add_option("--tile-px", cmd.preview_tile_px, "Pixels per asset tile")
+      ->capture_default_str()
+      ->check(CLI::Range(64, 2048));
 }
 
 }  // namespace polis

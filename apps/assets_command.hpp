@@ -22,6 +22,7 @@ struct AssetsCommand {
   uint32_t icon_cell_px = 64;
   std::string preview_catalogue = "assets/facade/catalogue.toml";
   std::string preview_out = "out/facade-assets.png";
+  uint32_t preview_tile_px = 360;
   bool parsed() const;
   // Exit code: 0 written, 1 a catalogue warning (preview), 2 nothing could be written.
   int run() const;

@@ -11,6 +11,8 @@ using grammar::Material;
 // reveal faces; the rest of the solid lies behind the wall and is never seen.
 constexpr float kLiningM = 0.04f;
 constexpr float kWindowDepthM = 0.18f;  // a Gruenderzeit brick wall's outer reveal
+// Under a sill the lining is lower, so the sill's sloped top stays above it right to the wall.
+constexpr float kSillLiningM = 0.02f;
 constexpr float kFrameM = 0.06f;        // visible width of the window frame profile
 constexpr float kBarM = 0.07f;          // mullion and transom width
 constexpr float kOverlapM = 0.01f;      // solids reach into their neighbours by this much
@@ -30,7 +32,8 @@ float transomY(float height_m) { return 0.72f * height_m; }
 FacadeAssetMesh window(glm::vec2 size_m) {
   const float w = size_m.x, h = size_m.y, r = kLiningM;
   AssetMeshBuilder b(size_m);
-  b.ring(rectLoop(0, 0, w, h), rectLoop(r, r, w - r, h - r), -kWindowDepthM, 0, Material::Wall);
+  b.ring(rectLoop(0, 0, w, h), rectLoop(r, kSillLiningM, w - r, h - r), -kWindowDepthM, 0,
+         Material::Wall);
   const float fo = r - kOverlapM, fi = r + kFrameM;
   b.ring(rectLoop(fo, fo, w - fo, h - fo), rectLoop(fi, fi, w - fi, h - fi), kFrameBackZ,
          kFrameFrontZ, Material::Frame);
@@ -51,7 +54,8 @@ FacadeAssetMesh windowArched(glm::vec2 size_m) {
   const float spring = h - w / 2;
   AssetMeshBuilder b(size_m);
   b.ring(archFrameLoop(0, 0, w, spring, h, kArchSegments),
-         archLoop(r, r, w - r, spring, h - r, kArchSegments), -kWindowDepthM, 0, Material::Wall);
+         archLoop(r, kSillLiningM, w - r, spring, h - r, kArchSegments), -kWindowDepthM, 0,
+         Material::Wall);
   const float fo = r - kOverlapM, fi = r + kFrameM;
   b.ring(archLoop(fo, fo, w - fo, spring, h - fo, kArchSegments),
          archLoop(fi, fi, w - fi, spring, h - fi, kArchSegments), kFrameBackZ, kFrameFrontZ,

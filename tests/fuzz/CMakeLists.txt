@@ -21,6 +21,7 @@ endfunction()
 
 polis_fuzz_target(tag_values polis_importers)
 polis_fuzz_target(osm_xml polis_importers)
+polis_fuzz_target(facade_asset_gltf polis_importers)
 polis_fuzz_target(grammar polis_grammar)
 if(POLIS_WITH_VULKAN)
   polis_fuzz_target(scene_toml polis_app)
