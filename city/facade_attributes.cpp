@@ -30,54 +30,83 @@ struct ClassEntry {
 // building=* and building:use=* values. Unlisted values ("yes", "roof", "construction", ...)
 // say nothing about the facade and fall through to the next hint.
 constexpr ClassEntry kTypeClasses[] = {
-    {"house", BuildingClass::Residential},        {"detached", BuildingClass::Residential},
-    {"semidetached_house", BuildingClass::Residential}, {"terrace", BuildingClass::Residential},
-    {"apartments", BuildingClass::Residential},   {"residential", BuildingClass::Residential},
-    {"dormitory", BuildingClass::Residential},    {"bungalow", BuildingClass::Residential},
-    {"farm", BuildingClass::Residential},         {"static_caravan", BuildingClass::Residential},
-    {"houseboat", BuildingClass::Residential},    {"commercial", BuildingClass::Commercial},
-    {"mixed_use", BuildingClass::Commercial},     {"retail", BuildingClass::Retail},
-    {"supermarket", BuildingClass::Retail},       {"kiosk", BuildingClass::Retail},
-    {"shop", BuildingClass::Retail},              {"department_store", BuildingClass::Retail},
-    {"office", BuildingClass::Office},            {"government", BuildingClass::Office},
-    {"bank", BuildingClass::Office},              {"industrial", BuildingClass::Industrial},
-    {"warehouse", BuildingClass::Industrial},     {"factory", BuildingClass::Industrial},
-    {"manufacture", BuildingClass::Industrial},   {"hangar", BuildingClass::Industrial},
-    {"garage", BuildingClass::Garage},            {"garages", BuildingClass::Garage},
-    {"carport", BuildingClass::Garage},           {"parking", BuildingClass::Garage},
-    {"shed", BuildingClass::Shed},                {"hut", BuildingClass::Shed},
-    {"cabin", BuildingClass::Shed},               {"barn", BuildingClass::Shed},
-    {"farm_auxiliary", BuildingClass::Shed},      {"greenhouse", BuildingClass::Shed},
-    {"stable", BuildingClass::Shed},              {"cowshed", BuildingClass::Shed},
-    {"sty", BuildingClass::Shed},                 {"allotment_house", BuildingClass::Shed},
-    {"boathouse", BuildingClass::Shed},           {"school", BuildingClass::Public},
-    {"university", BuildingClass::Public},        {"college", BuildingClass::Public},
-    {"education", BuildingClass::Public},         {"kindergarten", BuildingClass::Public},
-    {"hospital", BuildingClass::Public},          {"civic", BuildingClass::Public},
-    {"public", BuildingClass::Public},            {"train_station", BuildingClass::Public},
-    {"transportation", BuildingClass::Public},    {"hotel", BuildingClass::Public},
-    {"museum", BuildingClass::Public},            {"library", BuildingClass::Public},
-    {"fire_station", BuildingClass::Public},      {"townhall", BuildingClass::Public},
-    {"sports_hall", BuildingClass::Public},       {"stadium", BuildingClass::Public},
+    {"house", BuildingClass::Residential},
+    {"detached", BuildingClass::Residential},
+    {"semidetached_house", BuildingClass::Residential},
+    {"terrace", BuildingClass::Residential},
+    {"apartments", BuildingClass::Residential},
+    {"residential", BuildingClass::Residential},
+    {"dormitory", BuildingClass::Residential},
+    {"bungalow", BuildingClass::Residential},
+    {"farm", BuildingClass::Residential},
+    {"static_caravan", BuildingClass::Residential},
+    {"houseboat", BuildingClass::Residential},
+    {"commercial", BuildingClass::Commercial},
+    {"mixed_use", BuildingClass::Commercial},
+    {"retail", BuildingClass::Retail},
+    {"supermarket", BuildingClass::Retail},
+    {"kiosk", BuildingClass::Retail},
+    {"shop", BuildingClass::Retail},
+    {"department_store", BuildingClass::Retail},
+    {"office", BuildingClass::Office},
+    {"government", BuildingClass::Office},
+    {"bank", BuildingClass::Office},
+    {"industrial", BuildingClass::Industrial},
+    {"warehouse", BuildingClass::Industrial},
+    {"factory", BuildingClass::Industrial},
+    {"manufacture", BuildingClass::Industrial},
+    {"hangar", BuildingClass::Industrial},
+    {"garage", BuildingClass::Garage},
+    {"garages", BuildingClass::Garage},
+    {"carport", BuildingClass::Garage},
+    {"parking", BuildingClass::Garage},
+    {"shed", BuildingClass::Shed},
+    {"hut", BuildingClass::Shed},
+    {"cabin", BuildingClass::Shed},
+    {"barn", BuildingClass::Shed},
+    {"farm_auxiliary", BuildingClass::Shed},
+    {"greenhouse", BuildingClass::Shed},
+    {"stable", BuildingClass::Shed},
+    {"cowshed", BuildingClass::Shed},
+    {"sty", BuildingClass::Shed},
+    {"allotment_house", BuildingClass::Shed},
+    {"boathouse", BuildingClass::Shed},
+    {"school", BuildingClass::Public},
+    {"university", BuildingClass::Public},
+    {"college", BuildingClass::Public},
+    {"education", BuildingClass::Public},
+    {"kindergarten", BuildingClass::Public},
+    {"hospital", BuildingClass::Public},
+    {"civic", BuildingClass::Public},
+    {"public", BuildingClass::Public},
+    {"train_station", BuildingClass::Public},
+    {"transportation", BuildingClass::Public},
+    {"hotel", BuildingClass::Public},
+    {"museum", BuildingClass::Public},
+    {"library", BuildingClass::Public},
+    {"fire_station", BuildingClass::Public},
+    {"townhall", BuildingClass::Public},
+    {"sports_hall", BuildingClass::Public},
+    {"stadium", BuildingClass::Public},
 };
 
 // amenity=* on a building without a telling building=* value.
 constexpr ClassEntry kAmenityClasses[] = {
-    {"school", BuildingClass::Public},        {"university", BuildingClass::Public},
-    {"college", BuildingClass::Public},       {"kindergarten", BuildingClass::Public},
-    {"hospital", BuildingClass::Public},      {"clinic", BuildingClass::Public},
-    {"library", BuildingClass::Public},       {"townhall", BuildingClass::Public},
-    {"courthouse", BuildingClass::Public},    {"police", BuildingClass::Public},
-    {"fire_station", BuildingClass::Public},  {"theatre", BuildingClass::Public},
-    {"cinema", BuildingClass::Public},        {"community_centre", BuildingClass::Public},
-    {"arts_centre", BuildingClass::Public},   {"post_office", BuildingClass::Public},
-    {"parking", BuildingClass::Garage},       {"bicycle_parking", BuildingClass::Garage},
+    {"school", BuildingClass::Public},       {"university", BuildingClass::Public},
+    {"college", BuildingClass::Public},      {"kindergarten", BuildingClass::Public},
+    {"hospital", BuildingClass::Public},     {"clinic", BuildingClass::Public},
+    {"library", BuildingClass::Public},      {"townhall", BuildingClass::Public},
+    {"courthouse", BuildingClass::Public},   {"police", BuildingClass::Public},
+    {"fire_station", BuildingClass::Public}, {"theatre", BuildingClass::Public},
+    {"cinema", BuildingClass::Public},       {"community_centre", BuildingClass::Public},
+    {"arts_centre", BuildingClass::Public},  {"post_office", BuildingClass::Public},
+    {"parking", BuildingClass::Garage},      {"bicycle_parking", BuildingClass::Garage},
     {"marketplace", BuildingClass::Retail},
 };
 
-constexpr std::string_view kWorshipTypes[] = {"church",  "chapel",    "cathedral", "mosque",
-                                              "synagogue", "temple",  "shrine",    "monastery",
-                                              "basilica"};
+constexpr std::string_view kWorshipTypes[] = {"church", "chapel",    "cathedral",
+                                              "mosque", "synagogue", "temple",
+                                              "shrine", "monastery", "basilica"};
 
 std::optional<BuildingClass> lookup(std::span<const ClassEntry> table, std::string_view value) {
   for (const ClassEntry& e : table)
@@ -150,8 +179,8 @@ void placeEntrances(const BuildingRecord& record, const std::vector<WallLine>& l
     double d = 0;
     const std::size_t w = nearestWall(lines, all, e.position, &d);
     if (w == walls.size() || d >= kEntranceWallDistanceM) continue;
-    per_wall[w].push_back({static_cast<float>(lines[w].u(e.position)),
-                           e.kind == EntranceKind::Main});
+    per_wall[w].push_back(
+        {static_cast<float>(lines[w].u(e.position)), e.kind == EntranceKind::Main});
   }
   for (std::size_t w = 0; w < walls.size(); ++w) {
     auto& placed = per_wall[w];
@@ -161,7 +190,8 @@ void placeEntrances(const BuildingRecord& record, const std::vector<WallLine>& l
       return x.main != y.main ? x.main : x.u < y.u;
     });
     placed.resize(std::min<std::size_t>(placed.size(), grammar::kMaxEntrancesPerFacade));
-    std::sort(placed.begin(), placed.end(), [](const Placed& x, const Placed& y) { return x.u < y.u; });
+    std::sort(placed.begin(), placed.end(),
+              [](const Placed& x, const Placed& y) { return x.u < y.u; });
     grammar::FacadeAttributes& a = walls[w].attributes;
     a.entrance_count = static_cast<uint32_t>(placed.size());
     a.entrance_main_mask = 0;

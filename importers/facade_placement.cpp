@@ -191,7 +191,9 @@ std::size_t placeShops(const std::vector<ShopRecord>& shops,
   const auto nx = static_cast<int64_t>(size.x / cell_m) + 1;
   const auto ny = static_cast<int64_t>(size.y / cell_m) + 1;
   auto cellIndex = [&](int64_t x, int64_t y) { return static_cast<std::size_t>(y * nx + x); };
-  auto column = [&](double v) { return static_cast<int64_t>(std::floor((v - extent.lo.x) / cell_m)); };
+  auto column = [&](double v) {
+    return static_cast<int64_t>(std::floor((v - extent.lo.x) / cell_m));
+  };
   auto row = [&](double v) { return static_cast<int64_t>(std::floor((v - extent.lo.y) / cell_m)); };
   std::vector<uint32_t> cell_start(static_cast<std::size_t>(nx * ny) + 1, 0);
   std::vector<uint32_t> cell_shops(shops.size());
@@ -214,8 +216,8 @@ std::size_t placeShops(const std::vector<ShopRecord>& shops,
     const glm::dvec2 p = shops[s].position;
     if (!box.overlaps(pointBox(p))) return;
     const BuildingRecord& record = buildings[i];
-    const bool inside = std::any_of(
-        record.polygons.begin(), record.polygons.end(), [&](const Polygon& polygon) {
+    const bool inside =
+        std::any_of(record.polygons.begin(), record.polygons.end(), [&](const Polygon& polygon) {
           return pointInPolygon(polygon, p, kShopFootprintToleranceM);
         });
     if (!inside) return;

@@ -28,6 +28,7 @@ std::size_t inheritFromReplacedOutlines(const std::vector<BuildingRecord>& outli
 // kShopFootprintToleranceM): the lowest-standing one where several overlap (shop fronts are on
 // the ground floor), then the smallest. Uses a uniform grid over the shops that each building
 // looks up with its box: O(buildings + shops) for city extracts. Returns the number placed.
-std::size_t placeShops(const std::vector<ShopRecord>& shops, std::vector<BuildingRecord>& buildings);
+std::size_t placeShops(const std::vector<ShopRecord>& shops,
+                       std::vector<BuildingRecord>& buildings);
 
 }  // namespace polis

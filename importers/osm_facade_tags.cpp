@@ -152,7 +152,8 @@ void OsmFacadeHandler::node(const osmium::Node& node) {
     m_entrances.push_back({node.id(), lat, lon, *kind});
     setBit(m_entrance_filter, static_cast<uint64_t>(node.id()));
   }
-  if (const uint32_t shop = values.shopKind()) m_shops.push_back({lat, lon, shop, node.id(), false});
+  if (const uint32_t shop = values.shopKind())
+    m_shops.push_back({lat, lon, shop, node.id(), false});
 }
 
 void OsmFacadeHandler::way(const osmium::Way& way) {
@@ -185,8 +186,8 @@ void OsmFacadeHandler::way(const osmium::Way& way) {
   }
   const double lat_centre = lat_sum / static_cast<double>(n);
   const double span_m =
-      kMetresPerDegree * std::max(lat_max - lat_min, (lon_max - lon_min) *
-                                                         std::cos(lat_centre * M_PI / 180.0));
+      kMetresPerDegree *
+      std::max(lat_max - lat_min, (lon_max - lon_min) * std::cos(lat_centre * M_PI / 180.0));
   if (span_m > kMaxShopAreaSpanM) return;
   m_shops.push_back({lat_centre, lon_sum / static_cast<double>(n), shop, way.id(), true});
 }
@@ -207,13 +208,13 @@ void OsmFacadeHandler::area(const osmium::Area& area) {
 const OsmFacadeHandler::GeoEntrance* OsmFacadeHandler::findEntrance(int64_t node_id) {
   if (!m_entrances_sorted) {
     // Hand-edited files may list nodes out of order; sort once, on the first lookup.
-    std::stable_sort(m_entrances.begin(), m_entrances.end(),
-                     [](const GeoEntrance& a, const GeoEntrance& b) { return a.node_id < b.node_id; });
+    std::stable_sort(
+        m_entrances.begin(), m_entrances.end(),
+        [](const GeoEntrance& a, const GeoEntrance& b) { return a.node_id < b.node_id; });
     m_entrances_sorted = true;
   }
-  const auto it = std::lower_bound(
-      m_entrances.begin(), m_entrances.end(), node_id,
-      [](const GeoEntrance& e, int64_t id) { return e.node_id < id; });
+  const auto it = std::lower_bound(m_entrances.begin(), m_entrances.end(), node_id,
+                                   [](const GeoEntrance& e, int64_t id) { return e.node_id < id; });
   return it != m_entrances.end() && it->node_id == node_id ? &*it : nullptr;
 }
 
@@ -257,7 +258,8 @@ void OsmFacadeHandler::finish(const LocalFrame& frame, std::vector<BuildingRecor
   auto attach = [&](BuildingRecord& record) {
     const uint64_t k = key(record.osm_type == OsmType::Way, record.osm_id);
     if (!testBit(m_hint_filter, k)) return;
-    const auto it = std::lower_bound(by_key.begin(), by_key.end(), std::pair<uint64_t, uint32_t>{k, 0});
+    const auto it =
+        std::lower_bound(by_key.begin(), by_key.end(), std::pair<uint64_t, uint32_t>{k, 0});
     if (it == by_key.end() || it->first != k) return;
     const AreaHints& hints = m_hints[it->second];
     for (uint32_t i = 0; i < hints.entrance_count; ++i) {

@@ -8,14 +8,13 @@
 // building area's rings are seen in area(). Positions stay in WGS84 until finish().
 #include <cstdint>
 #include <optional>
-#include <string>
-#include <string_view>
-#include <vector>
-
 #include <osmium/handler.hpp>
 #include <osmium/osm/area.hpp>
 #include <osmium/osm/node.hpp>
 #include <osmium/osm/way.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "importers/building_record.hpp"
 #include "importers/facade_counts.hpp"
@@ -58,7 +57,7 @@ class OsmFacadeHandler : public osmium::handler::Handler {
   // Hints of one building area. Few buildings have any, so they live in flat arrays: one
   // allocation each instead of one per building.
   struct AreaHints {
-    uint64_t area_key = 0;  // key(from_way, osm id)
+    uint64_t area_key = 0;                            // key(from_way, osm id)
     uint32_t first_entrance = 0, entrance_count = 0;  // into m_hint_entrances
     uint32_t shop_kind = 0;
     std::string building_use, amenity, religion;

@@ -46,13 +46,13 @@ constexpr double kX = 250, kY = -80;
 
 TEST(FacadeEntrances, EachEntranceOnItsWallAtItsDistanceAlong) {
   // 12 x 6 m; node (kX + 4, kY) splits the south wall in two collinear edges (a door node).
-  BuildingRecord r = ringRecord({{kX, kY}, {kX + 4, kY}, {kX + 12, kY}, {kX + 12, kY + 6},
-                                 {kX, kY + 6}});
+  BuildingRecord r =
+      ringRecord({{kX, kY}, {kX + 4, kY}, {kX + 12, kY}, {kX + 12, kY + 6}, {kX, kY + 6}});
   r.entrances = {{{kX + 4, kY}, EntranceKind::Main, 1},
                  {{kX + 12, kY + 2.5}, EntranceKind::Service, 2},
-                 {{kX + 6, kY + 3}, EntranceKind::Other, 3},         // 3 m inside: no wall
-                 {{kX + 0.5, kY + 5.7}, EntranceKind::Other, 4},     // 0.3 m from the north wall
-                 {{kX + 12, kY + 6}, EntranceKind::Other, 5}};       // corner: the longer wall
+                 {{kX + 6, kY + 3}, EntranceKind::Other, 3},      // 3 m inside: no wall
+                 {{kX + 0.5, kY + 5.7}, EntranceKind::Other, 4},  // 0.3 m from the north wall
+                 {{kX + 12, kY + 6}, EntranceKind::Other, 5}};    // corner: the longer wall
   const CityMesh mesh = build(r);
   ASSERT_EQ(mesh.facades.size(), 4u) << "the door node's collinear split is merged";
 
@@ -221,8 +221,8 @@ TEST(FacadeShops, ShopNodesFrontTheirNearestWallsOnly) {
 
 TEST(FacadeShops, CourtyardWallsAreNoShopFronts) {
   // 30 x 30 block around a 10 x 10 courtyard (hole clockwise).
-  BuildingRecord r = ringRecord({{0, 0}, {30, 0}, {30, 30}, {0, 30}},
-                                {{{10, 10}, {10, 20}, {20, 20}, {20, 10}}});
+  BuildingRecord r =
+      ringRecord({{0, 0}, {30, 0}, {30, 30}, {0, 30}}, {{{10, 10}, {10, 20}, {20, 20}, {20, 10}}});
   r.shops.push_back({{9, 15}, kind("butcher"), 7, false});  // 1 m from the courtyard
   r.shop_kind = kind("bakery");
   const CityMesh mesh = build(r);

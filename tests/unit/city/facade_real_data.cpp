@@ -100,9 +100,10 @@ TEST(AachenFacades, EntrancesAndShopsReachBuildingsAndWalls) {
     churches += cls == grammar::BuildingClass::Church;
     retail += cls == grammar::BuildingClass::Retail;
   }
-  std::printf("aachen facades: %zu of %zu entrances on walls; %zu shop-front walls of %zu on "
-              "%zu buildings (%zu retail); %zu churches among them\n",
-              on_walls, entrances, shop_walls, walls, shop_buildings, retail, churches);
+  std::printf(
+      "aachen facades: %zu of %zu entrances on walls; %zu shop-front walls of %zu on "
+      "%zu buildings (%zu retail); %zu churches among them\n",
+      on_walls, entrances, shop_walls, walls, shop_buildings, retail, churches);
   EXPECT_GT(on_walls, 0.97 * static_cast<double>(entrances));
   EXPECT_LE(on_walls, entrances);
   EXPECT_GE(shop_buildings, 0.97 * static_cast<double>(c.buildings_with_shops));
