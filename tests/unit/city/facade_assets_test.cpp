@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -11,10 +12,12 @@
 #include <sstream>
 #include <tuple>
 
+#include <glm/geometric.hpp>
+
+#include "city/facade_asset_builder.hpp"
 #include "city/facade_asset_generator.hpp"
 #include "grammar/library.hpp"
 #include "grammar/terminal_info.hpp"
-#include "mesh_checks.hpp"
 
 namespace polis {
 namespace {
@@ -30,12 +33,44 @@ std::string readText(const std::filesystem::path& file) {
   return s.str();
 }
 
-CityMesh asCityMesh(const FacadeAssetMesh& mesh) {
-  CityMesh out;
-  for (const FacadeAssetVertex& v : mesh.vertices)
-    out.vertices.push_back({v.position, v.normal, glm::vec3(1), glm::vec2(-1), 0});
-  out.indices = mesh.indices;
-  return out;
+// Closedness as in tests/unit/city/mesh_checks.hpp, welding by exact position: the
+// generator snaps every corner to a grid, so copies of a corner are bit-equal.
+struct SolidReport {
+  std::size_t open_edges = 0;  // directed edges without exactly one opposite partner
+  std::size_t inverted = 0;    // triangles whose winding disagrees with their vertex normals
+  std::size_t non_finite = 0;
+};
+
+SolidReport checkSolid(const FacadeAssetMesh& mesh) {
+  SolidReport r;
+  std::map<std::tuple<float, float, float>, uint32_t> ids;
+  auto id = [&](uint32_t v) {
+    const glm::vec3 p = mesh.vertices[v].position;
+    return ids.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<uint32_t>(ids.size())).first->second;
+  };
+  std::map<std::pair<uint32_t, uint32_t>, int> directed;
+  for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+    const uint32_t v[3] = {mesh.indices[i], mesh.indices[i + 1], mesh.indices[i + 2]};
+    const glm::vec3 a = mesh.vertices[v[0]].position, b = mesh.vertices[v[1]].position,
+                    c = mesh.vertices[v[2]].position;
+    const glm::vec3 face = glm::cross(b - a, c - a);
+    for (uint32_t k : v) {
+      const glm::vec3 n = mesh.vertices[k].normal, p = mesh.vertices[k].position;
+      if (!std::isfinite(p.x + p.y + p.z + n.x + n.y + n.z)) ++r.non_finite;
+    }
+    for (uint32_t k : v)
+      if (glm::dot(face, mesh.vertices[k].normal) <= 0) {
+        ++r.inverted;
+        break;
+      }
+    const uint32_t w[3] = {id(v[0]), id(v[1]), id(v[2])};
+    for (int e = 0; e < 3; ++e) ++directed[{w[e], w[(e + 1) % 3]}];
+  }
+  for (const auto& [edge, count] : directed) {
+    const auto opposite = directed.find({edge.second, edge.first});
+    if (count != 1 || opposite == directed.end() || opposite->second != 1) ++r.open_edges;
+  }
+  return r;
 }
 
 // Signed volume of each connected solid (triangles joined through equal positions; the
@@ -87,9 +122,26 @@ TEST(FacadeAssets, CommittedFilesAreTheGeneratorOutput) {
     EXPECT_TRUE(readText(path) == file.text)
         << path << " differs from the generator: run polis assets facades --out assets/facade";
   }
-  for (const auto& entry : std::filesystem::directory_iterator(kFolder))
-    if (entry.path().extension() == ".gltf")
-      EXPECT_TRUE(generated.count(entry.path().filename().string())) << entry.path() << " is not generated";
+  for (const auto& entry : std::filesystem::directory_iterator(kFolder)) {
+    if (entry.path().extension() != ".gltf") continue;
+    EXPECT_TRUE(generated.count(entry.path().filename().string())) << entry.path() << " is not generated";
+  }
+}
+
+// The closedness check itself: a box passes, a box missing a triangle or with one flipped fails.
+TEST(FacadeAssets, SolidCheckCatchesHolesAndFlips) {
+  AssetMeshBuilder builder({1, 1});
+  builder.box({0.1f, 0.1f, 0}, {0.9f, 0.9f, 0.1f}, Material::Stone);
+  const FacadeAssetMesh box = builder.finish();
+  EXPECT_EQ(checkSolid(box).open_edges, 0u);
+  EXPECT_EQ(checkSolid(box).inverted, 0u);
+  FacadeAssetMesh holed = box;
+  holed.indices.resize(holed.indices.size() - 3);
+  EXPECT_GT(checkSolid(holed).open_edges, 0u);
+  FacadeAssetMesh flipped = box;
+  std::swap(flipped.indices[1], flipped.indices[2]);
+  EXPECT_GT(checkSolid(flipped).open_edges, 0u);
+  EXPECT_EQ(checkSolid(flipped).inverted, 1u);
 }
 
 TEST(FacadeAssets, CatalogueCoversTheGrammarAssets) {
@@ -123,8 +175,7 @@ TEST(FacadeAssets, EveryCommittedAssetLoadsAsGenerated) {
 TEST(FacadeAssets, ClosedOutwardSolidsInsideTheCell) {
   for (const FacadeAssetEntry& e : defaultFacadeAssetEntries()) {
     const FacadeAssetMesh mesh = *buildFacadeAssetMesh(e.name);
-    const CityMesh city = asCityMesh(mesh);
-    const test::MeshReport r = test::checkTriangles(city, 0, static_cast<uint32_t>(city.indices.size()));
+    const SolidReport r = checkSolid(mesh);
     EXPECT_EQ(r.open_edges, 0u) << e.name;
     EXPECT_EQ(r.inverted, 0u) << e.name;
     EXPECT_EQ(r.non_finite, 0u) << e.name;
