@@ -3,10 +3,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <limits>
-
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
+#include <limits>
 
 #include "apps/image_output.hpp"
 #include "grammar/terminal_info.hpp"
@@ -67,10 +66,11 @@ std::vector<Triangle> sceneOf(const FacadeAsset& asset) {
   quad(size.x, 0, size.x + m, size.y, 0);
   // Trim stands on the wall, which the engine still draws inside the cell (hiding the parts
   // anchored in it); openings (glass or a door) replace the wall inside their cell.
-  const bool opening = std::any_of(mesh.vertices.begin(), mesh.vertices.end(), [](const FacadeAssetVertex& v) {
-    return v.material == static_cast<uint32_t>(grammar::Material::Glass) ||
-           v.material == static_cast<uint32_t>(grammar::Material::Door);
-  });
+  const bool opening =
+      std::any_of(mesh.vertices.begin(), mesh.vertices.end(), [](const FacadeAssetVertex& v) {
+        return v.material == static_cast<uint32_t>(grammar::Material::Glass) ||
+               v.material == static_cast<uint32_t>(grammar::Material::Door);
+      });
   if (!opening) quad(0, 0, size.x, size.y, 0);
   return out;
 }
@@ -104,17 +104,21 @@ void drawTile(const FacadeAsset& asset, uint32_t tile_px, std::vector<uint8_t>& 
     glm::vec3 s[3];
     for (int k = 0; k < 3; ++k) {
       const glm::vec3 q = projected[ti][k];
-      s[k] = {(q.x - centre.x) * fit + tile_px / 2.0f, (centre.y - q.y) * fit + tile_px / 2.0f, q.z};
+      s[k] = {(q.x - centre.x) * fit + tile_px / 2.0f, (centre.y - q.y) * fit + tile_px / 2.0f,
+              q.z};
     }
     // Image y points down, so a counter-clockwise (front) triangle has negative area here.
-    const float area = (s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[1].y - s[0].y) * (s[2].x - s[0].x);
+    const float area =
+        (s[1].x - s[0].x) * (s[2].y - s[0].y) - (s[1].y - s[0].y) * (s[2].x - s[0].x);
     if (area >= 0) continue;
     const float shade = 0.38f + 0.62f * std::max(0.0f, glm::dot(scene[ti].normal, light));
     const glm::vec3 colour = glm::min(scene[ti].colour * shade, glm::vec3(1));
     const int x0 = std::max(0, static_cast<int>(std::floor(std::min({s[0].x, s[1].x, s[2].x}))));
-    const int x1 = std::min<int>(tile_px - 1, static_cast<int>(std::ceil(std::max({s[0].x, s[1].x, s[2].x}))));
+    const int x1 =
+        std::min<int>(tile_px - 1, static_cast<int>(std::ceil(std::max({s[0].x, s[1].x, s[2].x}))));
     const int y0 = std::max(0, static_cast<int>(std::floor(std::min({s[0].y, s[1].y, s[2].y}))));
-    const int y1 = std::min<int>(tile_px - 1, static_cast<int>(std::ceil(std::max({s[0].y, s[1].y, s[2].y}))));
+    const int y1 =
+        std::min<int>(tile_px - 1, static_cast<int>(std::ceil(std::max({s[0].y, s[1].y, s[2].y}))));
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) {
         const glm::vec2 p(x + 0.5f, y + 0.5f);
@@ -127,7 +131,8 @@ void drawTile(const FacadeAsset& asset, uint32_t tile_px, std::vector<uint8_t>& 
         const std::size_t at = static_cast<std::size_t>(y) * tile_px + x;
         if (z <= depth[at]) continue;
         depth[at] = z;
-        for (int c = 0; c < 3; ++c) rgba[at * 4 + c] = static_cast<uint8_t>(std::lround(colour[c] * 255));
+        for (int c = 0; c < 3; ++c)
+          rgba[at * 4 + c] = static_cast<uint8_t>(std::lround(colour[c] * 255));
       }
   }
 }
@@ -148,8 +153,9 @@ PreviewImage renderAssetPreview(const FacadeAssetLibrary& library, uint32_t tile
     stampAttribution(tile, tile_px, tile_px, library.assets[i].entry.name);
     const uint32_t ox = (i % kColumns) * tile_px, oy = (i / kColumns) * tile_px;
     for (uint32_t y = 0; y < tile_px; ++y)
-      std::copy_n(tile.begin() + static_cast<std::ptrdiff_t>(y) * tile_px * 4, tile_px * 4,
-                  image.rgba.begin() + (static_cast<std::ptrdiff_t>(oy + y) * image.width + ox) * 4);
+      std::copy_n(
+          tile.begin() + static_cast<std::ptrdiff_t>(y) * tile_px * 4, tile_px * 4,
+          image.rgba.begin() + (static_cast<std::ptrdiff_t>(oy + y) * image.width + ox) * 4);
   }
   return image;
 }

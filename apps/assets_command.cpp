@@ -1,10 +1,9 @@
 #include "apps/assets_command.hpp"
 
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-
-#include <CLI/CLI.hpp>
 
 #include "apps/asset_preview.hpp"
 #include "apps/commands.hpp"
@@ -68,20 +67,23 @@ int writePreview(const std::filesystem::path& catalogue, const std::filesystem::
 }  // namespace
 
 bool AssetsCommand::parsed() const {
-  return (facades && facades->parsed()) || (icons && icons->parsed()) || (preview && preview->parsed());
+  return (facades && facades->parsed()) || (icons && icons->parsed()) ||
+         (preview && preview->parsed());
 }
 
 int AssetsCommand::run() const {
   if (facades && facades->parsed()) return writeFacades(facades_out);
   if (icons && icons->parsed()) return writeIcons(icons_out, icon_cell_px);
-  if (preview && preview->parsed()) return writePreview(preview_catalogue, preview_out, preview_tile_px);
+  if (preview && preview->parsed())
+    return writePreview(preview_catalogue, preview_out, preview_tile_px);
   return kExitUnusable;
 }
 
 void addAssetsCommand(CLI::App& app, AssetsCommand& cmd) {
   auto* a = app.add_subcommand("assets", "Generated assets: facade detail meshes, shop sign icons");
   a->require_subcommand(1);
-  cmd.facades = a->add_subcommand("facades", "Write the facade detail assets (glTF) and their catalogue");
+  cmd.facades =
+      a->add_subcommand("facades", "Write the facade detail assets (glTF) and their catalogue");
   cmd.facades->add_option("--out", cmd.facades_out, "Folder to write into")->capture_default_str();
   cmd.icons = a->add_subcommand("icons", "Write the shop sign icon atlas as PNG");
   cmd.icons->add_option("--out", cmd.icons_out, "PNG file")->capture_default_str();
@@ -89,7 +91,8 @@ void addAssetsCommand(CLI::App& app, AssetsCommand& cmd) {
       ->capture_default_str()
       ->check(CLI::Range(16, 1024));
   cmd.preview = a->add_subcommand("preview", "Draw a catalogue's facade assets into a PNG (CPU)");
-  cmd.preview->add_option("--catalogue", cmd.preview_catalogue, "catalogue.toml")->capture_default_str();
+  cmd.preview->add_option("--catalogue", cmd.preview_catalogue, "catalogue.toml")
+      ->capture_default_str();
   cmd.preview->add_option("--out", cmd.preview_out, "PNG file")->capture_default_str();
   cmd.preview->add_option("--tile-px", cmd.preview_tile_px, "Pixels per asset tile")
       ->capture_default_str()

@@ -2,10 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <numbers>
 #include <numeric>
-
-#include <glm/geometric.hpp>
 
 namespace polis {
 namespace {
@@ -107,13 +106,12 @@ void AssetMeshBuilder::face(const std::vector<glm::vec3>& corners,
   n = glm::length(n) > 0 ? glm::normalize(n) : glm::vec3(0, 0, 1);
   n = {snap(n.x), snap(n.y), snap(n.z)};
   const auto base = static_cast<uint32_t>(m_mesh.vertices.size());
-  for (const glm::vec3& q : p)
-    m_mesh.vertices.push_back({q, n, static_cast<uint32_t>(material)});
+  for (const glm::vec3& q : p) m_mesh.vertices.push_back({q, n, static_cast<uint32_t>(material)});
   for (uint32_t t : triangles) m_mesh.indices.push_back(base + t);
 }
 
-void AssetMeshBuilder::extrude(AssetOutline outline, glm::vec3 axis_u, glm::vec3 axis_v,
-                               float t0, float t1, grammar::Material material) {
+void AssetMeshBuilder::extrude(AssetOutline outline, glm::vec3 axis_u, glm::vec3 axis_v, float t0,
+                               float t1, grammar::Material material) {
   if (signedArea(outline) < 0) std::reverse(outline.begin(), outline.end());
   const glm::vec3 axis_w = glm::cross(axis_u, axis_v);
   auto at = [&](glm::vec2 p, float t) { return axis_u * p.x + axis_v * p.y + axis_w * t; };

@@ -8,10 +8,9 @@
 // an edge or a visible face: overlap them by a few millimetres instead, so the union stays a
 // set of 2-manifolds and coplanar faces never fight in the depth test.
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <vector>
 
 #include "grammar/terminal_info.hpp"
 #include "importers/facade_assets.hpp"

@@ -13,10 +13,10 @@ constexpr float kLiningM = 0.04f;
 constexpr float kWindowDepthM = 0.18f;  // a Gruenderzeit brick wall's outer reveal
 // Under a sill the lining is lower, so the sill's sloped top stays above it right to the wall.
 constexpr float kSillLiningM = 0.02f;
-constexpr float kFrameM = 0.06f;        // visible width of the window frame profile
-constexpr float kBarM = 0.07f;          // mullion and transom width
-constexpr float kOverlapM = 0.01f;      // solids reach into their neighbours by this much
-constexpr int kArchSegments = 8;        // chords of a round arch (22.5 degrees each)
+constexpr float kFrameM = 0.06f;    // visible width of the window frame profile
+constexpr float kBarM = 0.07f;      // mullion and transom width
+constexpr float kOverlapM = 0.01f;  // solids reach into their neighbours by this much
+constexpr int kArchSegments = 8;    // chords of a round arch (22.5 degrees each)
 
 // Frame profile z range: against the back of the reveal, 6 cm deep.
 constexpr float kFrameBackZ = -0.175f, kFrameFrontZ = -0.115f;
@@ -77,14 +77,20 @@ FacadeAssetMesh door(glm::vec2 size_m) {
   constexpr float kDepth = 0.25f, kStepM = 0.16f;
   AssetMeshBuilder b(size_m);
   // Reveal lining on three sides; the step closes the bottom.
-  b.prism({{0, 0}, {r, 0}, {r, h - r}, {w - r, h - r}, {w - r, 0}, {w, 0}, {w, h}, {0, h}},
-          -kDepth, 0, Material::Wall);
+  b.prism({{0, 0}, {r, 0}, {r, h - r}, {w - r, h - r}, {w - r, 0}, {w, 0}, {w, h}, {0, h}}, -kDepth,
+          0, Material::Wall);
   b.sweepX({{-kDepth + 0.01f, 0}, {0.25f, 0}, {0.25f, kStepM}, {-kDepth + 0.01f, kStepM}}, 0, w,
            Material::Stone);
   // Door frame: 7 cm posts and head standing on the step.
   const float fo = r - kOverlapM, fi = r + 0.07f, fy = kStepM - kOverlapM;
-  b.prism({{fo, fy}, {fi, fy}, {fi, h - fi}, {w - fi, h - fi}, {w - fi, fy}, {w - fo, fy},
-           {w - fo, h - fo}, {fo, h - fo}},
+  b.prism({{fo, fy},
+           {fi, fy},
+           {fi, h - fi},
+           {w - fi, h - fi},
+           {w - fi, fy},
+           {w - fo, fy},
+           {w - fo, h - fo},
+           {fo, h - fo}},
           -0.24f, -0.16f, Material::Frame);
   // The leaf, 4 cm thick, with four raised panels and a lever handle.
   const float lx0 = fi - kOverlapM, lx1 = w - fi + kOverlapM, ly0 = kStepM - 0.005f;
@@ -108,25 +114,37 @@ FacadeAssetMesh doorMain(glm::vec2 size_m) {
   AssetMeshBuilder b(size_m);
   // Stone surround: posts and lintel 6 cm proud of the wall, their inner faces the reveal.
   const float s = kSideM, top = h - kHeadM;
-  b.prism({{0, 0}, {s, 0}, {s, top}, {w - s, top}, {w - s, 0}, {w, 0}, {w, h}, {0, h}},
-          -kDepth, 0.06f, Material::Stone);
+  b.prism({{0, 0}, {s, 0}, {s, top}, {w - s, top}, {w - s, 0}, {w, 0}, {w, h}, {0, h}}, -kDepth,
+          0.06f, Material::Stone);
   // Keystone in the lintel, proud of the surround.
-  b.prism({{w / 2 - 0.07f, top - 0.04f}, {w / 2 + 0.07f, top - 0.04f}, {w / 2 + 0.1f, h - 0.03f},
+  b.prism({{w / 2 - 0.07f, top - 0.04f},
+           {w / 2 + 0.07f, top - 0.04f},
+           {w / 2 + 0.1f, h - 0.03f},
            {w / 2 - 0.1f, h - 0.03f}},
           0.0f, 0.1f, Material::Stone);
   // Two steps up to the door, across the whole cell.
-  b.sweepX({{-kDepth + 0.01f, 0}, {0.4f, 0}, {0.4f, kStepsM / 2}, {0.16f, kStepsM / 2},
-            {0.16f, kStepsM}, {-kDepth + 0.01f, kStepsM}},
+  b.sweepX({{-kDepth + 0.01f, 0},
+            {0.4f, 0},
+            {0.4f, kStepsM / 2},
+            {0.16f, kStepsM / 2},
+            {0.16f, kStepsM},
+            {-kDepth + 0.01f, kStepsM}},
            0, w, Material::Stone);
   // Frame with a transom; a fanlight of three lights above the double door.
   const float fo = s - kOverlapM, fi = s + 0.07f, fy = kStepsM - kOverlapM;
   const float fz0 = -0.29f, fz1 = -0.21f;
-  b.prism({{fo, fy}, {fi, fy}, {fi, top - 0.07f}, {w - fi, top - 0.07f}, {w - fi, fy},
-           {w - fo, fy}, {w - fo, top + kOverlapM}, {fo, top + kOverlapM}},
+  b.prism({{fo, fy},
+           {fi, fy},
+           {fi, top - 0.07f},
+           {w - fi, top - 0.07f},
+           {w - fi, fy},
+           {w - fo, fy},
+           {w - fo, top + kOverlapM},
+           {fo, top + kOverlapM}},
           fz0, fz1, Material::Frame);
   const float fan_y = top - 0.07f - 0.45f;  // fanlight 45 cm tall
-  b.box({fi - kOverlapM, fan_y - 0.04f, fz0 + 0.005f}, {w - fi + kOverlapM, fan_y + 0.04f, fz1 - 0.005f},
-        Material::Frame);
+  b.box({fi - kOverlapM, fan_y - 0.04f, fz0 + 0.005f},
+        {w - fi + kOverlapM, fan_y + 0.04f, fz1 - 0.005f}, Material::Frame);
   b.box({fi - kOverlapM, fan_y, -0.26f}, {w - fi + kOverlapM, top - 0.07f + kOverlapM, -0.25f},
         Material::Glass);
   const float light_w = (w - 2 * fi) / 3;

@@ -11,9 +11,8 @@
 // maps never darken edges. The outer kShopIconMargin of every cell is fully transparent, so
 // bilinear filtering and the first mip levels never bleed one icon into the next.
 #include <cstdint>
-#include <vector>
-
 #include <glm/vec4.hpp>
+#include <vector>
 
 #include "grammar/shop_kinds.hpp"
 

@@ -1,10 +1,10 @@
 // Facade asset meshes as glTF 2.0: writing the generated assets, reading them back strictly.
+#include <tiny_gltf.h>
+
 #include <cmath>
 #include <cstring>
-#include <sstream>
-
 #include <glm/geometric.hpp>
-#include <tiny_gltf.h>
+#include <sstream>
 
 #include "grammar/terminal_info.hpp"
 #include "importers/facade_assets.hpp"
@@ -95,7 +95,8 @@ double component(const ElementView& v, std::size_t i, int c) {
       std::memcpy(&f, p + 4 * c, 4);
       return f;
     }
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return p[c];
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return p[c];
     case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
       uint16_t s;
       std::memcpy(&s, p + 2 * c, 2);
@@ -106,7 +107,8 @@ double component(const ElementView& v, std::size_t i, int c) {
       std::memcpy(&u, p + 4 * c, 4);
       return u;
     }
-    default: return NAN;
+    default:
+      return NAN;
   }
 }
 
@@ -137,9 +139,9 @@ bool appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
       return false;
     }
   } else {
-    const bool named = primitive.material >= 0 &&
-                       primitive.material < static_cast<int>(model.materials.size()) &&
-                       grammar::materialFromName(model.materials[primitive.material].name, fallback);
+    const bool named =
+        primitive.material >= 0 && primitive.material < static_cast<int>(model.materials.size()) &&
+        grammar::materialFromName(model.materials[primitive.material].name, fallback);
     if (!named) {
       why = "no _MATERIAL attribute and no material named like a grammar material";
       return false;
@@ -164,8 +166,8 @@ bool appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
             ", not a grammar material id";
       return false;
     }
-    if (v.position.x < -kCellSlack || v.position.x > 1 + kCellSlack ||
-        v.position.y < -kCellSlack || v.position.y > 1 + kCellSlack) {
+    if (v.position.x < -kCellSlack || v.position.x > 1 + kCellSlack || v.position.y < -kCellSlack ||
+        v.position.y > 1 + kCellSlack) {
       why = "vertex " + std::to_string(i) + " leaves the cell (x, y must stay in [0, 1])";
       return false;
     }
@@ -215,16 +217,19 @@ std::string facadeAssetGltf(const FacadeAssetMesh& mesh, std::string_view name) 
     for (int c = 0; c < 3; ++c) appendBytes(bytes, v.position[c]);
   for (const FacadeAssetVertex& v : mesh.vertices)
     for (int c = 0; c < 3; ++c) appendBytes(bytes, v.normal[c]);
-  for (const FacadeAssetVertex& v : mesh.vertices) appendBytes(bytes, static_cast<float>(v.material));
+  for (const FacadeAssetVertex& v : mesh.vertices)
+    appendBytes(bytes, static_cast<float>(v.material));
   for (uint32_t i : mesh.indices) appendBytes(bytes, i);
   model.buffers.push_back(std::move(buffer));
 
   const int positions = addAccessor(model, addView(model, 0, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  const int normals = addAccessor(model, addView(model, 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  const int materials = addAccessor(model, addView(model, 24 * n, 4 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n);
+  const int normals =
+      addAccessor(model, addView(model, 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
+                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  const int materials =
+      addAccessor(model, addView(model, 24 * n, 4 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
+                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n);
   const int indices = addAccessor(
       model, addView(model, 28 * n, 4 * mesh.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.indices.size());
@@ -233,7 +238,8 @@ std::string facadeAssetGltf(const FacadeAssetMesh& mesh, std::string_view name) 
   model.accessors[positions].maxValues = {mesh.bounds_max.x, mesh.bounds_max.y, mesh.bounds_max.z};
 
   tinygltf::Primitive primitive;
-  primitive.attributes = {{"POSITION", positions}, {"NORMAL", normals}, {kMaterialAttribute, materials}};
+  primitive.attributes = {
+      {"POSITION", positions}, {"NORMAL", normals}, {kMaterialAttribute, materials}};
   primitive.indices = indices;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
   tinygltf::Mesh gltf_mesh;
@@ -269,9 +275,9 @@ std::optional<FacadeAssetMesh> loadFacadeAssetGltf(const std::filesystem::path& 
   const bool ok = binary ? loader.LoadBinaryFromFile(&model, &error, &warning, file.string())
                          : loader.LoadASCIIFromFile(&model, &error, &warning, file.string());
   if (!ok) {
-    diagnostics.warn("bad-asset", file.string(),
-                     (error.empty() ? std::string("cannot read glTF") : error) +
-                         "; the asset is left out");
+    diagnostics.warn(
+        "bad-asset", file.string(),
+        (error.empty() ? std::string("cannot read glTF") : error) + "; the asset is left out");
     return std::nullopt;
   }
   FacadeAssetMesh mesh;
@@ -280,8 +286,8 @@ std::optional<FacadeAssetMesh> loadFacadeAssetGltf(const std::filesystem::path& 
       if (p.mode != TINYGLTF_MODE_TRIANGLES) continue;
       std::string why;
       if (!appendPrimitive(model, p, mesh, why)) {
-        diagnostics.warn("bad-asset", file.string(), "mesh '" + m.name + "': " + why +
-                                                         "; the asset is left out");
+        diagnostics.warn("bad-asset", file.string(),
+                         "mesh '" + m.name + "': " + why + "; the asset is left out");
         return std::nullopt;
       }
     }

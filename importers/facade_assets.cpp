@@ -1,14 +1,14 @@
 // The facade asset catalogue (TOML) and the library it lists.
 #include "importers/facade_assets.hpp"
 
+#include <toml++/toml.h>
+
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <fstream>
 #include <optional>
 #include <sstream>
-
-#include <toml++/toml.h>
 
 namespace polis {
 namespace {
@@ -108,7 +108,8 @@ FacadeAssetLibrary loadFacadeAssets(const std::filesystem::path& catalogue,
     root = toml::parse(text.str(), where);
   } catch (const toml::parse_error& e) {
     const auto& at = e.source().begin;
-    diagnostics.warn("bad-asset", where + ":" + std::to_string(at.line) + ":" + std::to_string(at.column),
+    diagnostics.warn("bad-asset",
+                     where + ":" + std::to_string(at.line) + ":" + std::to_string(at.column),
                      std::string(e.description()) + "; no facade assets");
     return library;
   }
@@ -122,7 +123,8 @@ FacadeAssetLibrary loadFacadeAssets(const std::filesystem::path& catalogue,
     }
     FacadeAsset asset;
     if (!readEntry(name, *table, where, asset.entry, diagnostics)) continue;
-    std::optional<FacadeAssetMesh> mesh = loadFacadeAssetGltf(folder / asset.entry.file, diagnostics);
+    std::optional<FacadeAssetMesh> mesh =
+        loadFacadeAssetGltf(folder / asset.entry.file, diagnostics);
     if (!mesh) continue;
     asset.mesh = std::move(*mesh);
     library.assets.push_back(std::move(asset));

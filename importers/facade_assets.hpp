@@ -23,13 +23,12 @@
 //   a grammar::Material value, so one mesh carries frame, glass, stone and so on.
 #include <cstdint>
 #include <filesystem>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/vec2.hpp>
-#include <glm/vec3.hpp>
 
 #include "importers/diagnostics.hpp"
 
@@ -42,9 +41,9 @@ std::string_view assetAnchorName(AssetAnchor anchor);
 bool assetAnchorFromName(std::string_view name, AssetAnchor& out);
 
 struct FacadeAssetVertex {
-  glm::vec3 position{0};  // asset space
+  glm::vec3 position{0};      // asset space
   glm::vec3 normal{0, 0, 1};  // unit, asset space
-  uint32_t material = 0;  // grammar::Material value
+  uint32_t material = 0;      // grammar::Material value
 };
 
 struct FacadeAssetMesh {

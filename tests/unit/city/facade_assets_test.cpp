@@ -6,13 +6,12 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <glm/geometric.hpp>
 #include <map>
 #include <numeric>
 #include <set>
 #include <sstream>
 #include <tuple>
-
-#include <glm/geometric.hpp>
 
 #include "city/facade_asset_builder.hpp"
 #include "city/facade_asset_generator.hpp"
@@ -46,7 +45,8 @@ SolidReport checkSolid(const FacadeAssetMesh& mesh) {
   std::map<std::tuple<float, float, float>, uint32_t> ids;
   auto id = [&](uint32_t v) {
     const glm::vec3 p = mesh.vertices[v].position;
-    return ids.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<uint32_t>(ids.size())).first->second;
+    return ids.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<uint32_t>(ids.size()))
+        .first->second;
   };
   std::map<std::pair<uint32_t, uint32_t>, int> directed;
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
@@ -80,7 +80,8 @@ std::vector<double> componentVolumes(const FacadeAssetMesh& mesh) {
   std::vector<uint32_t> corner(mesh.vertices.size());
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     const glm::vec3 p = mesh.vertices[i].position;
-    corner[i] = ids.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<uint32_t>(ids.size())).first->second;
+    corner[i] = ids.emplace(std::make_tuple(p.x, p.y, p.z), static_cast<uint32_t>(ids.size()))
+                    .first->second;
   }
   std::vector<uint32_t> parent(ids.size());
   std::iota(parent.begin(), parent.end(), 0u);
@@ -118,13 +119,15 @@ TEST(FacadeAssets, CommittedFilesAreTheGeneratorOutput) {
   for (const GeneratedAssetFile& file : generateFacadeAssetFiles()) {
     generated.insert(file.name);
     const std::filesystem::path path = kFolder / file.name;
-    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing: run polis assets facades --out assets/facade";
+    ASSERT_TRUE(std::filesystem::exists(path))
+        << path << " is missing: run polis assets facades --out assets/facade";
     EXPECT_TRUE(readText(path) == file.text)
         << path << " differs from the generator: run polis assets facades --out assets/facade";
   }
   for (const auto& entry : std::filesystem::directory_iterator(kFolder)) {
     if (entry.path().extension() != ".gltf") continue;
-    EXPECT_TRUE(generated.count(entry.path().filename().string())) << entry.path() << " is not generated";
+    EXPECT_TRUE(generated.count(entry.path().filename().string()))
+        << entry.path() << " is not generated";
   }
 }
 
@@ -204,7 +207,7 @@ TEST(FacadeAssets, TriangleBudgets) {
 TEST(FacadeAssets, ShapesHaveTheirDepths) {
   const FacadeAssetMesh window = *buildFacadeAssetMesh("window");
   EXPECT_NEAR(window.bounds_min.z, -0.18f, 1e-4f);  // reveal depth
-  EXPECT_NEAR(window.bounds_max.z, 0.06f, 1e-4f);  // sill nose
+  EXPECT_NEAR(window.bounds_max.z, 0.06f, 1e-4f);   // sill nose
   for (Material m : {Material::Wall, Material::Frame, Material::Glass, Material::Stone})
     EXPECT_TRUE(uses(window, m)) << materialName(m);
   EXPECT_NEAR(buildFacadeAssetMesh("balcony")->bounds_max.z, 0.9f, 1e-4f);

@@ -31,7 +31,8 @@ TEST(ShopIconAtlas, LayoutAndUvRects) {
 TEST(ShopIconAtlas, WhiteEverywhere) {
   const IconAtlas atlas = makeShopIconAtlas(32);
   for (std::size_t i = 0; i < atlas.rgba.size(); i += 4)
-    ASSERT_TRUE(atlas.rgba[i] == 255 && atlas.rgba[i + 1] == 255 && atlas.rgba[i + 2] == 255) << i / 4;
+    ASSERT_TRUE(atlas.rgba[i] == 255 && atlas.rgba[i + 1] == 255 && atlas.rgba[i + 2] == 255)
+        << i / 4;
 }
 
 TEST(ShopIconAtlas, EveryCellHoldsAnAntiAliasedIconInsideATransparentBorder) {
@@ -45,8 +46,8 @@ TEST(ShopIconAtlas, EveryCellHoldsAnAntiAliasedIconInsideATransparentBorder) {
         const uint8_t a = alphaAt(atlas, icon, x, y);
         covered += a / 255.0;
         if (a > 0 && a < 255) ++partial;
-        const bool in_border = x < border || y < border || x >= atlas.cell_px - border ||
-                               y >= atlas.cell_px - border;
+        const bool in_border =
+            x < border || y < border || x >= atlas.cell_px - border || y >= atlas.cell_px - border;
         if (in_border && a > 0) ++border_ink;
       }
     const double share = covered / (atlas.cell_px * atlas.cell_px);

@@ -18,12 +18,18 @@ FacadeAssetMesh boxMesh() {
     for (glm::vec3 p : {a, b, c, d}) mesh.vertices.push_back({p, n, m});
     mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
   };
-  quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 0, 1}, 5);
-  quad({lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z}, {0, 0, -1}, 3);
-  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}, {0, -1, 0}, 3);
-  quad({lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {0, 1, 0}, 3);
-  quad({lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}, {-1, 0, 0}, 3);
-  quad({hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z}, {1, 0, 0}, 3);
+  quad({lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z}, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {0, 0, 1},
+       5);
+  quad({lo.x, lo.y, lo.z}, {lo.x, hi.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z}, {0, 0, -1},
+       3);
+  quad({lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z}, {lo.x, lo.y, hi.z}, {0, -1, 0},
+       3);
+  quad({lo.x, hi.y, lo.z}, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, hi.y, lo.z}, {0, 1, 0},
+       3);
+  quad({lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z}, {-1, 0, 0},
+       3);
+  quad({hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z}, {1, 0, 0},
+       3);
   mesh.bounds_min = lo;
   mesh.bounds_max = hi;
   return mesh;
@@ -33,8 +39,9 @@ class FacadeAssetFiles : public ::testing::Test {
  protected:
   void SetUp() override {
     m_dir = std::filesystem::temp_directory_path() /
-            ("polis_facade_assets_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-             "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+            ("polis_facade_assets_" +
+             std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(m_dir);
   }
   void TearDown() override { std::filesystem::remove_all(m_dir); }
@@ -76,10 +83,12 @@ TEST_F(FacadeAssetFiles, MissingCatalogueWarnsAndGivesNoAssets) {
 
 TEST_F(FacadeAssetFiles, UnparsableCatalogueNamesLineAndColumn) {
   Diagnostics diagnostics;
-  const auto library = loadFacadeAssets(write("catalogue.toml", "[window]\nfile = \"window.gltf\n"), diagnostics);
+  const auto library =
+      loadFacadeAssets(write("catalogue.toml", "[window]\nfile = \"window.gltf\n"), diagnostics);
   EXPECT_TRUE(library.assets.empty());
   ASSERT_EQ(diagnostics.count("bad-asset"), 1u);
-  EXPECT_NE(diagnostics.all()[0].where.find("catalogue.toml:2:"), std::string::npos) << diagnostics.all()[0].where;
+  EXPECT_NE(diagnostics.all()[0].where.find("catalogue.toml:2:"), std::string::npos)
+      << diagnostics.all()[0].where;
 }
 
 TEST_F(FacadeAssetFiles, BadFilesAreLeftOutAndTheRestLoads) {
@@ -93,15 +102,16 @@ TEST_F(FacadeAssetFiles, BadFilesAreLeftOutAndTheRestLoads) {
   FacadeAssetMesh bad_material = boxMesh();
   bad_material.vertices[2].material = 99;
   write("material.gltf", facadeAssetGltf(bad_material, "material"));
-  const auto catalogue = write("catalogue.toml",
-                               "scalar = 3\n"
-                               "[good]\nfile = \"good.gltf\"\nanchor = \"sideways\"\nlod_distance_m = -3\n"
-                               "[missing]\nfile = \"missing.gltf\"\n"
-                               "[truncated]\nfile = \"truncated.gltf\"\n"
-                               "[garbage]\nfile = \"garbage.glb\"\n"
-                               "[outside]\nfile = \"outside.gltf\"\n"
-                               "[material]\nfile = \"material.gltf\"\n"
-                               "[nofile]\nanchor = \"top\"\n");
+  const auto catalogue =
+      write("catalogue.toml",
+            "scalar = 3\n"
+            "[good]\nfile = \"good.gltf\"\nanchor = \"sideways\"\nlod_distance_m = -3\n"
+            "[missing]\nfile = \"missing.gltf\"\n"
+            "[truncated]\nfile = \"truncated.gltf\"\n"
+            "[garbage]\nfile = \"garbage.glb\"\n"
+            "[outside]\nfile = \"outside.gltf\"\n"
+            "[material]\nfile = \"material.gltf\"\n"
+            "[nofile]\nanchor = \"top\"\n");
   Diagnostics diagnostics;
   const FacadeAssetLibrary library = loadFacadeAssets(catalogue, diagnostics);
   ASSERT_EQ(library.assets.size(), 1u);
@@ -116,10 +126,12 @@ TEST_F(FacadeAssetFiles, BadFilesAreLeftOutAndTheRestLoads) {
   EXPECT_EQ(diagnostics.count("bad-asset"), 9u);
   auto mentioned = [&](const std::string& text) {
     for (const Diagnostic& d : diagnostics.all())
-      if (d.where.find(text) != std::string::npos || d.message.find(text) != std::string::npos) return true;
+      if (d.where.find(text) != std::string::npos || d.message.find(text) != std::string::npos)
+        return true;
     return false;
   };
-  for (const char* file : {"missing.gltf", "truncated.gltf", "garbage.glb", "outside.gltf", "material.gltf"})
+  for (const char* file :
+       {"missing.gltf", "truncated.gltf", "garbage.glb", "outside.gltf", "material.gltf"})
     EXPECT_TRUE(mentioned(file)) << file;
   EXPECT_TRUE(mentioned("'nofile'"));
   EXPECT_TRUE(mentioned("leaves the cell"));
