@@ -59,6 +59,7 @@ LocalBounds terrainExtent(const OsmImportResult& import, const TerrainOptions& o
 GroundMesh buildGround(const OsmImportResult& import, const Terrain& terrain,
                        Diagnostics& diagnostics) {
   GroundLayerOptions options;
+  options.sea_extent = terrain.extent();
   if (!terrain.isFlat()) {
     options.ground_height = [&terrain](double x, double y) {
       return terrain.surfaceHeightAt(x, y);
@@ -107,8 +108,10 @@ void buildTerrainStage(LoadedCity& city, const CityOptions& city_options,
   city.terrain = std::make_unique<Terrain>(*city.dem, extent, diagnostics, terrain_options);
   if (!city.terrain->isFlat()) {
     city.terrain_chunks = city.terrain->buildChunks();
-    paintSea(city.terrain_chunks, kSeaLevelToleranceM - city.dem->originElevation(),
-             groundMaterialColour(GroundMaterial::Water));
+    // Coastlines draw the sea exactly (ground layers); without them the DEM's 0 m guesses it.
+    if (city.import.coastlines.empty())
+      paintSea(city.terrain_chunks, kSeaLevelToleranceM - city.dem->originElevation(),
+               groundMaterialColour(GroundMaterial::Water));
   }
   city.terrain_seconds = secondsSince(start);
   city.memory.push_back(sampleRss("terrain"));

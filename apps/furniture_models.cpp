@@ -21,7 +21,7 @@ FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
     }
     if (!loaded) {
       // Built in, or a model that is missing or draws its shape with alpha (no textures here).
-      FurnitureMesh built = buildFurnitureMesh(static_cast<FurnitureKind>(kind));
+      PropMesh built = buildFurnitureMesh(static_cast<FurnitureKind>(kind));
       models.vertices[kind] = std::move(built.vertices);
       models.indices[kind] = std::move(built.indices);
     }

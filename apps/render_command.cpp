@@ -25,6 +25,8 @@ void printTimings(const FrameResult& frame) {
   std::fprintf(stderr, "gpu timings (ms):");
   for (const auto& t : frame.timings) std::fprintf(stderr, "  %s %.3f", t.name.c_str(), t.ms);
   std::fprintf(stderr, "\n");
+  for (const auto& c : frame.culling)
+    std::fprintf(stderr, "culling: %s drawn %u of %u\n", c.name.c_str(), c.drawn, c.total);
 }
 
 bool writeTimingsJson(const std::string& file, const FrameResult& frame, const std::string& view,

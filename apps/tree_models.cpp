@@ -8,7 +8,13 @@
 namespace polis {
 namespace {
 
-// Indexed by TreeModel.
+// Indexed by TreeModel. Kenney's retro urban kit trees are alpha-blended picture cards (leaves
+// in treeA/treeB.png), so loadSolidModel refuses them and the built-in low-poly trees stand in.
+// Drawing the cards would need a texture set in the instanced module, texture sampling in both
+// passes and an alpha test (discard) in the depth prepass, which then loses early depth
+// testing for every tree fragment (the colour pass's EQUAL test would reject the holes). Not
+// worth it for cards that read as flat crosses from above; the suburban roads kit's solid
+// trees were tried instead and rejected: their cyan palette and orange trunks clash.
 constexpr std::array<const char*, kTreeModelCount> kModelFiles{
     "tree-large.glb", "tree-small.glb", "tree-park-large.glb", "tree-pine-large.glb",
     "tree-pine-small.glb"};
@@ -24,7 +30,7 @@ TreeModelMeshes loadTreeModels(const std::filesystem::path& scene_dir, Diagnosti
     if (!lookup.found ||
         !loadSolidModel(*lookup.found, diagnostics, models.vertices[kind], models.indices[kind])) {
       // No model, or one whose shape is an alpha texture: the built-in low-poly tree.
-      TreeMesh built = buildTreeMesh(static_cast<TreeModel>(kind));
+      PropMesh built = buildTreeMesh(static_cast<TreeModel>(kind));
       models.vertices[kind] = std::move(built.vertices);
       models.indices[kind] = std::move(built.indices);
     }

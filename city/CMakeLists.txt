@@ -39,6 +39,8 @@ target_sources(polis_city PRIVATE
   ground_mesh_builder.cpp
   ground_bridges.cpp
   ground_markings.cpp
+  ground_arrows.cpp
+  coastline.cpp
   ground_surfaces.cpp
   ground_layers.cpp
 )

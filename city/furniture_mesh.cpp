@@ -24,7 +24,7 @@ const glm::vec3 kSignYellow(0.85f, 0.7f, 0.0f);
 const glm::vec3 kSignGreen(0.0f, 0.3f, 0.1f);
 const glm::vec3 kRed(0.8f, 0.02f, 0.02f), kAmber(0.9f, 0.45f, 0.0f), kGreen(0.02f, 0.6f, 0.1f);
 
-void addQuad(FurnitureMesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d,
+void addQuad(PropMesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d,
              glm::vec3 normal, glm::vec3 colour) {
   const auto base = static_cast<uint32_t>(mesh.vertices.size());
   for (const glm::vec3& p : {a, b, c, d})
@@ -33,7 +33,7 @@ void addQuad(FurnitureMesh& mesh, glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::ve
 }
 
 // Axis-aligned box from `lo` to `hi`, flat-shaded.
-void addBox(FurnitureMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour) {
+void addBox(PropMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour) {
   const glm::vec3 p[8] = {{lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z},
                           {lo.x, hi.y, lo.z}, {lo.x, lo.y, hi.z}, {hi.x, lo.y, hi.z},
                           {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}};
@@ -46,7 +46,7 @@ void addBox(FurnitureMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour) {
 }
 
 // Upright prism about (cx, cy) from z0 to z1 with a closed top; the foot stands in the ground.
-void addPrism(FurnitureMesh& mesh, float cx, float cy, float radius, float z0, float z1,
+void addPrism(PropMesh& mesh, float cx, float cy, float radius, float z0, float z1,
               glm::vec3 colour) {
   const glm::vec3 centre(cx, cy, 0);
   auto rim = [&](int s, float z) {
@@ -65,7 +65,7 @@ void addPrism(FurnitureMesh& mesh, float cx, float cy, float radius, float z0, f
     mesh.indices.insert(mesh.indices.end(), {base, base + s, base + s + 1});
 }
 
-void buildLamp(FurnitureMesh& m) {
+void buildLamp(PropMesh& m) {
   addPrism(m, 0, 0, 0.015f, 0, 1.0f, kSteel);
   // The arm reaches out over the street, in front.
   addBox(m, {-0.012f, -0.25f, 0.96f}, {0.012f, 0, 0.985f}, kSteel);
@@ -73,7 +73,7 @@ void buildLamp(FurnitureMesh& m) {
   addBox(m, {-0.035f, -0.315f, 0.935f}, {0.035f, -0.205f, 0.94f}, kLampLight);
 }
 
-void buildSignals(FurnitureMesh& m) {
+void buildSignals(PropMesh& m) {
   addPrism(m, 0, 0, 0.025f, 0, 0.72f, kSteel);
   addBox(m, {-0.05f, -0.04f, 0.62f}, {0.05f, 0.04f, 1.0f}, kBlack);
   const glm::vec3 lights[3] = {kRed, kAmber, kGreen};
@@ -83,32 +83,32 @@ void buildSignals(FurnitureMesh& m) {
   }
 }
 
-void buildBench(FurnitureMesh& m) {
+void buildBench(PropMesh& m) {
   const float w = 1.0f;  // 0.9 m tall: 1.8 m long
   for (float x : {-w + 0.08f, w - 0.12f}) addBox(m, {x, -0.25f, 0}, {x + 0.04f, 0.2f, 0.48f}, kSteel);
   addBox(m, {-w, -0.28f, 0.44f}, {w, 0.18f, 0.5f}, kWood);
   addBox(m, {-w, 0.18f, 0.58f}, {w, 0.24f, 1.0f}, kWood);
 }
 
-void buildPostBox(FurnitureMesh& m) {
+void buildPostBox(PropMesh& m) {
   addBox(m, {-0.04f, -0.04f, 0}, {0.04f, 0.04f, 0.4f}, kSteel);
   addBox(m, {-0.22f, -0.15f, 0.38f}, {0.22f, 0.15f, 1.0f}, kPostYellow);
   addBox(m, {-0.12f, -0.155f, 0.86f}, {0.12f, -0.15f, 0.89f}, kBlack);  // the slot
 }
 
-void buildTelephone(FurnitureMesh& m) {
+void buildTelephone(PropMesh& m) {
   addBox(m, {-0.22f, -0.22f, 0}, {0.22f, 0.22f, 0.86f}, kPhoneGrey);
   addBox(m, {-0.23f, -0.23f, 0.86f}, {0.23f, 0.23f, 1.0f}, kMagenta);
   addBox(m, {-0.17f, -0.225f, 0.1f}, {0.17f, -0.22f, 0.8f}, kGlass);
 }
 
-void buildSign(FurnitureMesh& m) {
+void buildSign(PropMesh& m) {
   addPrism(m, 0, 0, 0.015f, 0, 1.0f, kSteel);
   addBox(m, {-0.09f, -0.03f, 0.78f}, {0.09f, -0.015f, 0.96f}, kSignYellow);
   addBox(m, {-0.05f, -0.033f, 0.82f}, {0.05f, -0.03f, 0.92f}, kSignGreen);
 }
 
-void buildShelter(FurnitureMesh& m) {
+void buildShelter(PropMesh& m) {
   // 2.6 m tall: about 3.4 m wide, 1.4 m deep, open towards the road.
   const float w = 0.65f, d = 0.27f;
   for (float x : {-w, w - 0.03f}) addBox(m, {x, d - 0.03f, 0}, {x + 0.03f, d, 0.92f}, kSteel);
@@ -120,8 +120,8 @@ void buildShelter(FurnitureMesh& m) {
 
 }  // namespace
 
-FurnitureMesh buildFurnitureMesh(FurnitureKind kind) {
-  FurnitureMesh m;
+PropMesh buildFurnitureMesh(FurnitureKind kind) {
+  PropMesh m;
   switch (kind) {
     case FurnitureKind::StreetLamp: buildLamp(m); break;
     case FurnitureKind::TrafficSignals: buildSignals(m); break;

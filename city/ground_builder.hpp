@@ -5,9 +5,11 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
+#include "city/ground_arrows.hpp"
 #include "city/ground_clip.hpp"
 #include "city/ground_layers.hpp"
 #include "city/polyline.hpp"
@@ -31,6 +33,9 @@ class GroundMeshBuilder {
   // A planar quad, corners counter-clockwise seen from the side its normal points to,
   // absolute heights.
   void addQuad(GroundLayer layer, GroundMaterial material, const std::array<glm::dvec3, 4>& q);
+  // A triangle, corners counter-clockwise seen from above, absolute heights.
+  void addTriangle(GroundLayer layer, GroundMaterial material,
+                   const std::array<glm::dvec3, 3>& t);
   void addPolygonStats(GroundLayer layer, GroundMaterial material, std::size_t polygons,
                        double area_m2);
   // Room for this many more vertices and indices, so that large layers grow once.
@@ -105,6 +110,7 @@ struct GroundContext {
   std::map<std::pair<GroundLayer, GroundMaterial>, SurfaceInput> surfaces;
   GroundMeshBuilder builder;
   GroundStats stats;
+  std::vector<LaneArrow> lane_arrows;
 
   SurfaceInput& surface(GroundLayer layer, GroundMaterial material) {
     return surfaces[{layer, material}];
@@ -116,6 +122,20 @@ struct GroundContext {
   }
 };
 
+// Lateral positions (left positive) of a carriageway's lanes: backward lanes on the left,
+// forward lanes on the right (right-hand traffic).
+struct LaneLayout {
+  int forward = 0, backward = 0;
+  bool shared = false;  // one lane used by both directions
+  double half = 0, lane = 0;
+  double divider() const { return half - backward * lane; }
+};
+LaneLayout layoutOf(const StreetWay& way);
+
+// Distance from a signal, stop sign or junction node back to the stop line of a road that
+// ends there (clear of the crossing and the junction's area).
+double stopLineDistance(const GroundContext& ctx, uint32_t node);
+
 // Stages, in the order buildGroundLayers runs them.
 void computeBridgeProfiles(GroundContext& ctx);  // fills ctx.decks
 void addStreetSurfaces(GroundContext& ctx);      // ground roads and paths into ctx.surfaces
@@ -124,6 +144,11 @@ void addStreetSurfaces(GroundContext& ctx);      // ground roads and paths into 
 std::pair<double, double> resolveSurfaces(GroundContext& ctx);
 void addBridge(GroundContext& ctx, uint32_t way);  // deck, sides, pillars straight to builder
 void addMarkings(GroundContext& ctx);
+// Turn arrows (city/ground_arrows.hpp) into ctx.builder and `arrows`; called by addMarkings
+// with the arc lengths of the crossings painted on each way, which arrows keep clear of.
+void addLaneArrows(GroundContext& ctx,
+                   const std::unordered_map<uint32_t, std::vector<double>>& crossings_by_way,
+                   std::vector<LaneArrow>& arrows);
 
 // Tag -> material rules.
 GroundMaterial roadMaterial(const StreetWay& way);

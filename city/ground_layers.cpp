@@ -9,6 +9,7 @@
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
+#include "city/coastline.hpp"
 #include "city/ground_builder.hpp"
 
 namespace polis {
@@ -155,6 +156,11 @@ void addAreasAndWater(GroundContext& ctx) {
       ctx.diagnostics.warn("ground-geometry", whereOfArea(area), "no usable ring; left out");
     }
   }
+  const SeaResult sea = seaPolygons(ctx.osm.coastlines, ctx.options.sea_extent, ctx.diagnostics);
+  for (const Polygon& polygon : sea.polygons) {
+    ctx.surface(GroundLayer::Water, GroundMaterial::Water).shapes.push_back(clip::polygonPaths(polygon));
+  }
+  ctx.stats.sea_polygons = sea.polygons.size();
   for (const WaterwayRecord& waterway : ctx.osm.waterways) {
     if (waterway.tunnel) continue;
     const Polyline line = makePolyline(waterway.points);
@@ -231,6 +237,8 @@ GroundMesh buildGroundLayers(const OsmImportResult& osm, Diagnostics& diagnostic
 
   GroundMesh mesh = ctx.builder.finish();
   mesh.stats = ctx.stats;
+  mesh.stats.lane_arrows = ctx.lane_arrows.size();
+  mesh.lane_arrows = std::move(ctx.lane_arrows);
   mesh.stats.total_seconds = secondsSince(start);
   return mesh;
 }
@@ -248,9 +256,10 @@ std::string groundSummary(const GroundMesh& mesh) {
   std::snprintf(line, sizeof line,
                 "ground: %zu vertices, %zu triangles; roads %zu, paths %zu, bridges %zu, "
                 "tunnels skipped %zu, areas %zu, waterways %zu, crossings %zu, stop lines %zu, "
-                "pillars %zu\n",
+                "turn arrows %zu, pillars %zu, sea polygons %zu\n",
                 mesh.vertices.size(), mesh.indices.size() / 3, s.roads, s.paths, s.bridges,
-                s.tunnels_skipped, s.areas, s.waterways, s.crossings, s.stop_lines, s.pillars);
+                s.tunnels_skipped, s.areas, s.waterways, s.crossings, s.stop_lines, s.lane_arrows,
+                s.pillars, s.sea_polygons);
   out += line;
   std::snprintf(line, sizeof line, "ground time: surfaces %.3f s, markings %.3f s, total %.3f s\n",
                 s.surface_seconds, s.marking_seconds, s.total_seconds);

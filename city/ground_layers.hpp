@@ -7,11 +7,11 @@
 //   areas     0.000 m, plus 0.5 mm per area priority step (zones < fields < parks < forest
 //             < grass < pitches < parking), so overlapping land uses of different kinds
 //             never share a depth; up to 7.5 mm
-//   water     0.010 m
+//   water     0.010 m  water areas, waterways, the sea from coastlines
 //   roads     0.030 m  carriageways, unioned per surface material (no overlaps at junctions)
 //   paths     0.040 m  sidewalks, footways, cycleways, steps, pedestrian areas; cut away where
 //                      they run over a road, so they never overlap road surfaces
-//   markings  0.050 m  centre lines, lane dividers, edge lines, zebra crossings, stop lines
+//   markings  0.050 m  centre lines, lane dividers, edge lines, zebras, stop lines, arrows
 // Bridges are raised by max(layer, 1) x 5 m with ramps at both ends; their decks are road or
 // path material at deck height + the same offsets, their sides, undersides and pillars the
 // Structures layer. Tunnels are left out. With reversed-Z float depth these offsets are
@@ -23,7 +23,9 @@
 #include <vector>
 
 #include "city/city_mesh.hpp"
+#include "city/ground_arrows.hpp"
 #include "importers/diagnostics.hpp"
+#include "importers/local_bounds.hpp"
 #include "importers/osm_import.hpp"
 
 namespace polis {
@@ -79,8 +81,7 @@ inline constexpr int kGroundMaterialCount = static_cast<int>(GroundMaterial::Bri
 glm::vec3 groundMaterialColour(GroundMaterial material);
 const char* groundMaterialName(GroundMaterial material);
 const char* groundLayerName(GroundLayer layer);
-// Height offset of a (layer, material) above the ground (see the layering table above);
-// Structures: 0 (bridges carry absolute heights).
+// Height offset of a (layer, material) above the ground (the table above); Structures: 0.
 double groundLayerZ(GroundLayer layer, GroundMaterial material);
 
 // One contiguous index range of a single layer and material.
@@ -90,8 +91,7 @@ struct GroundDraw {
   uint32_t first_index = 0;  // into GroundMesh::indices
   uint32_t index_count = 0;
   // Polygons after union and clipping, counted per 256 m work tile (a polygon crossing tile
-  // borders counts once per tile; scenes smaller than a tile are never cut). 0 for markings
-  // and structures.
+  // borders counts once per tile). 0 for markings and structures.
   uint32_t polygon_count = 0;
   double area_m2 = 0;  // of those polygons, as computed by the clipper (0 for markings)
 };
@@ -105,6 +105,8 @@ struct GroundStats {
   std::size_t waterways = 0;        // waterway lines drawn
   std::size_t crossings = 0;        // zebra or signal crossings painted
   std::size_t stop_lines = 0;
+  std::size_t lane_arrows = 0;   // turn arrows painted (GroundMesh::lane_arrows)
+  std::size_t sea_polygons = 0;  // sea from coastlines, inside GroundLayerOptions::sea_extent
   std::size_t pillars = 0;
   double surface_seconds = 0;  // buffering, union, clipping, triangulation (tiled, parallel)
   double marking_seconds = 0;
@@ -120,6 +122,7 @@ struct GroundMesh {
   glm::vec3 bounds_min{0};
   glm::vec3 bounds_max{0};
   GroundStats stats;
+  std::vector<LaneArrow> lane_arrows;  // where each turn arrow was painted, in paint order
 };
 
 inline constexpr uint32_t kNoBuilding = 0xFFFFFFFF;
@@ -132,11 +135,12 @@ struct GroundLayerOptions {
   std::function<double(double x, double y)> ground_height;
   double drape_cell_m = 25.0;
   bool markings = true;
+  // Coastlines become sea inside this rectangle (city/coastline.hpp); invalid (default): none.
+  LocalBounds sea_extent{{0, 0}, {0, 0}};
 };
 
-// Builds all ground layers from one import. Never throws on bad records: streets or areas
-// whose geometry cannot be used are reported to `diagnostics` ("ground-geometry", where
-// "way <id>" / "relation <id>") and left out.
+// Builds all ground layers from one import. Never throws: streets or areas whose geometry
+// cannot be used are reported ("ground-geometry", "way <id>" / "relation <id>") and left out.
 GroundMesh buildGroundLayers(const OsmImportResult& osm, Diagnostics& diagnostics,
                              const GroundLayerOptions& options = {});
 

@@ -46,27 +46,6 @@ struct Interval {
 
 bool marked(RoadClass c) { return c <= RoadClass::Residential; }
 
-// Lateral positions (left positive) of a carriageway's lanes: backward lanes on the left,
-// forward lanes on the right (right-hand traffic).
-struct LaneLayout {
-  int forward = 0, backward = 0;
-  bool shared = false;  // one lane used by both directions
-  double half = 0, lane = 0;
-  double divider() const { return half - backward * lane; }
-};
-
-LaneLayout layoutOf(const StreetWay& way) {
-  LaneLayout l;
-  l.forward = way.lanes_forward;
-  l.backward = way.lanes_backward;
-  l.shared = way.lanes <= 1 && l.forward > 0 && l.backward > 0;
-  l.half = way.width_m * 0.5;
-  const int count = l.shared ? 1 : std::max(1, l.forward + l.backward);
-  l.lane = way.width_m / count;
-  if (l.shared) l.forward = l.backward = 0;
-  return l;
-}
-
 class MarkingPainter {
  public:
   explicit MarkingPainter(GroundContext& ctx) : m_ctx(ctx) {}
@@ -78,6 +57,7 @@ class MarkingPainter {
     }
     for (const Crossing& c : m_crossings) paintCrossing(c);
     stopLines();
+    addLaneArrows(m_ctx, m_crossings_by_way, m_ctx.lane_arrows);
   }
 
  private:
@@ -314,11 +294,7 @@ class MarkingPainter {
         if (!m_ctx.drawn(inc.way) || !isVehicleRoad(way.road_class)) continue;
         const double length = m_ctx.lines[inc.way].length();
         const double s = m_ctx.node_s[inc.way][inc.index];
-        double d = kStopDistanceM;
-        if (node.crossing == CrossingKind::Zebra || node.crossing == CrossingKind::TrafficSignals) {
-          d += kZebraHalfLengthM + kFurtOffsetM * 0.5;
-        }
-        if (m_ctx.graph.isJunction(n)) d = std::max(d, m_ctx.graph.road_half_width_m[n] + 1.5);
+        const double d = stopLineDistance(m_ctx, n);
         const LaneLayout l = layoutOf(way);
         const double divider = l.shared ? 0.0 : l.divider();
         const double inset = 0.1;
@@ -346,6 +322,28 @@ class MarkingPainter {
 };
 
 }  // namespace
+
+LaneLayout layoutOf(const StreetWay& way) {
+  LaneLayout l;
+  l.forward = way.lanes_forward;
+  l.backward = way.lanes_backward;
+  l.shared = way.lanes <= 1 && l.forward > 0 && l.backward > 0;
+  l.half = way.width_m * 0.5;
+  const int count = l.shared ? 1 : std::max(1, l.forward + l.backward);
+  l.lane = way.width_m / count;
+  if (l.shared) l.forward = l.backward = 0;
+  return l;
+}
+
+double stopLineDistance(const GroundContext& ctx, uint32_t n) {
+  const StreetNode& node = ctx.osm.street_nodes[n];
+  double d = kStopDistanceM;
+  if (node.crossing == CrossingKind::Zebra || node.crossing == CrossingKind::TrafficSignals) {
+    d += kZebraHalfLengthM + kFurtOffsetM * 0.5;
+  }
+  if (ctx.graph.isJunction(n)) d = std::max(d, ctx.graph.road_half_width_m[n] + 1.5);
+  return d;
+}
 
 void addMarkings(GroundContext& ctx) { MarkingPainter(ctx).run(); }
 

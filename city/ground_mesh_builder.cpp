@@ -68,6 +68,19 @@ void GroundMeshBuilder::addQuad(GroundLayer layer, GroundMaterial material,
   for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) b.indices.push_back(base + i);
 }
 
+void GroundMeshBuilder::addTriangle(GroundLayer layer, GroundMaterial material,
+                                    const std::array<glm::dvec3, 3>& t) {
+  glm::dvec3 n = glm::cross(t[1] - t[0], t[2] - t[0]);
+  const double len = glm::length(n);
+  if (!(len > 1e-12)) return;
+  n /= len;
+  Bucket& b = bucket(layer, material);
+  const glm::vec3 colour = groundMaterialColour(material);
+  const auto base = static_cast<uint32_t>(b.vertices.size());
+  for (const auto& p : t) b.vertices.push_back(makeVertex(p, glm::vec3(n), colour));
+  for (uint32_t i : {0u, 1u, 2u}) b.indices.push_back(base + i);
+}
+
 void GroundMeshBuilder::addPolygonStats(GroundLayer layer, GroundMaterial material,
                                         std::size_t polygons, double area_m2) {
   Bucket& b = bucket(layer, material);

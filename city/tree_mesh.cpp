@@ -32,13 +32,13 @@ Shape shapeOf(TreeModel model) {
   return {0.04f, 0.4f, 0.25f, 0.4f, false, {0.08f, 0.19f, 0.05f}};
 }
 
-void addVertex(TreeMesh& mesh, glm::vec3 p, glm::vec3 n, glm::vec3 colour) {
+void addVertex(PropMesh& mesh, glm::vec3 p, glm::vec3 n, glm::vec3 colour) {
   mesh.vertices.push_back({p, glm::normalize(n), colour, glm::vec2(-1), 0});
 }
 
 // A ring-by-ring surface of revolution: radius(t), z(t) for t in [0, 1] over `rings` steps,
 // normals from the profile's slope. Closed at either end by the profile reaching radius 0.
-void addRevolution(TreeMesh& mesh, int rings, glm::vec3 colour, auto profile) {
+void addRevolution(PropMesh& mesh, int rings, glm::vec3 colour, auto profile) {
   const auto base = static_cast<uint32_t>(mesh.vertices.size());
   for (int r = 0; r <= rings; ++r) {
     const float t = static_cast<float>(r) / rings;
@@ -66,9 +66,9 @@ void addRevolution(TreeMesh& mesh, int rings, glm::vec3 colour, auto profile) {
 
 }  // namespace
 
-TreeMesh buildTreeMesh(TreeModel model) {
+PropMesh buildTreeMesh(TreeModel model) {
   const Shape shape = shapeOf(model);
-  TreeMesh mesh;
+  PropMesh mesh;
   // Trunk: an open prism; its top is hidden inside the crown, its foot in the ground.
   addRevolution(mesh, 1, kBark, [&](float t) {
     return glm::vec2(shape.trunk_radius, t * shape.trunk_top);

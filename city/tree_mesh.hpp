@@ -3,19 +3,11 @@
 // broadleaved trees, a cone for conifers), base at the origin, 1 m tall, Z-up, per-vertex
 // colours. The stand-in for models whose shape lives in an alpha texture, which the renderer
 // does not draw (Kenney's trees are such picture cards).
-#include <cstdint>
-#include <vector>
-
-#include "city/city_mesh.hpp"
+#include "city/prop_mesh.hpp"
 #include "city/vegetation.hpp"
 
 namespace polis {
 
-struct TreeMesh {
-  std::vector<CityVertex> vertices;
-  std::vector<uint32_t> indices;  // counter-clockwise seen from outside
-};
-
-TreeMesh buildTreeMesh(TreeModel model);
+PropMesh buildTreeMesh(TreeModel model);
 
 }  // namespace polis

@@ -25,6 +25,7 @@ add_library(polis_engine STATIC
   modules/static_mesh_module.cpp
   modules/ground_module.cpp
   modules/terrain_module.cpp
+  frustum.cpp
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
 )

@@ -230,7 +230,8 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   if (options.pipeline_statistics) resetStatistics(command_buffer, statistics_);
   const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
 
-  FrameContext frame{command_buffer, uniforms, camera, options};
+  culling_.clear();
+  FrameContext frame{command_buffer, uniforms, camera, options, &culling_};
   for (auto& module : modules_) module->prepare(frame);
 
   if (options.pipeline_statistics) {
@@ -326,6 +327,7 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   result.covered_pixels =
       uint64_t(std::count_if(depth, depth + pixels, [](float d) { return d != kDepthClear; }));
 
+  result.culling = culling_;
   result.timings = readTimestamps(vk, timestamps_);
   // "total" was begun first but reads best last: depth, color, total.
   if (!result.timings.empty())

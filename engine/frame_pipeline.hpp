@@ -61,6 +61,7 @@ class FramePipeline {
 
   RenderTargets targets_;
   TimestampQueries timestamps_;
+  std::vector<CullCount> culling_;  // filled by the modules' prepare() each frame
   StatisticsQueries statistics_;
   VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
 

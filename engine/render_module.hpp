@@ -11,6 +11,8 @@
 // so that FrameResult::color_shaded_fragments covers every module.
 #include <vulkan/vulkan.h>
 
+#include <vector>
+
 #include "engine/pipeline.hpp"
 #include "engine/renderer.hpp"
 #include "shaders/shared/frame_data.h"
@@ -37,6 +39,8 @@ struct FrameContext {
   const gpu::FrameUniforms& uniforms;
   const Camera& camera;
   const FrameOptions& options;
+  // Modules that cull on the CPU add what they drew of how many; ends in FrameResult::culling.
+  std::vector<CullCount>* culling = nullptr;
 };
 
 enum class PassKind {

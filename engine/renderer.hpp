@@ -43,6 +43,13 @@ struct PassTiming {
   double ms = 0;
 };
 
+// Pieces of geometry a module culled on the CPU in one frame.
+struct CullCount {
+  std::string name;  // e.g. "terrain chunks"
+  uint32_t drawn = 0;
+  uint32_t total = 0;
+};
+
 struct FrameResult {
   uint32_t width = 0, height = 0;
   std::vector<uint8_t> rgba;                // sRGB-encoded RGBA8, row-major, top row first
@@ -54,6 +61,7 @@ struct FrameResult {
   // (early depth test passed, helpers excluded). Unlike the pipeline statistic it shows the
   // prepass's effect on every device: lavapipe's statistic counts rasterised fragments.
   uint64_t color_shaded_fragments = 0;
+  std::vector<CullCount> culling;  // per module that culls, in module order
 };
 
 // The ground for Renderer::setGround. Both pointers need only stay valid during the call.

@@ -51,4 +51,13 @@ struct WaterwayRecord {
   bool tunnel = false;             // tunnel=culvert etc.: not drawn
 };
 
+// A natural=coastline way: land on its left, sea on its right (OSM's rule). Ways are pieces of
+// longer coastlines; city/coastline joins them end to end by node id.
+struct CoastlineRecord {
+  int64_t osm_id = 0;
+  int64_t first_node = 0;  // OSM ids of the end nodes (equal for a closed island way)
+  int64_t last_node = 0;
+  std::vector<glm::dvec2> points;  // local metres, >= 2, in the way's node order
+};
+
 }  // namespace polis

@@ -48,6 +48,7 @@ struct OsmImportResult {
   std::vector<StreetNode> street_nodes;   // every node a street uses; StreetWay::nodes index it
   std::vector<AreaRecord> areas;          // land use, natural, leisure, parking, water areas
   std::vector<WaterwayRecord> waterways;  // river, stream, canal, ditch, drain lines
+  std::vector<CoastlineRecord> coastlines;  // natural=coastline ways, land on the left
   std::vector<TreeRecord> trees;          // natural=tree nodes
   std::vector<TreeRowRecord> tree_rows;   // natural=tree_row ways
   std::vector<FurnitureRecord> furniture;  // lamps, signals, benches, ... (furniture_record.hpp)

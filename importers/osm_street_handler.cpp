@@ -91,6 +91,8 @@ void OsmStreetHandler::way(const osmium::Way& way) {
     streetWay(way);
   } else if (const char* waterway = tags.get_value_by_key("waterway")) {
     if (waterwayKindOf(waterway)) waterwayWay(way);
+  } else if (is(tags.get_value_by_key("natural"), "coastline")) {
+    coastlineWay(way);
   }
 }
 
@@ -166,6 +168,17 @@ void OsmStreetHandler::waterwayWay(const osmium::Way& way) {
   m_waterways.push_back(std::move(waterway));
 }
 
+void OsmStreetHandler::coastlineWay(const osmium::Way& way) {
+  if (!usableLine(way)) return;
+  CoastlineRecord coast;
+  coast.osm_id = way.id();
+  coast.first_node = way.nodes().front().ref();
+  coast.last_node = way.nodes().back().ref();
+  coast.points.reserve(way.nodes().size());
+  for (const auto& nr : way.nodes()) coast.points.push_back(latLon(nr.location()));
+  m_coastlines.push_back(std::move(coast));
+}
+
 void OsmStreetHandler::area(const osmium::Area& area) {
   const auto kind = areaKindOf(area.tags(), !area.from_way());
   if (!kind) return;
@@ -213,6 +226,9 @@ void OsmStreetHandler::finish(const LocalFrame& frame, OsmImportResult& result) 
   for (auto& waterway : m_waterways) {
     for (auto& p : waterway.points) p = frame.toLocal2d(p.x, p.y);
   }
+  for (auto& coast : m_coastlines) {
+    for (auto& p : coast.points) p = frame.toLocal2d(p.x, p.y);
+  }
   for (auto& area : m_areas) {
     const std::string where = this->where(area.osm_type == OsmType::Way, area.osm_id);
     std::erase_if(area.polygons, [&](Polygon& polygon) {
@@ -236,6 +252,7 @@ void OsmStreetHandler::finish(const LocalFrame& frame, OsmImportResult& result) 
   result.street_nodes = std::move(m_nodes);
   result.areas = std::move(m_areas);
   result.waterways = std::move(m_waterways);
+  result.coastlines = std::move(m_coastlines);
   m_tagged_nodes.clear();
   m_node_index.clear();
   m_node_last_way.clear();

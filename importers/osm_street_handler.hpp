@@ -32,7 +32,7 @@ class OsmStreetHandler : public osmium::handler::Handler {
   // Tagged nodes: signals, crossings, stop and give-way signs. Must see the nodes before the
   // ways that use them (the order of every OSM file written by the usual tools).
   void node(const osmium::Node& node);
-  // highway=* ways (street graph edges) and waterway=* lines.
+  // highway=* ways (street graph edges), waterway=* lines and natural=coastline ways.
   void way(const osmium::Way& way);
   // Assembled areas with a ground kind (see areaKindOf).
   void area(const osmium::Area& area);
@@ -49,6 +49,7 @@ class OsmStreetHandler : public osmium::handler::Handler {
   std::string where(bool is_way, int64_t id) const;
   void streetWay(const osmium::Way& way);
   void waterwayWay(const osmium::Way& way);
+  void coastlineWay(const osmium::Way& way);
   // False (after a warning) when the way has missing locations or fewer than 2 distinct ones.
   bool usableLine(const osmium::Way& way);
   uint32_t nodeIndex(const osmium::NodeRef& node_ref, int64_t way_id);
@@ -67,6 +68,7 @@ class OsmStreetHandler : public osmium::handler::Handler {
   std::vector<StreetWay> m_ways;
   std::vector<AreaRecord> m_areas;
   std::vector<WaterwayRecord> m_waterways;
+  std::vector<CoastlineRecord> m_coastlines;
 };
 
 }  // namespace polis

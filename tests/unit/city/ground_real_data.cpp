@@ -2,12 +2,14 @@
 // <source>/../shared/data). Skipped when the data is absent. Prints counts and timings.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <glm/geometric.hpp>
 
 #include "city/ground_layers.hpp"
 #include "importers/osm_import.hpp"
@@ -105,6 +107,19 @@ TEST_F(AachenGround, GroundMeshBuildsQuickly) {
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const double cpu = cpuSeconds() - cpu_start;
   std::printf("%s", groundSummary(mesh).c_str());
+  // Aachen tags turn:lanes on hundreds of approaches; every arrow lies inside its carriageway.
+  EXPECT_GT(mesh.lane_arrows.size(), 500u);
+  for (const LaneArrow& a : mesh.lane_arrows) {
+    const StreetWay& way = s_import->streets[a.way];
+    double nearest = 1e9;
+    for (std::size_t i = 0; i + 1 < way.nodes.size(); ++i) {
+      const glm::dvec2 p = s_import->street_nodes[way.nodes[i]].position;
+      const glm::dvec2 d = s_import->street_nodes[way.nodes[i + 1]].position - p;
+      const double t = std::clamp(glm::dot(a.base - p, d) / glm::dot(d, d), 0.0, 1.0);
+      nearest = std::min(nearest, glm::length(a.base - (p + d * t)));
+    }
+    EXPECT_LT(nearest, way.width_m * 0.5 + 0.5) << "way " << way.osm_id;
+  }
   std::printf("aachen ground mesh: %.3f s wall, %.3f s cpu, %zu warnings\n", seconds, cpu,
               diagnostics.count());
   diagnostics.print(stdout, 10);
