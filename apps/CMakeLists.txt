@@ -13,13 +13,18 @@ add_library(polis_app STATIC
   data_paths.cpp
   eval_command.cpp
   image_output.cpp
+  memory_usage.cpp
   render_command.cpp
   scene.cpp
   solid_model.cpp
   session.cpp
+  stage_report.cpp
+  tile_streamer.cpp
   tree_models.cpp
   furniture_models.cpp
   grammar_command.cpp
+  facade_shader.cpp
+  facade_budget.cpp
   assets_command.cpp
   asset_preview.cpp
 )

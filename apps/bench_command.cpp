@@ -7,6 +7,8 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/facade_budget.hpp"
+#include "apps/facade_shader.hpp"
 #include "apps/session.hpp"
 
 namespace polis {
@@ -24,6 +26,7 @@ struct ModeResult {
   uint64_t color_invocations = 0;  // pipeline statistic (lavapipe counts before the depth test)
   uint64_t color_shaded = 0;       // fragments the colour shaders actually ran for
   uint64_t covered_pixels = 0;
+  uint64_t facade_evaluations = 0;  // grammar evaluations (flat mode: visible wall pixels)
 };
 
 ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
@@ -40,6 +43,7 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.color_invocations = stats.color_fragment_invocations;
   result.color_shaded = stats.color_shaded_fragments;
   result.covered_pixels = stats.covered_pixels;
+  result.facade_evaluations = stats.facade_evaluations;
   return result;
 }
 
@@ -49,6 +53,7 @@ nlohmann::json toJson(const ModeResult& r) {
   j["color_fragment_invocations"] = r.color_invocations;
   j["color_shaded_fragments"] = r.color_shaded;
   j["covered_pixels"] = r.covered_pixels;
+  j["facade_evaluations"] = r.facade_evaluations;
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
@@ -139,6 +144,63 @@ int runBench(const BenchArgs& args) {
                  color_without, without.pass_ms["total"], ratio,
                  toJson(with)["shading_per_covered_pixel"].get<double>(),
                  toJson(without)["shading_per_covered_pixel"].get<double>());
+  }
+  // Facades: grammar against flat walls, same views, same run, prepass on in both.
+  Diagnostics grammar_diagnostics;
+  const auto library_dir = std::filesystem::path(POLIS_SOURCE_DIR) / "grammar" / "library";
+  if (useFacadeGrammars(*renderer, {library_dir}, {}, grammar_diagnostics, false)) {
+    const auto library = grammar::loadLibrary({library_dir});
+    const FacadeBudget budget = measureFacadeBudget(
+        session->city.mesh, library.library,
+        std::filesystem::path(POLIS_SOURCE_DIR) / "assets" / "facade" / "catalogue.toml");
+    const double ratio = budget.grammar_bytes + budget.asset_library_bytes > 0
+                             ? budget.explicit_bytes /
+                                   double(budget.grammar_bytes + budget.asset_library_bytes)
+                             : 0;
+    report["facades"]["memory"] = {{"walls", budget.walls},
+                                   {"grammar_frame_bytes", budget.grammar_bytes},
+                                   {"asset_library_bytes", budget.asset_library_bytes},
+                                   {"asset_cells_city", budget.asset_cells},
+                                   {"explicit_geometry_bytes", budget.explicit_bytes},
+                                   {"explicit_vs_grammar_ratio", ratio},
+                                   {"sampled_walls", budget.sampled_walls}};
+    std::fprintf(stderr,
+                 "facades: %llu walls, %.1f MiB of frames + %.2f MiB of assets vs %.0f MiB as "
+                 "explicit geometry (%.0f asset cells) -> %.0fx less\n",
+                 static_cast<unsigned long long>(budget.walls), budget.grammar_bytes / 1048576.0,
+                 budget.asset_library_bytes / 1048576.0, budget.explicit_bytes / 1048576.0,
+                 budget.asset_cells, ratio);
+    for (const auto& view : views) {
+      SourceArgs source = args.source;
+      source.view = view;
+      std::string name;
+      const auto camera = resolveCamera(source, *session, &name);
+      if (!camera) return kExitUnusable;
+      options.prepass = true;
+      useFacadeGrammars(*renderer, {library_dir}, {}, grammar_diagnostics, true);
+      const ModeResult grammar_mode = measure(*renderer, *camera, options, args.frames);
+      renderer->setFacadeShader({});
+      const ModeResult flat_mode = measure(*renderer, *camera, options, args.frames);
+      const double color_grammar = grammar_mode.pass_ms.count("color") ? grammar_mode.pass_ms.at("color") : 0;
+      const double color_flat = flat_mode.pass_ms.count("color") ? flat_mode.pass_ms.at("color") : 0;
+      const double per_pixel = flat_mode.facade_evaluations
+                                   ? double(grammar_mode.facade_evaluations) / flat_mode.facade_evaluations
+                                   : 0;
+      report["facades"]["views"][name] = {
+          {"grammar", toJson(grammar_mode)},
+          {"flat", toJson(flat_mode)},
+          {"color_ratio_grammar_vs_flat", color_flat > 0 ? color_grammar / color_flat : 0},
+          {"visible_wall_pixels", flat_mode.facade_evaluations},
+          {"grammar_evaluations", grammar_mode.facade_evaluations},
+          {"evaluations_per_wall_pixel", per_pixel}};
+      std::fprintf(stderr,
+                   "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx); %llu "
+                   "evaluations for %llu visible wall pixels (%.2f each)\n",
+                   name.c_str(), color_grammar, color_flat,
+                   color_flat > 0 ? color_grammar / color_flat : 0,
+                   static_cast<unsigned long long>(grammar_mode.facade_evaluations),
+                   static_cast<unsigned long long>(flat_mode.facade_evaluations), per_pixel);
+    }
   }
   if (std::filesystem::path(args.out).has_parent_path())
     std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());

@@ -18,6 +18,9 @@ struct SourceArgs {
   std::string camera;  // LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG
   bool no_roof_inference = false;  // draw untagged roofs flat, exactly as OSM says
   bool buildings_only = false;     // no streets, land use or water (and no time spent on them)
+  // Tile streaming (apps/tile_streamer.hpp) where the command gives a renderer; 0: parse the
+  // whole file first, then stream 4,096-building pieces.
+  double tile_size_m = 250;
 };
 
 struct DeviceArgs {
@@ -33,6 +36,7 @@ struct RenderArgs {
   bool timings = false;
   std::string timings_json;
   bool no_prepass = false;
+  bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
   bool strict = false;
   bool quiet = false;
 };

@@ -19,6 +19,11 @@ void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
                "Draw roofs OSM leaves untagged flat instead of inferring pitched roofs for houses");
   cmd.add_flag("--buildings-only", s.buildings_only,
                "Skip streets, land use and water: buildings on bare ground");
+  cmd.add_option("--tile-size", s.tile_size_m,
+                 "Stream the city in square tiles of this many metres while the file is read; "
+                 "0: parse the whole file first")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 100000.0));
 }
 
 void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {
@@ -44,6 +49,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--timings-json", render.timings_json, "Write GPU pass timings as JSON");
   render_cmd->add_flag("--no-prepass", render.no_prepass,
                        "Shade without the depth prepass (depth LESS + writes), for comparison");
+  render_cmd->add_flag("--flat-facades", render.flat_facades,
+                       "Walls in their colour without facade grammars (comparison mode)");
   render_cmd->add_flag("--strict", render.strict, "Exit 1 when any warning was reported");
   render_cmd->add_flag("--quiet", render.quiet, "Only errors on stderr");
 

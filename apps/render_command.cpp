@@ -5,8 +5,10 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/facade_shader.hpp"
 #include "apps/image_output.hpp"
 #include "apps/session.hpp"
+#include "apps/stage_report.hpp"
 
 namespace polis {
 
@@ -30,8 +32,7 @@ void printTimings(const FrameResult& frame) {
 }
 
 bool writeTimingsJson(const std::string& file, const FrameResult& frame, const std::string& view,
-                      bool prepass, std::string& error) {
-  nlohmann::json j;
+                      bool prepass, nlohmann::json j, std::string& error) {
   j["view"] = view;
   j["width"] = frame.width;
   j["height"] = frame.height;
@@ -59,11 +60,21 @@ int runRender(const RenderArgs& args) {
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
   renderer->beginCity();
   int exit_code = kExitOk;
-  auto session = openSession(args.source, exit_code,
-                             [&](const CityMesh& mesh, const CityMeshRange& range) {
-                               renderer->appendCity(mesh, range);
-                             });
+  // Tiles from the parser thread by default (--tile-size); whole-file pieces with 0.
+  const CityTileSinks tiles{
+      [&](uint64_t key, const CityMesh& mesh) { renderer->setCityPiece(key, mesh); },
+      [&](uint64_t key) { renderer->removeCityPiece(key); }};
+  auto session = openSession(
+      args.source, exit_code,
+      [&](const CityMesh& mesh, const CityMeshRange& range) { renderer->appendCity(mesh, range); },
+      tiles);
   if (!session) return exit_code;
+  // What is still in flight once generation is done: the upload the stream did not hide.
+  const auto upload_start = std::chrono::steady_clock::now();
+  if (args.timings || !args.timings_json.empty()) renderer->finishUploads();
+  UploadTimes upload;
+  upload.buildings_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
   if (!args.quiet)
     std::fprintf(stderr, "%s%s", importSummary(session->city.import, session->diagnostics).c_str(),
                  generationSummary(session->city).c_str());
@@ -73,8 +84,17 @@ int runRender(const RenderArgs& args) {
   if (!camera) return kExitUnusable;
 
   renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
+  if (!args.flat_facades)
+    useFacadeGrammars(*renderer, {}, session->scene.file.parent_path(), session->diagnostics,
+                      args.quiet);
 
   uploadInstances(*renderer, session->city);
+  if (args.timings || !args.timings_json.empty()) {
+    const auto ground_start = std::chrono::steady_clock::now();
+    renderer->finishUploads();
+    upload.ground_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - ground_start).count();
+  }
 
   FrameOptions options;
   options.width = size->first;
@@ -92,9 +112,13 @@ int runRender(const RenderArgs& args) {
     std::fprintf(stderr, "wrote %s (%ux%u, view %s, %s on %s) - %s\n", args.out.c_str(), frame.width,
                  frame.height, view_name.c_str(), options.prepass ? "prepass" : "no prepass",
                  renderer->deviceName().c_str(), kOsmAttribution);
-  if (args.timings) printTimings(frame);
+  if (args.timings) {
+    printTimings(frame);
+    std::fputs(stageReportText(session->city, renderer->gpuMemory(), upload).c_str(), stderr);
+  }
   if (!args.timings_json.empty() &&
-      !writeTimingsJson(args.timings_json, frame, view_name, options.prepass, error)) {
+      !writeTimingsJson(args.timings_json, frame, view_name, options.prepass,
+                        stageReportJson(session->city, renderer->gpuMemory(), upload), error)) {
     std::fprintf(stderr, "error: %s\n", error.c_str());
     return kExitUnusable;
   }

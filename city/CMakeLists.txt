@@ -4,6 +4,7 @@ find_package(CGAL REQUIRED)
 add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
+  facade_attributes.cpp
   height_estimator.cpp
   roof_inference.cpp
   footprint.cpp
@@ -18,6 +19,7 @@ add_library(polis_city STATIC
   street_furniture.cpp
   furniture_mesh.cpp
   furniture_catalogue.cpp
+  wall_quads.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)
@@ -45,6 +47,7 @@ target_sources(polis_city PRIVATE
   ground_layers.cpp
 )
 target_link_libraries(polis_city PRIVATE ${POLYCLIPPING_LIBRARY})
+target_sources(polis_city PRIVATE city_tiles.cpp)  # tile streaming (apps/tile_streamer)
 # Facade detail assets (assets/facade/) and the shop sign icon atlas, generated on the CPU.
 target_sources(polis_city PRIVATE
   facade_asset_builder.cpp

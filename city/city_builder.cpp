@@ -101,20 +101,13 @@ class Emitter {
         const glm::dvec2 dir = (b - a) / len;
         // Right of the edge is outside for CCW outer rings and for CW holes (the courtyard).
         const glm::vec3 n(static_cast<float>(dir.y), static_cast<float>(-dir.x), 0.0f);
-        const glm::vec3 colour = spec.wall_colour;
-        const auto base = static_cast<uint32_t>(m_mesh.vertices.size());
-        const auto h = static_cast<float>(height);
-        const auto w = static_cast<float>(len);
         auto at = [&](glm::dvec2 p, double z) {
           return glm::vec3(glm::dvec3(p.x, p.y, z) + m_offset);
         };
-        m_mesh.vertices.push_back({at(a, spec.base_m), n, colour, {0, 0}, m_building});
-        m_mesh.vertices.push_back({at(b, spec.base_m), n, colour, {w, 0}, m_building});
-        m_mesh.vertices.push_back({at(b, spec.wall_top_m), n, colour, {w, h}, m_building});
-        m_mesh.vertices.push_back({at(a, spec.wall_top_m), n, colour, {0, h}, m_building});
-        m_mesh.indices.insert(m_mesh.indices.end(),
-                              {base, base + 1, base + 2, base, base + 2, base + 3});
         FacadeFrame frame;
+        frame.start_base = at(a, spec.base_m);
+        frame.end_top = at(b, spec.wall_top_m);
+        frame.wall_colour = spec.wall_colour;
         frame.origin = glm::dvec3(a.x, a.y, spec.base_m) + m_offset;
         frame.direction = dir;
         frame.normal = n;
@@ -123,7 +116,6 @@ class Emitter {
         frame.base_m = spec.base_m;
         frame.building = m_building;
         frame.levels = spec.levels;
-        frame.wall_colour = spec.wall_colour;
         frame.attributes = attributes;
         frame.attributes.width_m = static_cast<float>(len);
         m_mesh.facades.push_back(frame);
@@ -360,6 +352,14 @@ bool appendBuilding(const BuildingRecord& record, const BuildingSpec& spec, uint
 CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string& source,
                    Diagnostics& diagnostics, CityBuildStats* stats, const Terrain* terrain,
                    const CityChunkSink& on_chunk, std::size_t chunk_buildings) {
+  return buildCityOnBases(records, buildingBaseHeights(records, terrain), source, diagnostics,
+                          stats, on_chunk, chunk_buildings);
+}
+
+CityMesh buildCityOnBases(const std::vector<BuildingRecord>& records,
+                          std::span<const double> bases, const std::string& source,
+                          Diagnostics& diagnostics, CityBuildStats* stats,
+                          const CityChunkSink& on_chunk, std::size_t chunk_buildings) {
   CityMesh mesh;
   CityBuildStats local;
   CityBuildStats& s = stats ? *stats : local;
@@ -369,14 +369,14 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
   mesh.facades.reserve(records.size() * 7);
   mesh.buildings.reserve(records.size());
   glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-  const std::vector<double> bases = buildingBaseHeights(records, terrain);
   CityMeshRange pending;
   std::size_t pending_buildings = 0;
   auto flush = [&] {
     pending.vertex_count = mesh.vertices.size() - pending.first_vertex;
     pending.index_count = mesh.indices.size() - pending.first_index;
-    if (on_chunk && pending.index_count > 0) on_chunk(mesh, pending);
-    pending = {mesh.vertices.size(), 0, mesh.indices.size(), 0};
+    pending.facade_count = mesh.facades.size() - pending.first_facade;
+    if (on_chunk && pending.index_count + pending.facade_count > 0) on_chunk(mesh, pending);
+    pending = {mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size(), 0};
     pending_buildings = 0;
   };
   for (std::size_t r = 0; r < records.size(); ++r) {
@@ -399,8 +399,13 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
       const auto dz = static_cast<float>(bases[r]);
       for (std::size_t v = first_vertex; v < mesh.vertices.size(); ++v)
         mesh.vertices[v].position.z += dz;
-      for (std::size_t f = first_facade; f < mesh.facades.size(); ++f)
-        mesh.facades[f].origin.z += bases[r];
+      for (std::size_t f = first_facade; f < mesh.facades.size(); ++f) {
+        FacadeFrame& frame = mesh.facades[f];
+        frame.origin.z += bases[r];
+        // The same float addition as the vertices above: eaves and wall tops stay bit-equal.
+        frame.start_base.z += dz;
+        frame.end_top.z += dz;
+      }
     }
     BuildingDraw draw;
     draw.osm_id = record.osm_id;
@@ -413,6 +418,10 @@ CityMesh buildCity(const std::vector<BuildingRecord>& records, const std::string
     for (std::size_t v = first_vertex; v < mesh.vertices.size(); ++v) {
       draw.bounds_min = glm::min(draw.bounds_min, mesh.vertices[v].position);
       draw.bounds_max = glm::max(draw.bounds_max, mesh.vertices[v].position);
+    }
+    for (std::size_t f = first_facade; f < mesh.facades.size(); ++f) {
+      draw.bounds_min = glm::min(draw.bounds_min, mesh.facades[f].start_base);
+      draw.bounds_max = glm::max(draw.bounds_max, mesh.facades[f].end_top);
     }
     lo = glm::min(lo, draw.bounds_min);
     hi = glm::max(hi, draw.bounds_max);

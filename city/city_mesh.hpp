@@ -20,13 +20,21 @@ struct CityVertex {
   glm::vec3 position;    // metres, local frame
   glm::vec3 normal;      // unit, outward
   glm::vec3 colour;      // linear RGB albedo
-  glm::vec2 facade_uv;   // walls: u metres along the wall, v metres above wall base; roofs: -1
+  glm::vec2 facade_uv;   // (-1, -1): walls are FacadeFrames, not vertices (reserved for facades)
   uint32_t building;     // index into CityMesh::buildings
 };
 static_assert(sizeof(CityVertex) == 48);
 
-// One wall quad's frame, all the facade grammar needs to lay out floors and windows.
+// One wall quad's frame, all the facade grammar needs to lay out floors and windows. Walls
+// exist only as frames: the facade module draws each as a quad straight from its corners, so a
+// wall costs one FacadeFrame and no vertices (wallTriangles() in city/wall_quads.hpp turns
+// them into triangles for exports and mesh checks).
 struct FacadeFrame {
+  // The quad's corners exactly as the GPU draws them: float32 local metres, rounded once, the
+  // same way as the roof vertices they meet at the eaves, so walls and roofs close without
+  // cracks. start_base: wall start at the base; end_top: wall end at the eaves.
+  glm::vec3 start_base{0};
+  glm::vec3 end_top{0};
   glm::dvec3 origin;     // bottom-left corner (start of the wall edge at wall base height)
   glm::dvec2 direction;  // unit vector along the wall, outer rings counter-clockwise
   glm::vec3 normal;      // unit, outward, horizontal
@@ -36,7 +44,8 @@ struct FacadeFrame {
   uint32_t building = 0;
   float levels = 0;      // floors on this wall (building:levels - building:min_level)
   glm::vec3 wall_colour{0.8f};  // linear RGB (building:colour or the type's default)
-  uint32_t grammar = 0;  // facade grammar id in the loaded grammar library (0 = default)
+  // 0: the grammar the library picks for attributes.building_class; else 1 + a grammar id.
+  uint32_t grammar = 0;
   // Everything the grammar may ask: size, storeys, seed, class, shop, material, entrances.
   grammar::FacadeAttributes attributes;
 };
@@ -56,6 +65,7 @@ struct BuildingDraw {
 struct CityMeshRange {
   std::size_t first_vertex = 0, vertex_count = 0;
   std::size_t first_index = 0, index_count = 0;
+  std::size_t first_facade = 0, facade_count = 0;  // the same buildings' walls
 };
 
 struct CityMesh {

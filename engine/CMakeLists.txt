@@ -28,6 +28,7 @@ add_library(polis_engine STATIC
   frustum.cpp
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
+  modules/facade_module.cpp
 )
 target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_engine

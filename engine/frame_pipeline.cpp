@@ -43,7 +43,9 @@ gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& o
   uniforms.viewport = glm::vec4(float(options.width), float(options.height),
                                 1.0f / float(options.width), 1.0f / float(options.height));
   uniforms.flags =
-      glm::uvec4(options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u, 0, 0, 0);
+      glm::uvec4((options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u) |
+                     (options.facade_terminal_ids ? gpu::kFrameFlagFacadeTerminals : 0u),
+                 0, 0, 0);
   return uniforms;
 }
 
@@ -181,6 +183,7 @@ void FramePipeline::clearModules() {
 void FramePipeline::ensureTargets(VkExtent2D extent) {
   if (targets_.extent.width == extent.width && targets_.extent.height == extent.height) return;
   destroyRenderTargets(allocator_, targets_);  // no frame in flight between render() calls
+  const MemoryKindScope kind(allocator_, MemoryKind::Targets);
   targets_ = createRenderTargets(allocator_, extent);
 }
 
@@ -338,8 +341,9 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
     if (options.prepass)
       result.depth_fragment_invocations = readStatistics(vk, statistics_, kDepthStatistics, 1)[0];
     result.color_fragment_invocations = readStatistics(vk, statistics_, kColorStatistics, 1)[0];
-    result.color_shaded_fragments =
-        static_cast<const gpu::FrameCounters*>(counters_readback_.data)->shaded_fragments;
+    const auto* counters = static_cast<const gpu::FrameCounters*>(counters_readback_.data);
+    result.color_shaded_fragments = counters->shaded_fragments;
+    result.facade_evaluations = counters->facade_evaluations;
   }
   return result;
 }

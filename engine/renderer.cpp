@@ -13,6 +13,7 @@
 #include "engine/staging.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/facade_module.hpp"
 #include "engine/modules/instanced_module.hpp"
 #include "engine/modules/static_mesh_module.hpp"
 #include "engine/modules/terrain_module.hpp"
@@ -42,20 +43,49 @@ class VulkanRenderer final : public Renderer {
   // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
   void setCity(const CityMesh& mesh) override {
     beginCity();
-    appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size()});
+    appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
   }
 
   void beginCity() override {
     auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag");
     buildings_ = module.get();
     frame_->replaceModule("buildings", std::move(module));
+    auto facades = createFacadeModule(frame_->gpuContext());
+    facades_ = facades.get();
+    if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_);
+    frame_->replaceModule("facades", std::move(facades));
     city_min_ = glm::vec3(std::numeric_limits<float>::max());
     city_max_ = glm::vec3(-std::numeric_limits<float>::max());
     ground_stale_ = true;
   }
 
+  void setCityPiece(uint64_t key, const CityMesh& mesh) override {
+    if (!buildings_) beginCity();
+    const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
+    buildings_->setPiece(key, mesh.vertices, mesh.indices);
+    facades_->setPiece(key, mesh.facades);
+    growCityBounds(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
+  }
+
+  void removeCityPiece(uint64_t key) override {
+    if (!buildings_) return;
+    buildings_->removePiece(key);
+    facades_->removePiece(key);
+  }
+
+  GpuMemoryReport gpuMemory() const override {
+    const MemoryAllocator& allocator = context_->allocator;
+    GpuMemoryReport report;
+    for (int k = 0; k < kMemoryKindCount; ++k)
+      report.kinds.push_back({kMemoryKindNames[k], allocator.live_bytes[k], allocator.peak_bytes[k]});
+    report.peak_total_bytes = allocator.peak_total_bytes;
+    report.block_bytes = memoryStats(allocator).block_bytes;
+    return report;
+  }
+
   void appendCity(const CityMesh& mesh, const CityMeshRange& range) override {
     if (!buildings_) beginCity();
+    const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
     const std::span<const CityVertex> vertices(mesh.vertices.data() + range.first_vertex,
                                                range.vertex_count);
     // Each piece is its own vertex buffer, so its indices are rebased onto it.
@@ -64,11 +94,14 @@ class VulkanRenderer final : public Renderer {
     for (std::size_t i = 0; i < range.index_count; ++i)
       indices[i] = mesh.indices[range.first_index + i] - base;
     buildings_->append(vertices, indices);
-    for (const CityVertex& v : vertices) {
-      city_min_ = glm::min(city_min_, v.position);
-      city_max_ = glm::max(city_max_, v.position);
-    }
-    ground_stale_ = true;
+    facades_->append(std::span<const FacadeFrame>(mesh.facades.data() + range.first_facade,
+                                                  range.facade_count));
+    growCityBounds(mesh, range);
+  }
+
+  void setFacadeShader(std::span<const uint32_t> fragment_spirv) override {
+    facade_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
+    if (facades_) facades_->setColorShader(facade_spirv_);
   }
 
   void setGround(const GroundScene& ground) override {
@@ -81,16 +114,19 @@ class VulkanRenderer final : public Renderer {
     }
     if (has_terrain_) {
       frame_->replaceModule("ground", nullptr);
+      const MemoryKindScope kind(context_->allocator, MemoryKind::Terrain);
       frame_->replaceModule("terrain", createTerrainModule(gpu, *ground.terrain));
     } else {
       frame_->replaceModule("terrain", nullptr);
       replaceFlatGround();
     }
+    const MemoryKindScope kind(context_->allocator, MemoryKind::GroundLayers);
     frame_->replaceModule("ground layers",
                           has_layers_ ? createGroundLayersModule(gpu, *ground.layers) : nullptr);
   }
 
   void setInstances(std::span<const InstancedMesh> meshes) override {
+    const MemoryKindScope kind(context_->allocator, MemoryKind::Instances);
     frame_->replaceModule("trees", meshes.empty() ? nullptr
                                                   : createInstancedModule(frame_->gpuContext(),
                                                                           "trees", meshes));
@@ -106,18 +142,36 @@ class VulkanRenderer final : public Renderer {
   uint32_t validationMessageCount() const override { return context_->validation_messages.load(); }
 
  private:
+  // The flat quad grows with the city; a replaced tile never shrinks it (its buildings are the
+  // same footprints at other heights), so the quad depends only on what was ever uploaded.
+  void growCityBounds(const CityMesh& mesh, const CityMeshRange& range) {
+    for (std::size_t v = range.first_vertex; v < range.first_vertex + range.vertex_count; ++v) {
+      city_min_ = glm::min(city_min_, mesh.vertices[v].position);
+      city_max_ = glm::max(city_max_, mesh.vertices[v].position);
+    }
+    for (std::size_t f = range.first_facade; f < range.first_facade + range.facade_count; ++f) {
+      const FacadeFrame& frame = mesh.facades[f];
+      city_min_ = glm::min(city_min_, glm::min(frame.start_base, frame.end_top));
+      city_max_ = glm::max(city_max_, glm::max(frame.start_base, frame.end_top));
+    }
+    ground_stale_ = true;
+  }
+
   // The flat quad covers the city and its ground layers (which reach beyond the buildings).
   void replaceFlatGround() {
     const bool has_city = city_min_.x <= city_max_.x;  // an empty city has inverted bounds
     const glm::vec3 city_lo = has_city ? city_min_ : glm::vec3(0), city_hi = has_city ? city_max_ : glm::vec3(0);
     const glm::vec3 lo = has_layers_ ? glm::min(city_lo, layers_min_) : city_lo;
     const glm::vec3 hi = has_layers_ ? glm::max(city_hi, layers_max_) : city_hi;
+    const MemoryKindScope kind(context_->allocator, MemoryKind::Terrain);
     frame_->replaceModule("ground", createGroundModule(frame_->gpuContext(), lo, hi));
   }
 
   std::unique_ptr<VulkanContext> context_;
   std::unique_ptr<FramePipeline> frame_;
   StaticMeshModule* buildings_ = nullptr;  // owned by frame_
+  FacadeModule* facades_ = nullptr;        // owned by frame_
+  std::vector<uint32_t> facade_spirv_;     // empty: flat walls
   bool ground_stale_ = false;
   bool has_terrain_ = false;
   bool has_layers_ = false;

@@ -35,6 +35,9 @@ struct FrameOptions {
   uint32_t height = 720;
   bool prepass = true;  // false: no depth pass, colour pass with GREATER + writes (comparison mode)
   bool pipeline_statistics = false;  // fragment invocations per pass + shaded-fragment count
+  // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
+  // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
+  bool facade_terminal_ids = false;
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
 };
 
@@ -61,6 +64,8 @@ struct FrameResult {
   // (early depth test passed, helpers excluded). Unlike the pipeline statistic it shows the
   // prepass's effect on every device: lavapipe's statistic counts rasterised fragments.
   uint64_t color_shaded_fragments = 0;
+  // When pipeline_statistics: grammar evaluations in the colour pass (flat walls: wall pixels).
+  uint64_t facade_evaluations = 0;
   std::vector<CullCount> culling;  // per module that culls, in module order
 };
 
@@ -90,6 +95,18 @@ struct InstancedMesh {
   std::span<const InstancePlacement> instances;
 };
 
+// Device memory by what it holds (engine/memory.hpp MemoryKind), in bytes requested.
+struct GpuMemoryReport {
+  struct Kind {
+    std::string name;  // buildings, terrain, ground_layers, instances, staging, targets, other
+    uint64_t live_bytes = 0;
+    uint64_t peak_bytes = 0;
+  };
+  std::vector<Kind> kinds;
+  uint64_t peak_total_bytes = 0;  // peak of the sum over kinds
+  uint64_t block_bytes = 0;       // reserved from the driver in 64 MiB blocks
+};
+
 class Renderer {
  public:
   // Aborts with a message on failure (no usable device, validation requested but missing).
@@ -106,6 +123,15 @@ class Renderer {
   // the staging ring without waiting, while the caller goes on generating the rest.
   virtual void beginCity() = 0;
   virtual void appendCity(const CityMesh& mesh, const CityMeshRange& range) = 0;
+  // Tiled form (apps/tile_streamer.hpp): the whole of `mesh` becomes the piece called `key`
+  // (a tile), replacing the piece of that key in the draw order; an empty mesh removes it.
+  // Replaced buffers are destroyed once the GPU finished copying into them (no host wait).
+  virtual void setCityPiece(uint64_t key, const CityMesh& mesh) = 0;
+  virtual void removeCityPiece(uint64_t key) = 0;
+  // Facade colour shader for every wall: SPIR-V of a fragment shader built on
+  // shaders/shared/facade_inputs.glsl (a compiled grammar library, see apps/facade_shader).
+  // Empty: flat walls in their colour. Kept across beginCity(); takes effect at once.
+  virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv) = 0;
   // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;
@@ -116,6 +142,7 @@ class Renderer {
   // Host wait until every staged upload has reached device memory. Frames never need it (they
   // wait on the GPU); benchmarks call it to time "imported to GPU-resident".
   virtual void finishUploads() = 0;
+  virtual GpuMemoryReport gpuMemory() const = 0;
   // Validation messages (warnings + errors) seen so far; tests require 0.
   virtual uint32_t validationMessageCount() const = 0;
 };

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "city/city_mesh.hpp"
+#include "shaders/shared/facade_layout.h"
 #include "shaders/shared/frame_data.h"
 #include "shaders/shared/instance_layout.h"
 #include "shaders/shared/vertex_layout.h"
@@ -27,6 +28,12 @@ static_assert(sizeof(gpu::FrameCounters) == 16);
 static_assert(offsetof(gpu::FrameCounters, shaded_fragments) == 0);
 
 static_assert(sizeof(gpu::InstanceData) == 32);
+
+static_assert(sizeof(gpu::FacadeInstance) == 80, "FacadeInstance: update facade_layout.h");
+static_assert(offsetof(gpu::FacadeInstance, end) == 16);
+static_assert(offsetof(gpu::FacadeInstance, colour) == 32);
+static_assert(offsetof(gpu::FacadeInstance, ids) == 48);
+static_assert(offsetof(gpu::FacadeInstance, entrances) == 64);
 static_assert(offsetof(gpu::InstanceData, shape) == 16);
 
 static_assert(sizeof(CityVertex) == 48);

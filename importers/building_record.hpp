@@ -19,6 +19,7 @@ using Ring = std::vector<glm::dvec2>;
 struct Polygon {
   Ring outer;
   std::vector<Ring> holes;
+  bool operator==(const Polygon&) const = default;
 };
 
 enum class OsmType : uint8_t { Way, Relation };
@@ -34,6 +35,7 @@ struct EntranceRecord {
   glm::dvec2 position{0};  // local frame, metres: the node's location
   EntranceKind kind = EntranceKind::Other;  // main; service (service, emergency, garage, ...); other
   int64_t osm_node_id = 0;
+  bool operator==(const EntranceRecord&) const = default;
 };
 
 // A shop inside the footprint: a shop=* or shop-front amenity=* node, or the centre of a small
@@ -43,6 +45,7 @@ struct ShopRecord {
   uint32_t kind = 0;       // shop kind id from grammar/shop_kinds.hpp, >= 1
   int64_t osm_id = 0;
   bool from_way = false;   // osm_id names a way (small shop area), else a node
+  bool operator==(const ShopRecord&) const = default;
 };
 
 struct BuildingRecord {
@@ -80,6 +83,9 @@ struct BuildingRecord {
   uint32_t shop_kind = 0;
   std::vector<ShopRecord> shops;          // shops inside the footprint, in file order
   std::vector<EntranceRecord> entrances;  // unique node ids, in ring order
+
+  // Every field: a tiled city regenerates a tile whose records differ in anything at all.
+  bool operator==(const BuildingRecord&) const = default;
 };
 
 }  // namespace polis

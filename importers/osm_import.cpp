@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <glm/common.hpp>
+#include <limits>
 #include <memory>
 #include <unordered_map>
 #include <unordered_set>
@@ -137,6 +139,51 @@ class RelationOuterWays : public osmium::handler::Handler {
   std::unordered_map<int64_t, int64_t> m_relation_of_way;
 };
 
+// Tile streaming (osm_stream.hpp): the bounds of every node read, and the hand-over of the
+// buildings assembled since the last call.
+class BuildingStreamer : public osmium::handler::Handler {
+ public:
+  BuildingStreamer(const OsmBuildingStream& stream, OsmBuildingHandler& handler)
+      : m_stream(stream), m_handler(handler) {}
+
+  void node(const osmium::Node& node) {
+    if (m_stream && node.location().valid()) m_box.extend(node.location());
+  }
+
+  void handOver(bool last) {
+    if (!m_stream) return;
+    const std::vector<BuildingRecord>& built = m_handler.buildings();
+    const std::optional<GeoPoint> origin = m_handler.origin();
+    if ((built.size() == m_handed && !last) || (!origin && !last)) return;
+    OsmBuildingBatch batch;
+    batch.origin = origin.value_or(GeoPoint{});
+    if (origin && m_box.valid()) {
+      const LocalFrame frame(*origin);
+      const osmium::Location lo = m_box.bottom_left(), hi = m_box.top_right();
+      batch.node_bounds = {glm::dvec2(std::numeric_limits<double>::max()),
+                           glm::dvec2(-std::numeric_limits<double>::max())};
+      // Corners and edge midpoints: a lat/lon box is not a rectangle in the local frame.
+      for (double t : {0.0, 0.5, 1.0})
+        for (double u : {0.0, 0.5, 1.0}) {
+          const glm::dvec2 p = frame.toLocal2d(lo.lat() + t * (hi.lat() - lo.lat()),
+                                               lo.lon() + u * (hi.lon() - lo.lon()));
+          batch.node_bounds.min = glm::min(batch.node_bounds.min, p);
+          batch.node_bounds.max = glm::max(batch.node_bounds.max, p);
+        }
+    }
+    batch.records = std::span<const BuildingRecord>(built.data() + m_handed, built.size() - m_handed);
+    batch.last = last;
+    m_handed = built.size();
+    m_stream(batch);
+  }
+
+ private:
+  const OsmBuildingStream& m_stream;
+  OsmBuildingHandler& m_handler;
+  osmium::Box m_box;
+  std::size_t m_handed = 0;
+};
+
 }  // namespace
 
 OsmImportResult importOsmBuildings(const std::filesystem::path& file,
@@ -205,6 +252,7 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
     LocationHandler locations{positive_ids, negative_ids};
     // Missing nodes are reported per way by the handler instead of aborting the whole read.
     locations.ignore_errors();
+    BuildingStreamer streamer(options.on_buildings, handler);
     auto areas = manager.handler([&](osmium::memory::Buffer&& buffer) {
       osmium::apply(buffer, handler, streets, facades);
     });
@@ -214,13 +262,20 @@ OsmImportResult importOsmBuildings(const std::filesystem::path& file,
       osmium::io::Reader reader{input,
                                 osmium::osm_entity_bits::node | osmium::osm_entity_bits::way};
       error = readAll(reader, kFirstPassShare, 1.0, options, [&](osmium::memory::Buffer& buffer) {
-        osmium::apply(buffer, locations, handler, streets, trees, furniture, facades, areas);
+        osmium::apply(buffer, locations, streamer, handler, streets, trees, furniture, facades,
+                      areas);
+        if (options.on_buildings) {
+          // Streaming: this block's areas now, not when the manager's buffer fills.
+          manager.flush_output();
+          streamer.handOver(false);
+        }
       });
     } catch (const std::exception& e) {
       error = e.what();
     }
     if (error) onReaderError(*error);
     manager.flush_output();
+    streamer.handOver(true);
   }
 
   manager.for_each_incomplete_relation([&](const osmium::relations::RelationHandle& relation) {

@@ -15,6 +15,7 @@
 #include "importers/diagnostics.hpp"
 #include "importers/facade_counts.hpp"
 #include "importers/local_frame.hpp"
+#include "importers/osm_stream.hpp"
 #include "importers/furniture_record.hpp"
 #include "importers/street_record.hpp"
 #include "importers/tree_record.hpp"
@@ -38,6 +39,8 @@ struct OsmImportOptions {
   // (0..1, non-decreasing, ends with 1). The file is read twice (relations, then nodes and
   // ways); the first pass maps to [0, 0.3], the second to [0.3, 1].
   std::function<void(double)> progress;
+  // When set: building records as they are assembled, block by block (osm_stream.hpp).
+  OsmBuildingStream on_buildings;
 };
 
 struct OsmImportResult {

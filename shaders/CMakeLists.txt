@@ -32,7 +32,25 @@ endforeach()
 
 configure_file(embedded_shaders.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp @ONLY)
 
-add_library(polis_shaders STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp ${spirv_headers})
+# GLSL text for shaders composed at run time (facade grammars): the shared headers and runtime/.
+file(GLOB_RECURSE text_sources CONFIGURE_DEPENDS RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${CMAKE_CURRENT_SOURCE_DIR}/shared/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/shared/*.h
+  ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/runtime/*.frag)
+set(text_inputs)
+foreach(relative ${text_sources})
+  list(APPEND text_inputs ${CMAKE_CURRENT_SOURCE_DIR}/${relative})
+endforeach()
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/embedded_sources.cpp
+  COMMAND ${CMAKE_COMMAND} -DROOT=${CMAKE_CURRENT_SOURCE_DIR} "-DFILES=${text_sources}"
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/embedded_sources.cpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${text_inputs} ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding GLSL sources for run-time composition"
+  VERBATIM)
+
+add_library(polis_shaders STATIC ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/embedded_sources.cpp ${spirv_headers})
 target_include_directories(polis_shaders
   PUBLIC ${PROJECT_SOURCE_DIR}
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -16,4 +16,8 @@ struct ShaderBinary {
 ShaderBinary findEmbeddedShader(std::string_view file_name);
 std::vector<std::string_view> embeddedShaderNames();
 
+// GLSL text of shaders/shared/* and shaders/runtime/* for shaders composed at run time, by
+// path relative to shaders/ (e.g. "shared/lighting.glsl"); empty when there is none.
+std::string_view findEmbeddedSource(std::string_view path);
+
 }  // namespace polis

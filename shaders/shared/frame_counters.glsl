@@ -18,4 +18,8 @@ void countShadedFragment() {
   if ((frame.flags.x & kFrameFlagCountFragments) != 0u) atomicAdd(counters.shaded_fragments, 1u);
 }
 
+void countFacadeEvaluation() {
+  if ((frame.flags.x & kFrameFlagCountFragments) != 0u) atomicAdd(counters.facade_evaluations, 1u);
+}
+
 #endif

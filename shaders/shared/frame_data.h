@@ -14,6 +14,9 @@ POLIS_CONSTANT(uint, kFrameCountersBinding, 1)  // fragment stage only
 
 // FrameUniforms::flags.x bits.
 POLIS_CONSTANT(uint, kFrameFlagCountFragments, 1)  // colour shaders count what they shade
+// Facade shaders write the grammar's terminal id instead of a colour: red = id & 255,
+// green = id >> 8, as sRGB bytes (the shader pre-decodes them so the target stores them exactly).
+POLIS_CONSTANT(uint, kFrameFlagFacadeTerminals, 2)
 
 struct FrameUniforms {
   mat4 view_proj;        // world (local ENU metres) -> Vulkan clip, reversed-Z, infinite far
@@ -30,7 +33,9 @@ struct FrameUniforms {
 // Written by the colour pass, read back per frame (std430).
 struct FrameCounters {
   uint shaded_fragments;  // colour-pass fragment shader invocations that were not helpers
-  uint unused0;
+  // Grammar facades: evaluations of the facade grammar; flat walls: wall fragments shaded
+  // (the visible wall pixels), so the two modes measured alike give evaluations per pixel.
+  uint facade_evaluations;
   uint unused1;
   uint unused2;
 };

@@ -25,3 +25,14 @@ gtest_discover_tests(test_image_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 
 add_executable(test_image_tile_stream tile_stream_test.cpp)
 target_link_libraries(test_image_tile_stream PRIVATE polis_app GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_image_tile_stream PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Grammar facades: GPU terminals equal the CPU evaluator's per pixel, doors at OSM entrances,
+# goldens near and far.
+add_executable(test_image_facades facade_render_test.cpp golden.cpp)
+target_link_libraries(test_image_facades PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_facades PRIVATE
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  POLIS_GOLDEN_DIR="${PROJECT_SOURCE_DIR}/tests/golden"
+  POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+gtest_discover_tests(test_image_facades PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

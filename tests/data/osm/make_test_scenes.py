@@ -217,6 +217,40 @@ def furniture():
     return osm
 
 
+def facades():
+    """A street of buildings, one per facade grammar, their fronts facing south onto the street:
+    apartments with two entrances (one main), a bakery, an office, a warehouse with a loading
+    door, a garage, a church and a plain brick building."""
+    osm = Osm()
+
+    def building(x0, width, depth, tags, entrances=()):
+        # Counter-clockwise: the south wall (the front) runs west to east first.
+        pts = [(x0, 0)]
+        for u, kind in entrances:
+            pts.append((x0 + u, 0, {"entrance": kind}))
+        pts += [(x0 + width, 0), (x0 + width, depth), (x0, depth)]
+        ids = [osm.node(*p) for p in pts]
+        wid = osm.next_way
+        osm.next_way += 1
+        osm.ways.append((wid, ids + [ids[0]], tags))
+
+    building(-60, 18, 12, {"building": "apartments", "building:levels": "4", "roof:shape": "flat"},
+             entrances=[(4.5, "main"), (13.5, "service")])
+    building(-40, 12, 12, {"building": "yes", "building:levels": "3", "shop": "bakery",
+                           "roof:shape": "flat"})
+    building(-26, 16, 14, {"building": "office", "building:levels": "5", "roof:shape": "flat"})
+    building(-8, 20, 16, {"building": "warehouse", "height": "8", "roof:shape": "flat"},
+             entrances=[(10, "service")])
+    building(14, 6, 6, {"building": "garage", "height": "3", "roof:shape": "flat"},
+             entrances=[(3, "yes")])
+    building(22, 14, 24, {"building": "church", "height": "16", "roof:shape": "flat"},
+             entrances=[(7, "main")])
+    building(38, 10, 10, {"building": "yes", "building:levels": "2", "building:material": "brick",
+                          "roof:shape": "flat"})
+    osm.line([(-80, -8), (60, -8)], {"highway": "residential", "name": "Fassadenstrasse"})
+    return osm
+
+
 if __name__ == "__main__":
     roof_gallery().write("scene_roof_gallery.osm")
     block().write("scene_block.osm")
@@ -224,3 +258,4 @@ if __name__ == "__main__":
     streets().write("scene_streets.osm")
     trees().write("scene_trees.osm")
     furniture().write("scene_furniture.osm")
+    facades().write("scene_facades.osm")

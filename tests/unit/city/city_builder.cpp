@@ -45,11 +45,12 @@ TEST(BuildCity, DrawsCoverEachBuildingsIndices) {
   EXPECT_EQ(mesh.facades.size(), 12u);
 
   uint32_t next = 0;
+  const CityMesh solid = withWallTriangles(mesh);
   for (uint32_t b = 0; b < mesh.buildings.size(); ++b) {
     const BuildingDraw& draw = mesh.buildings[b];
     EXPECT_EQ(draw.first_index, next);
     next += draw.index_count;
-    const auto report = test::checkMesh(mesh, draw.first_index, draw.index_count);
+    const auto report = test::checkBuilding(solid, b);
     EXPECT_EQ(report.open_edges, 0u) << "building " << b;
     EXPECT_EQ(report.inverted, 0u) << "building " << b;
     for (uint32_t i = draw.first_index; i < draw.first_index + draw.index_count; ++i) {

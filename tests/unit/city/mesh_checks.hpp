@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "city/city_mesh.hpp"
+#include "city/wall_quads.hpp"
 
 namespace polis::test {
 
@@ -28,7 +29,8 @@ struct MeshReport {
 // 2-manifold. The builder emits shared corners from the same doubles, so copies agree to the
 // last bit in x and y and to rounding noise in z; a 1 mm weld would also fuse vertices that
 // are legitimately that close (roof cuts beside a sharp corner) and report false seams.
-inline MeshReport checkMesh(const CityMesh& mesh, uint32_t first_index, uint32_t index_count) {
+// Walls are FacadeFrames: checkSolid() and checkMesh(mesh) add them as triangles first.
+inline MeshReport checkTriangles(const CityMesh& mesh, uint32_t first_index, uint32_t index_count) {
   MeshReport r;
   constexpr double kWeldM = 1e-5;
   std::map<std::tuple<int64_t, int64_t, int64_t>, std::vector<uint32_t>> cells;
@@ -95,7 +97,14 @@ inline MeshReport checkMesh(const CityMesh& mesh, uint32_t first_index, uint32_t
 }
 
 inline MeshReport checkMesh(const CityMesh& mesh) {
-  return checkMesh(mesh, 0, static_cast<uint32_t>(mesh.indices.size()));
+  const CityMesh solid = withWallTriangles(mesh);
+  return checkTriangles(solid, 0, static_cast<uint32_t>(solid.indices.size()));
+}
+
+// One building of buildCity's output, walls included.
+inline MeshReport checkBuilding(const CityMesh& solid_mesh, std::size_t building) {
+  const BuildingDraw& draw = solid_mesh.buildings[building];
+  return checkTriangles(solid_mesh, draw.first_index, draw.index_count);
 }
 
 }  // namespace polis::test

@@ -287,7 +287,7 @@ TEST(RoofShapesDetail, WallsCarryFacadeCoordinates) {
   EXPECT_DOUBLE_EQ(r.mesh.facades[0].width_m, 20);
   EXPECT_NEAR(r.mesh.facades[0].normal.y, -1.0f, 1e-6f);  // south wall faces south
   float max_u = 0, max_v = 0;
-  for (const auto& v : r.mesh.vertices) {
+  for (const auto& v : withWallTriangles(r.mesh).vertices) {
     max_u = std::max(max_u, v.facade_uv.x);
     max_v = std::max(max_v, v.facade_uv.y);
   }

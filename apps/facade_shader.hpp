@@ -1,0 +1,46 @@
+#pragma once
+// The facade colour shader of a grammar library: shaders/runtime/facade_grammar.frag with the
+// library's generated GLSL and the constants it needs, compiled to SPIR-V at run time (cached
+// on disk by source hash, so a second start with the same grammars skips glslang).
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "grammar/library.hpp"
+
+namespace polis {
+
+// The complete GLSL source (with #version): constants, generated grammars, the template.
+std::string composeFacadeShaderSource(const grammar::Library& library);
+
+struct FacadeShader {
+  bool ok = false;
+  std::vector<uint32_t> spirv;
+  std::string error;  // glslang's log or a missing embedded source
+  bool cache_hit = false;
+  double seconds = 0;
+};
+
+FacadeShader buildFacadeShader(const grammar::Library& library,
+                               const std::filesystem::path& cache_dir);
+
+class Renderer;
+struct Diagnostics;
+
+// Where the standard grammars live (found like data files: the source tree has them).
+inline constexpr const char* kGrammarLibraryName = "grammar/library";
+
+// Loads the grammar library at `paths` (files or folders; empty: kGrammarLibraryName), builds
+// its shader and hands it to the renderer. Grammar errors and a failed compile are warnings
+// (category "grammar") naming file:line:col; the walls then stay flat. Returns whether the
+// grammar shader is in use.
+bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::path>& paths,
+                       const std::filesystem::path& scene_dir, Diagnostics& diagnostics,
+                       bool quiet);
+
+// Resolves `#include "name"` against the embedded shader sources (the includer's folder
+// first, then shaders/), each file once; a missing include is reported in `error`.
+std::string flattenEmbeddedSource(const std::string& path, std::string& error);
+
+}  // namespace polis

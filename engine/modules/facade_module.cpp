@@ -1,0 +1,187 @@
+#include "engine/modules/facade_module.hpp"
+
+#include <algorithm>
+#include <optional>
+
+#include "engine/device.hpp"
+#include "engine/staging.hpp"
+#include "engine/vk_check.hpp"
+
+namespace polis {
+namespace {
+
+constexpr uint32_t kVerticesPerWall = 6;
+
+VertexInput facadeVertexInput() {
+  VertexInput input;
+  input.bindings.push_back(
+      {gpu::kFacadeBinding, sizeof(gpu::FacadeInstance), VK_VERTEX_INPUT_RATE_INSTANCE});
+  input.attributes = {
+      {gpu::kFacadeStartLocation, gpu::kFacadeBinding, VK_FORMAT_R32G32B32A32_SFLOAT,
+       offsetof(gpu::FacadeInstance, start)},
+      {gpu::kFacadeEndLocation, gpu::kFacadeBinding, VK_FORMAT_R32G32B32A32_SFLOAT,
+       offsetof(gpu::FacadeInstance, end)},
+      {gpu::kFacadeColourLocation, gpu::kFacadeBinding, VK_FORMAT_R32G32B32A32_SFLOAT,
+       offsetof(gpu::FacadeInstance, colour)},
+      {gpu::kFacadeIdsLocation, gpu::kFacadeBinding, VK_FORMAT_R32G32B32A32_UINT,
+       offsetof(gpu::FacadeInstance, ids)},
+      {gpu::kFacadeEntrancesLocation, gpu::kFacadeBinding, VK_FORMAT_R32G32B32A32_SFLOAT,
+       offsetof(gpu::FacadeInstance, entrances)},
+  };
+  return input;
+}
+
+struct Piece {
+  Buffer instances;
+  uint32_t count = 0;
+  std::optional<uint64_t> key;  // keyed pieces only (setPiece)
+  uint64_t staged_value = 0;    // staging timeline value that completes its copy
+};
+
+class FacadeModuleImpl final : public FacadeModule {
+ public:
+  explicit FacadeModuleImpl(GpuContext& gpu) : gpu_(gpu) { rebuildPipelines({}); }
+
+  ~FacadeModuleImpl() override {
+    for (Piece& piece : pieces_) destroyBuffer(gpu_.allocator, piece.instances);
+    for (Piece& piece : retired_) destroyBuffer(gpu_.allocator, piece.instances);
+    destroyPassPipelines(gpu_.device.device, pipelines_);
+  }
+
+  const char* name() const override { return "facades"; }
+
+  void append(std::span<const FacadeFrame> frames) override {
+    if (frames.empty()) return;
+    pieces_.push_back(upload(frames));
+    count_ += pieces_.back().count;
+  }
+
+  void setPiece(uint64_t key, std::span<const FacadeFrame> frames) override {
+    removePiece(key);  // keeps no place: walls draw after the prepass wrote depth, in any order
+    if (frames.empty()) return;
+    pieces_.push_back(upload(frames));
+    pieces_.back().key = key;
+    count_ += pieces_.back().count;
+  }
+
+  void removePiece(uint64_t key) override {
+    collectRetired();
+    auto it = std::find_if(pieces_.begin(), pieces_.end(),
+                           [&](const Piece& p) { return p.key == key; });
+    if (it == pieces_.end()) return;
+    count_ -= it->count;
+    retired_.push_back(*it);
+    pieces_.erase(it);
+  }
+
+  // A frame has waited for the uploads staged before it: most retired buffers can go.
+  void prepare(FrameContext&) override { collectRetired(); }
+
+ private:
+  // A buffer still named by a recorded or running copy must not be destroyed; frames are
+  // synchronous, so only the staging copies matter.
+  void collectRetired() {
+    if (retired_.empty()) return;
+    const uint64_t completed = stagingCompleted(gpu_.staging);
+    std::erase_if(retired_, [&](Piece& piece) {
+      if (piece.staged_value > completed) return false;
+      destroyBuffer(gpu_.allocator, piece.instances);
+      return true;
+    });
+  }
+
+  Piece upload(std::span<const FacadeFrame> frames) {
+    std::vector<gpu::FacadeInstance> instances;
+    instances.reserve(frames.size());
+    for (const FacadeFrame& frame : frames) instances.push_back(facadeInstance(frame));
+    Piece piece;
+    piece.count = static_cast<uint32_t>(instances.size());
+    const VkDeviceSize bytes = instances.size() * sizeof(gpu::FacadeInstance);
+    piece.instances = createBuffer(gpu_.allocator, bytes,
+                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   MemoryUsage::DeviceLocal);
+    stageBufferUpload(gpu_.staging, piece.instances.buffer, 0, instances.data(), bytes);
+    piece.staged_value = stagingPendingValue(gpu_.staging);
+    return piece;
+  }
+
+ public:
+
+  void setColorShader(std::span<const uint32_t> fragment_spirv) override {
+    // No frame is in flight between render() calls, so the old pipelines can go now.
+    rebuildPipelines(fragment_spirv);
+  }
+
+  uint64_t facadeCount() const override { return count_; }
+
+  void depth(PassContext& pass) override { draw(pass); }
+  void color(PassContext& pass) override { draw(pass); }
+
+ private:
+  void rebuildPipelines(std::span<const uint32_t> fragment_spirv) {
+    VkDevice device = gpu_.device.device;
+    if (pipelines_.depth) destroyPassPipelines(device, pipelines_);
+    GraphicsPipelineDesc desc;
+    desc.vertex = createShaderModule(device, "facade.vert");
+    if (fragment_spirv.empty()) {
+      desc.fragment = createShaderModule(device, "facade_flat.frag");
+    } else {
+      VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+      info.codeSize = fragment_spirv.size_bytes();
+      info.pCode = fragment_spirv.data();
+      VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &desc.fragment));
+    }
+    desc.layout = gpu_.frame_layout;
+    desc.vertex_input = facadeVertexInput();
+    desc.color_format = gpu_.color_format;
+    desc.depth_format = gpu_.depth_format;
+    pipelines_ = createPassPipelines(device, desc);
+    vkDestroyShaderModule(device, desc.vertex, nullptr);
+    vkDestroyShaderModule(device, desc.fragment, nullptr);
+  }
+
+  void draw(PassContext& pass) {
+    if (pieces_.empty()) return;
+    vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      pass.select(pipelines_));
+    for (const Piece& piece : pieces_) {
+      const VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
+                             &offset);
+      vkCmdDraw(pass.command_buffer, kVerticesPerWall, piece.count, 0, 0);
+    }
+  }
+
+  GpuContext& gpu_;
+  PassPipelines pipelines_;
+  std::vector<Piece> pieces_;
+  std::vector<Piece> retired_;  // replaced or removed, waiting for their copies
+  uint64_t count_ = 0;
+};
+
+}  // namespace
+
+gpu::FacadeInstance facadeInstance(const FacadeFrame& frame) {
+  const grammar::FacadeAttributes& a = frame.attributes;
+  gpu::FacadeInstance g{};
+  g.start = glm::vec4(frame.start_base, frame.end_top.z);
+  g.end = glm::vec4(frame.end_top.x, frame.end_top.y, static_cast<float>(frame.width_m),
+                    static_cast<float>(frame.height_m));
+  // The grammar's storeys (attributes.levels), so GPU and CPU evaluators lay out the same floors.
+  g.colour = glm::vec4(frame.wall_colour, std::max(a.levels, 1.0f));
+  const uint32_t entrances = std::min(a.entrance_count, grammar::kMaxEntrancesPerFacade);
+  g.ids = glm::uvec4(frame.grammar, a.seed,
+                     static_cast<uint32_t>(a.building_class) |
+                         (static_cast<uint32_t>(a.material) << 8) | (a.shop_kind << 16),
+                     entrances | ((a.entrance_main_mask & 0xFu) << 4) |
+                         (frame.building << gpu::kFacadeBuildingShift));
+  g.entrances = glm::vec4(-1.0f);
+  for (uint32_t i = 0; i < entrances; ++i) g.entrances[static_cast<int>(i)] = a.entrance_u[i];
+  return g;
+}
+
+std::unique_ptr<FacadeModule> createFacadeModule(GpuContext& gpu) {
+  return std::make_unique<FacadeModuleImpl>(gpu);
+}
+
+}  // namespace polis

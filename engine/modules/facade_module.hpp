@@ -1,0 +1,37 @@
+#pragma once
+// Walls: one instanced quad per FacadeFrame, drawn without vertex buffers (facade.vert). The
+// depth prepass draws the plain quads; the colour pass shades each visible pixel once, either
+// flat (facade_flat.frag) or with a facade grammar compiled at run time.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "city/city_mesh.hpp"
+#include "engine/render_module.hpp"
+#include "shaders/shared/facade_layout.h"
+
+namespace polis {
+
+// The GPU form of a frame (shaders/shared/facade_layout.h); exposed for tests.
+gpu::FacadeInstance facadeInstance(const FacadeFrame& frame);
+
+class FacadeModule : public RenderModule {
+ public:
+  // Uploads one piece of walls through gpu.staging without waiting (a streamed city arrives in
+  // pieces; each is its own buffer and draw).
+  virtual void append(std::span<const FacadeFrame> frames) = 0;
+  // Keyed pieces (a city tile): replaces the piece called `key` in its place, or removes it when
+  // `frames` is empty. Old buffers go once the staging timeline passed their copies.
+  virtual void setPiece(uint64_t key, std::span<const FacadeFrame> frames) = 0;
+  virtual void removePiece(uint64_t key) = 0;
+  // Replaces the colour shader: SPIR-V of a fragment shader with facade_inputs.glsl's inputs
+  // and the frame set's layout. An empty span restores the flat shader.
+  virtual void setColorShader(std::span<const uint32_t> fragment_spirv) = 0;
+  virtual uint64_t facadeCount() const = 0;
+};
+
+// gpu must outlive the module.
+std::unique_ptr<FacadeModule> createFacadeModule(GpuContext& gpu);
+
+}  // namespace polis

@@ -1,0 +1,202 @@
+// Grammar facades on the device (lavapipe in CI, validation on): the terminal each visible wall
+// pixel shows equals the CPU reference evaluator's at that pixel's wall point, doors stand at
+// the OSM entrances, and the library's look is pinned by goldens near and far.
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <optional>
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <gtest/gtest.h>
+
+#include "apps/facade_shader.hpp"
+#include "apps/image_output.hpp"
+#include "apps/session.hpp"
+#include "engine/camera.hpp"
+#include "grammar/evaluator.hpp"
+#include "grammar/library.hpp"
+#include "golden.hpp"
+
+namespace polis {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr uint32_t kWidth = 384, kHeight = 288;
+
+std::string facadeScene() {
+  return (fs::path(POLIS_TEST_DATA_DIR) / "scenes" / "facades.toml").string();
+}
+
+grammar::Library loadShippedLibrary() {
+  const auto result = grammar::loadLibrary({fs::path(POLIS_SOURCE_DIR) / "grammar" / "library"});
+  EXPECT_TRUE(result.ok) << grammar::formatDiagnostics(result.diagnostics);
+  return result.library;
+}
+
+struct FacadeRender {
+  std::unique_ptr<Session> session;
+  Camera camera;
+  FrameResult frame;
+  uint32_t validation_messages = 0;
+};
+
+FacadeRender render(const std::string& view, bool terminal_ids) {
+  FacadeRender r;
+  int exit_code = 0;
+  const SourceArgs source{.scene = facadeScene(), .view = view};
+  r.session = openSession(source, exit_code);
+  EXPECT_TRUE(r.session) << "exit code " << exit_code;
+  if (!r.session) return r;
+  const auto camera = resolveCamera(source, *r.session);
+  EXPECT_TRUE(camera);
+  if (!camera) return r;
+  r.camera = *camera;
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*renderer, r.session->city);
+  EXPECT_TRUE(useFacadeGrammars(*renderer, {fs::path(POLIS_SOURCE_DIR) / "grammar" / "library"},
+                                {}, r.session->diagnostics, true));
+  FrameOptions options;
+  options.width = kWidth;
+  options.height = kHeight;
+  options.facade_terminal_ids = terminal_ids;
+  r.frame = renderer->render(r.camera, options);
+  r.validation_messages = renderer->validationMessageCount();
+  return r;
+}
+
+struct WallHit {
+  const FacadeFrame* frame = nullptr;
+  float u = 0, v = 0;
+};
+
+// The wall the pixel centre's view ray meets first, and where on it (facade metres).
+std::optional<WallHit> wallAtPixel(const CityMesh& mesh, const Camera& camera, uint32_t x,
+                                   uint32_t y) {
+  const glm::dmat4 inverse = glm::inverse(glm::dmat4(viewProjection(camera, double(kWidth) / kHeight)));
+  const double nx = (x + 0.5) / kWidth * 2 - 1, ny = (y + 0.5) / kHeight * 2 - 1;
+  glm::dvec4 far_point = inverse * glm::dvec4(nx, ny, 0.5, 1);
+  const glm::dvec3 dir = glm::normalize(glm::dvec3(far_point) / far_point.w - camera.position);
+  std::optional<WallHit> best;
+  double best_t = std::numeric_limits<double>::max();
+  for (const FacadeFrame& f : mesh.facades) {
+    const glm::dvec3 n(f.normal);
+    const double denom = glm::dot(dir, n);
+    if (denom >= -1e-6) continue;  // back face or edge-on: the GPU culls those too
+    const glm::dvec3 a(f.start_base);
+    const double t = glm::dot(a - camera.position, n) / denom;
+    if (t <= 0 || t >= best_t) continue;
+    const glm::dvec3 p = camera.position + dir * t;
+    const glm::dvec2 along(f.direction);
+    const double u = glm::dot(glm::dvec2(p) - glm::dvec2(a), along);
+    const double v = p.z - a.z;
+    if (u < 0 || u > f.width_m || v < 0 || v > f.height_m) continue;
+    best_t = t;
+    best = WallHit{&f, float(u), float(v)};
+  }
+  return best;
+}
+
+grammar::EvalResult cpuAt(const grammar::Library& library, const WallHit& hit) {
+  grammar::FacadeAttributes a = hit.frame->attributes;
+  const uint32_t g = hit.frame->grammar ? hit.frame->grammar - 1
+                                        : library.grammarForClass(a.building_class);
+  return grammar::evaluate(library, g, a, hit.u, hit.v);
+}
+
+uint32_t terminalAt(const FrameResult& frame, uint32_t x, uint32_t y) {
+  const uint8_t* p = &frame.rgba[(size_t(y) * frame.width + x) * 4];
+  return uint32_t(p[0]) | (uint32_t(p[1]) << 8);
+}
+
+TEST(FacadeImage, TerminalIdsMatchCpuEvaluatorPerPixel) {
+  const grammar::Library library = loadShippedLibrary();
+  for (const std::string view : {"near", "shop", "church"}) {
+    FacadeRender r = render(view, true);
+    ASSERT_TRUE(r.session);
+    ASSERT_EQ(r.validation_messages, 0u);
+    const CityMesh& mesh = r.session->city.mesh;
+    std::vector<int64_t> cpu(size_t(kWidth) * kHeight, -1);  // cell identity, -1: no wall
+    std::vector<uint32_t> cpu_terminal(cpu.size(), 0);
+    for (uint32_t y = 0; y < kHeight; ++y)
+      for (uint32_t x = 0; x < kWidth; ++x) {
+        const auto hit = wallAtPixel(mesh, r.camera, x, y);
+        if (!hit) continue;
+        const auto e = cpuAt(library, *hit);
+        const auto wall = hit->frame - mesh.facades.data();
+        cpu[size_t(y) * kWidth + x] = (int64_t(wall) << 32) | e.cell_key;
+        cpu_terminal[size_t(y) * kWidth + x] = e.terminal;
+      }
+    std::size_t compared = 0, mismatched = 0;
+    for (uint32_t y = 1; y + 1 < kHeight; ++y)
+      for (uint32_t x = 1; x + 1 < kWidth; ++x) {
+        const size_t i = size_t(y) * kWidth + x;
+        if (cpu[i] < 0) continue;
+        // Within one pixel of a cell edge the two may round to different sides.
+        if (cpu[i - 1] != cpu[i] || cpu[i + 1] != cpu[i] || cpu[i - kWidth] != cpu[i] ||
+            cpu[i + kWidth] != cpu[i])
+          continue;
+        ++compared;
+        if (terminalAt(r.frame, x, y) != cpu_terminal[i]) ++mismatched;
+      }
+    std::printf("%s: %zu wall pixels compared, %zu differ\n", view.c_str(), compared, mismatched);
+    EXPECT_GT(compared, 20000u) << view;
+    EXPECT_EQ(mismatched, 0u) << view;
+  }
+}
+
+TEST(FacadeImage, DoorsStandAtTheOsmEntrances) {
+  const grammar::Library library = loadShippedLibrary();
+  FacadeRender r = render("near", true);
+  ASSERT_TRUE(r.session);
+  const CityMesh& mesh = r.session->city.mesh;
+  // The apartments' front: entrance=main 4.5 m and entrance=service 13.5 m from its west end.
+  const FacadeFrame* front = nullptr;
+  for (const FacadeFrame& f : mesh.facades)
+    if (f.attributes.entrance_count == 2) front = &f;
+  ASSERT_NE(front, nullptr);
+  EXPECT_NEAR(front->attributes.entrance_u[0], 4.5f, 0.05f);
+  EXPECT_NEAR(front->attributes.entrance_u[1], 13.5f, 0.05f);
+  EXPECT_EQ(front->attributes.entrance_main_mask, 1u);
+  const glm::mat4 view_proj = viewProjection(r.camera, double(kWidth) / kHeight);
+  for (uint32_t e = 0; e < 2; ++e) {
+    for (const float side : {-0.3f, 0.0f, 0.3f}) {
+      const float u = front->attributes.entrance_u[e] + side;
+      const glm::vec3 along(float(front->direction.x), float(front->direction.y), 0.0f);
+      const glm::vec3 world = front->start_base + along * u + glm::vec3(0, 0, 1.0f);
+      const glm::vec4 clip = view_proj * glm::vec4(world, 1.0f);
+      const auto x = uint32_t((clip.x / clip.w * 0.5f + 0.5f) * kWidth);
+      const auto y = uint32_t((clip.y / clip.w * 0.5f + 0.5f) * kHeight);
+      ASSERT_LT(x, kWidth);
+      ASSERT_LT(y, kHeight);
+      const uint32_t terminal = terminalAt(r.frame, x, y);
+      ASSERT_LT(terminal, library.terminals.size());
+      const grammar::Material m = library.terminals[terminal].material;
+      EXPECT_TRUE(m == grammar::Material::Door || m == grammar::Material::Frame)
+          << "entrance " << e << " at u " << u << ": " << library.terminals[terminal].name;
+    }
+  }
+  // Between the doors, at the same height, the ground floor is no door.
+  const grammar::EvalResult between =
+      grammar::evaluate(library, library.grammarForClass(front->attributes.building_class),
+                        front->attributes, 9.0f, 1.0f);
+  EXPECT_NE(library.terminals[between.terminal].material, grammar::Material::Door);
+}
+
+void expectFacadeGolden(const std::string& name, const std::string& view) {
+  FacadeRender r = render(view, false);
+  ASSERT_TRUE(r.session);
+  ASSERT_EQ(r.validation_messages, 0u) << "Vulkan validation reported messages";
+  stampAttribution(r.frame.rgba, r.frame.width, r.frame.height, kOsmAttribution);
+  auto result = test::compareWithGolden(name, r.frame.rgba, r.frame.width, r.frame.height);
+  EXPECT_TRUE(result.ok) << result.message;
+  std::printf("%s\n", result.message.c_str());
+}
+
+TEST(FacadeImage, LibraryGrammarsFar) { expectFacadeGolden("facades_far", "far"); }
+TEST(FacadeImage, ApartmentsNear) { expectFacadeGolden("facades_near", "near"); }
+TEST(FacadeImage, ShopFrontNear) { expectFacadeGolden("facades_shop", "shop"); }
+
+}  // namespace
+}  // namespace polis
