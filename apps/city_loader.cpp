@@ -160,11 +160,12 @@ void SideStages::start(LoadedCity& city, const CityOptions& city_options) {
       const FurnitureCatalogue catalogue =
           lookup.found ? loadFurnitureCatalogue(*lookup.found, m_furniture_diagnostics)
                        : defaultFurnitureCatalogue();
-      city.furniture = placeFurniture(city.import.furniture, city.import.streets,
-                                      city.import.street_nodes, catalogue.styles, ground_height,
-                                      &city.furniture_stats);
       city.furniture_models =
           loadFurnitureModels(catalogue, city_options.scene_dir, m_furniture_diagnostics);
+      city.furniture = placeFurniture(city.import.furniture, city.import.streets,
+                                      city.import.street_nodes,
+                                      placementStyles(catalogue, city.furniture_models),
+                                      ground_height, &city.furniture_stats);
       return secondsSince(furniture_start);
     });
   }

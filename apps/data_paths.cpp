@@ -29,6 +29,8 @@ DataLookup findDataFile(const fs::path& name, const fs::path& scene_dir) {
     tryPath(scene_dir / ".." / ".." / "shared" / "data" / name);
   }
 #ifdef POLIS_SOURCE_DIR
+  // Files the repository carries (assets/...) are found whatever the working directory.
+  tryPath(fs::path(POLIS_SOURCE_DIR) / name);
   tryPath(fs::path(POLIS_SOURCE_DIR) / ".." / "shared" / "data" / name);
 #endif
   if (lookup.found) lookup.found = fs::weakly_canonical(*lookup.found);

@@ -19,6 +19,7 @@ FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
       loaded = lookup.found && loadSolidModel(*lookup.found, diagnostics, models.vertices[kind],
                                               models.indices[kind]);
     }
+    models.from_file[kind] = loaded;
     if (!loaded) {
       // Built in, or a model that is missing or draws its shape with alpha (no textures here).
       PropMesh built = buildFurnitureMesh(static_cast<FurnitureKind>(kind));
@@ -27,6 +28,14 @@ FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
     }
   }
   return models;
+}
+
+FurnitureStyles placementStyles(const FurnitureCatalogue& catalogue,
+                                const FurnitureModelMeshes& models) {
+  FurnitureStyles styles = catalogue.styles;
+  for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind)
+    if (!models.from_file[kind]) styles[kind].yaw_deg = 0;
+  return styles;
 }
 
 FurnitureDraws furnitureDraws(const FurnitureModelMeshes& models,

@@ -21,12 +21,18 @@ inline constexpr const char* kFurnitureCatalogueName = "assets/furniture/catalog
 struct FurnitureModelMeshes {
   std::array<std::vector<CityVertex>, kFurnitureKindCount> vertices;
   std::array<std::vector<uint32_t>, kFurnitureKindCount> indices;
+  std::array<bool, kFurnitureKindCount> from_file{};  // false: the built-in mesh stands in
 };
 
 // A glTF model that is missing, unreadable or an alpha card falls back to the built-in mesh.
 FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
                                          const std::filesystem::path& scene_dir,
                                          Diagnostics& diagnostics);
+
+// The catalogue's styles for placement. A yaw_deg is written for the catalogue's model file:
+// where the built-in mesh stands in for it (already front -Y), the turn is dropped.
+FurnitureStyles placementStyles(const FurnitureCatalogue& catalogue,
+                                const FurnitureModelMeshes& models);
 
 // The draws for `furniture`; `meshes` point into `placements` and `models`, so both must
 // outlive the setInstances call that takes them.

@@ -11,6 +11,8 @@ namespace {
 
 // Taller than any street furniture: a typo like 50 for 5.0 is caught, not drawn.
 constexpr double kMaxHeightM = 20;
+// One full turn either way; anything beyond is more likely a typo (radians, a stray digit).
+constexpr double kMaxYawDeg = 360;
 
 std::optional<FurnitureKind> kindNamed(std::string_view name) {
   for (std::size_t i = 0; i < kFurnitureKindCount; ++i)
@@ -45,6 +47,12 @@ bool readEntry(const toml::table& entry, FurnitureStyle& style, std::string& mod
     const std::optional<FurnitureOrientation> rule = name ? orientationNamed(*name) : std::nullopt;
     if (!rule) return error = "orientation must be face_road, along_road or free", false;
     read.orientation = *rule;
+  }
+  if (const toml::node* y = entry.get("yaw_deg")) {
+    const std::optional<double> yaw = y->value<double>();
+    if (!yaw || !(*yaw >= -kMaxYawDeg && *yaw <= kMaxYawDeg))
+      return error = "yaw_deg must be a number of degrees in [-360, 360]", false;
+    read.yaw_deg = static_cast<float>(*yaw);
   }
   style = read;
   model = read_model;

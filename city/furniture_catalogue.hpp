@@ -6,6 +6,7 @@
 //   model = "models/kenney-cc0/retro_urban_kit/detail-bench.glb"
 //   height = 0.9
 //   orientation = "face_road"   # face_road | along_road | free
+//   yaw_deg = 90                # optional model-space turn before the rule (default 0)
 // Kinds the file leaves out, and entries it gets wrong ("bad-catalogue" warning), keep the
 // built-in defaults; the rest of the file still counts.
 #include <array>

@@ -91,7 +91,7 @@ FurnitureStyles defaultFurnitureStyles() {
   using O = FurnitureOrientation;
   FurnitureStyles styles;
   auto set = [&](FurnitureKind kind, float height, O orientation) {
-    styles[static_cast<std::size_t>(kind)] = {height, orientation};
+    styles[static_cast<std::size_t>(kind)] = {height, orientation, 0};
   };
   set(FurnitureKind::StreetLamp, 5.0f, O::FaceRoad);
   set(FurnitureKind::TrafficSignals, 3.5f, O::AlongRoad);
@@ -151,6 +151,7 @@ std::vector<FurnitureInstance> placeFurniture(const std::vector<FurnitureRecord>
         instance.rotation_rad = rotationFacing(to_road);
       }
     }
+    instance.rotation_rad += static_cast<float>(style.yaw_deg * std::numbers::pi / 180);
     ++counts.per_kind[static_cast<std::size_t>(record.kind)];
     out.push_back(instance);
   }

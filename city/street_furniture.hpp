@@ -24,6 +24,9 @@ enum class FurnitureOrientation : uint8_t {
 struct FurnitureStyle {
   float height_m = 1;  // the model is scaled to this height
   FurnitureOrientation orientation = FurnitureOrientation::Free;
+  // Turns the model about +Z (counter-clockwise from above) before the rule does: for models
+  // whose functional front (a lamp's arm) is not the -Y the rule assumes.
+  float yaw_deg = 0;
 };
 using FurnitureStyles = std::array<FurnitureStyle, kFurnitureKindCount>;
 
