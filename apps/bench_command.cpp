@@ -27,6 +27,7 @@ struct ModeResult {
   uint64_t color_shaded = 0;       // fragments the colour shaders actually ran for
   uint64_t covered_pixels = 0;
   uint64_t facade_evaluations = 0;  // grammar evaluations (flat mode: visible wall pixels)
+  uint32_t detail_instances = 0;    // facade detail meshes drawn
 };
 
 ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
@@ -44,6 +45,7 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.color_shaded = stats.color_shaded_fragments;
   result.covered_pixels = stats.covered_pixels;
   result.facade_evaluations = stats.facade_evaluations;
+  result.detail_instances = stats.facade_detail_instances;
   return result;
 }
 
@@ -54,6 +56,7 @@ nlohmann::json toJson(const ModeResult& r) {
   j["color_shaded_fragments"] = r.color_shaded;
   j["covered_pixels"] = r.covered_pixels;
   j["facade_evaluations"] = r.facade_evaluations;
+  j["facade_detail_instances"] = r.detail_instances;
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
@@ -192,14 +195,18 @@ int runBench(const BenchArgs& args) {
           {"color_ratio_grammar_vs_flat", color_flat > 0 ? color_grammar / color_flat : 0},
           {"visible_wall_pixels", flat_mode.facade_evaluations},
           {"grammar_evaluations", grammar_mode.facade_evaluations},
-          {"evaluations_per_wall_pixel", per_pixel}};
+          {"evaluations_per_wall_pixel", per_pixel},
+          {"detail_instances", grammar_mode.detail_instances},
+          {"asset_cells_city", budget.asset_cells}};
       std::fprintf(stderr,
                    "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx); %llu "
-                   "evaluations for %llu visible wall pixels (%.2f each)\n",
+                   "evaluations for %llu visible wall pixels (%.2f each); %u detail meshes drawn "
+                   "of %.0f in the city\n",
                    name.c_str(), color_grammar, color_flat,
                    color_flat > 0 ? color_grammar / color_flat : 0,
                    static_cast<unsigned long long>(grammar_mode.facade_evaluations),
-                   static_cast<unsigned long long>(flat_mode.facade_evaluations), per_pixel);
+                   static_cast<unsigned long long>(flat_mode.facade_evaluations), per_pixel,
+                   grammar_mode.detail_instances, budget.asset_cells);
     }
   }
   if (std::filesystem::path(args.out).has_parent_path())

@@ -98,6 +98,25 @@ std::string constants() {
   return s.str();
 }
 
+// Per asset id (0: none): LOD distance (0: absent), anchor and nominal height.
+std::string assetTables(const grammar::Library& library, const FacadeAssetLibrary* assets) {
+  const std::size_t slots = library.assets.size() + 1;
+  std::ostringstream lod, anchor, nominal;
+  for (std::size_t id = 0; id < slots; ++id) {
+    const FacadeAsset* a = id > 0 && assets ? assets->find(library.assets[id - 1]) : nullptr;
+    const char* sep = id ? ", " : "";
+    lod << sep << grammar::glslFloat(a ? a->entry.lod_distance_m : 0.0f);
+    anchor << sep << (a ? static_cast<uint32_t>(a->entry.anchor) : 0u) << "u";
+    nominal << sep << grammar::glslFloat(a ? a->entry.nominal_size_m.y : 1.0f);
+  }
+  std::ostringstream s;
+  s << "const uint kAssetSlots = " << slots << "u;\n"
+    << "const float kAssetLodM[" << slots << "] = float[](" << lod.str() << ");\n"
+    << "const uint kAssetAnchor[" << slots << "] = uint[](" << anchor.str() << ");\n"
+    << "const float kAssetNominalH[" << slots << "] = float[](" << nominal.str() << ");\n";
+  return s.str();
+}
+
 // Class -> grammar, from the library: walls whose frame names no grammar use this.
 std::string grammarForClassTable(const grammar::Library& library) {
   std::ostringstream s;
@@ -139,17 +158,20 @@ std::string flattenEmbeddedSource(const std::string& path, std::string& error) {
   return out.str();
 }
 
-std::string composeFacadeShaderSource(const grammar::Library& library) {
+std::string composeFacadeShaderSource(const grammar::Library& library,
+                                      const FacadeAssetLibrary* assets) {
   std::string error;
   std::string body = flattenEmbeddedSource(kTemplate, error);
   std::ostringstream s;
   s << "#version 450\n"
-    << constants() << grammarForClassTable(library) << grammar::generateGlsl(library) << body;
+    << constants() << grammarForClassTable(library) << grammar::generateGlsl(library)
+    << assetTables(library, assets) << body;
   return s.str();
 }
 
 FacadeShader buildFacadeShader(const grammar::Library& library,
-                               const std::filesystem::path& cache_dir) {
+                               const std::filesystem::path& cache_dir,
+                               const FacadeAssetLibrary* assets) {
   const auto start = std::chrono::steady_clock::now();
   FacadeShader shader;
   std::string error;
@@ -159,7 +181,7 @@ FacadeShader buildFacadeShader(const grammar::Library& library,
     return shader;
   }
   const grammar::SpirvResult spirv = grammar::compileToSpirv(
-      composeFacadeShaderSource(library), grammar::ShaderStage::Fragment, cache_dir);
+      composeFacadeShaderSource(library, assets), grammar::ShaderStage::Fragment, cache_dir);
   shader.ok = spirv.ok;
   shader.spirv = spirv.words;
   shader.error = spirv.error;
@@ -192,7 +214,13 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
   if (!result.ok || result.library.grammars.empty()) {
     return fail(resolved.front().string(), "facade grammar library unusable; walls drawn flat");
   }
-  const FacadeShader shader = buildFacadeShader(result.library, grammar::defaultSpirvCacheDir());
+  // Detail meshes beside the grammars (assets/facade/); without them terminals stay flat.
+  FacadeAssetLibrary assets;
+  const DataLookup catalogue =
+      findGrammarPath(resolved.front() / ".." / ".." / kFacadeAssetCatalogueName, {});
+  if (catalogue.found) assets = loadFacadeAssets(*catalogue.found, diagnostics);
+  const FacadeShader shader =
+      buildFacadeShader(result.library, grammar::defaultSpirvCacheDir(), &assets);
   if (!shader.ok) {
     return fail(resolved.front().string(),
                 "facade shader failed to compile; walls drawn flat: " + shader.error);
@@ -202,6 +230,12 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
                  result.library.grammars.size(), result.library.terminals.size(),
                  shader.cache_hit ? "from cache" : "compiled", shader.seconds);
   renderer.setFacadeShader(shader.spirv);
+  std::vector<const FacadeAssetMesh*> meshes;
+  for (const std::string& name : result.library.assets) {
+    const FacadeAsset* a = assets.find(name);
+    meshes.push_back(a ? &a->mesh : nullptr);
+  }
+  renderer.setFacadeAssets(meshes);
   return true;
 }
 

@@ -8,11 +8,15 @@
 #include <vector>
 
 #include "grammar/library.hpp"
+#include "importers/facade_assets.hpp"
 
 namespace polis {
 
 // The complete GLSL source (with #version): constants, generated grammars, the template.
-std::string composeFacadeShaderSource(const grammar::Library& library);
+// `assets`: the detail meshes by name (LOD distance, anchor); nullptr or a missing asset: its
+// terminals are shaded flat and never ask for a mesh.
+std::string composeFacadeShaderSource(const grammar::Library& library,
+                                      const FacadeAssetLibrary* assets = nullptr);
 
 struct FacadeShader {
   bool ok = false;
@@ -23,13 +27,15 @@ struct FacadeShader {
 };
 
 FacadeShader buildFacadeShader(const grammar::Library& library,
-                               const std::filesystem::path& cache_dir);
+                               const std::filesystem::path& cache_dir,
+                               const FacadeAssetLibrary* assets = nullptr);
 
 class Renderer;
 struct Diagnostics;
 
 // Where the standard grammars live (found like data files: the source tree has them).
 inline constexpr const char* kGrammarLibraryName = "grammar/library";
+inline constexpr const char* kFacadeAssetCatalogueName = "assets/facade/catalogue.toml";
 
 // Loads the grammar library at `paths` (files or folders; empty: kGrammarLibraryName), builds
 // its shader and hands it to the renderer. Grammar errors and a failed compile are warnings

@@ -29,6 +29,7 @@ add_library(polis_engine STATIC
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
   modules/facade_module.cpp
+  modules/facade_detail.cpp
 )
 target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_engine

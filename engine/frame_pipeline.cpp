@@ -192,7 +192,7 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = targets_.color.view;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
-  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.loadOp = kind == PassKind::Detail ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
   color.clearValue = skyClear();
 
@@ -220,6 +220,8 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
   PassContext pass{command_buffer, kind};
   if (depth_only) {
     for (auto& module : modules_) module->depth(pass);
+  } else if (kind == PassKind::Detail) {
+    for (auto& module : modules_) module->detail(pass);
   } else {
     for (auto& module : modules_) module->color(pass);
     for (auto& module : modules_) module->transparent(pass);
@@ -274,6 +276,38 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
              !options.prepass);
   if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kColorStatistics);
   endTimestamp(command_buffer, timestamps_, slot);
+
+  const bool detail = std::any_of(modules_.begin(), modules_.end(),
+                                  [](const auto& m) { return m->drawsDetail(); });
+  if (detail) {
+    const uint32_t detail_slot = beginTimestamp(command_buffer, timestamps_, "detail");
+    // Requests the colour shaders wrote -> the compaction compute.
+    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    for (auto& module : modules_) module->afterColor(frame);
+    // Compacted draws and instances -> indirect draws; the colour pass's attachments -> the
+    // detail pass, which loads them.
+    recordMemoryDependency(
+        command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+        VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+        VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+    constexpr VkPipelineStageFlags2 kAttachments =
+        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    recordMemoryDependency(
+        command_buffer, kAttachments,
+        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+        kAttachments,
+        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
+            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_,
+                            gpu::kFrameSet, 1, &frame_set_, 0, nullptr);
+    recordPass(command_buffer, PassKind::Detail, false);
+    endTimestamp(command_buffer, timestamps_, detail_slot);
+  }
 
   if (options.pipeline_statistics) {
     recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,

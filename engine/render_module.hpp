@@ -47,6 +47,8 @@ enum class PassKind {
   DepthPrepass,       // depth attachment only
   ColorAfterPrepass,  // depth loaded, test EQUAL, no writes
   ColorOnly,          // no prepass ran: depth test GREATER with writes
+  Detail,             // after colour and afterColor(): colour and depth loaded; the module
+                      // brings its own depth and colour pipelines (facade detail meshes)
 };
 
 struct PassContext {
@@ -61,6 +63,7 @@ struct PassContext {
       case PassKind::ColorAfterPrepass:
         return pipelines.color_equal;
       case PassKind::ColorOnly:
+      case PassKind::Detail:
         return pipelines.color_write;
     }
     return VK_NULL_HANDLE;
@@ -76,6 +79,12 @@ class RenderModule {
   virtual void depth(PassContext& pass) = 0;
   virtual void color(PassContext& pass) = 0;
   virtual void transparent(PassContext& pass) {}
+  // Geometry that exists only where the colour pass found it visible (Krecklau et al. 2013):
+  // afterColor() runs outside rendering once every colour() is recorded (compute compaction
+  // of requests the colour shaders wrote), detail() in a pass of its own after it.
+  virtual bool drawsDetail() const { return false; }
+  virtual void afterColor(FrameContext& frame) {}
+  virtual void detail(PassContext& pass) {}
 };
 
 }  // namespace polis

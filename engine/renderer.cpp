@@ -53,6 +53,7 @@ class VulkanRenderer final : public Renderer {
     auto facades = createFacadeModule(frame_->gpuContext());
     facades_ = facades.get();
     if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_);
+    applyFacadeAssets();
     frame_->replaceModule("facades", std::move(facades));
     city_min_ = glm::vec3(std::numeric_limits<float>::max());
     city_max_ = glm::vec3(-std::numeric_limits<float>::max());
@@ -99,6 +100,19 @@ class VulkanRenderer final : public Renderer {
     growCityBounds(mesh, range);
   }
 
+  void setFacadeAssets(std::span<const FacadeAssetMesh* const> assets) override {
+    facade_assets_.clear();
+    for (const FacadeAssetMesh* a : assets) facade_assets_.push_back(a ? *a : FacadeAssetMesh{});
+    applyFacadeAssets();
+  }
+
+  void applyFacadeAssets() {
+    if (!facades_) return;
+    std::vector<const FacadeAssetMesh*> meshes;
+    for (const FacadeAssetMesh& m : facade_assets_) meshes.push_back(m.indices.empty() ? nullptr : &m);
+    facades_->setDetailAssets(meshes);
+  }
+
   void setFacadeShader(std::span<const uint32_t> fragment_spirv) override {
     facade_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
     if (facades_) facades_->setColorShader(facade_spirv_);
@@ -136,7 +150,9 @@ class VulkanRenderer final : public Renderer {
     // The flat quad is sized once the city stopped growing, not once per streamed piece.
     if (ground_stale_ && !has_terrain_) replaceFlatGround();
     ground_stale_ = false;
-    return frame_->render(camera, options);
+    FrameResult result = frame_->render(camera, options);
+    if (facades_) result.facade_detail_instances = facades_->lastDetailInstances();
+    return result;
   }
 
   uint32_t validationMessageCount() const override { return context_->validation_messages.load(); }
@@ -172,6 +188,7 @@ class VulkanRenderer final : public Renderer {
   StaticMeshModule* buildings_ = nullptr;  // owned by frame_
   FacadeModule* facades_ = nullptr;        // owned by frame_
   std::vector<uint32_t> facade_spirv_;     // empty: flat walls
+  std::vector<FacadeAssetMesh> facade_assets_;  // by asset id - 1; empty mesh: absent
   bool ground_stale_ = false;
   bool has_terrain_ = false;
   bool has_layers_ = false;

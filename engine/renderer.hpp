@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "city/city_mesh.hpp"
+#include "importers/facade_assets.hpp"
 
 namespace polis {
 
@@ -66,6 +67,7 @@ struct FrameResult {
   uint64_t color_shaded_fragments = 0;
   // When pipeline_statistics: grammar evaluations in the colour pass (flat walls: wall pixels).
   uint64_t facade_evaluations = 0;
+  uint32_t facade_detail_instances = 0;  // detail meshes drawn (one per visible asset cell)
   std::vector<CullCount> culling;  // per module that culls, in module order
 };
 
@@ -132,6 +134,9 @@ class Renderer {
   // shaders/shared/facade_inputs.glsl (a compiled grammar library, see apps/facade_shader).
   // Empty: flat walls in their colour. Kept across beginCity(); takes effect at once.
   virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv) = 0;
+  // Detail meshes the grammar shader instances over visible cells: assets[i] is the library's
+  // asset id i + 1, nullptr when absent. Copied; kept across beginCity().
+  virtual void setFacadeAssets(std::span<const FacadeAssetMesh* const> assets) = 0;
   // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;

@@ -36,4 +36,5 @@ void main() {
   io_ids = in_ids;
   io_entrances = in_entrances;
   io_facade = uint(gl_InstanceIndex);
+  io_start = in_start.xyz;
 }

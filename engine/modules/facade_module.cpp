@@ -4,6 +4,8 @@
 #include <optional>
 
 #include "engine/device.hpp"
+#include "engine/modules/facade_detail.hpp"
+#include "shaders/shared/facade_detail.h"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
 
@@ -40,12 +42,23 @@ struct Piece {
 
 class FacadeModuleImpl final : public FacadeModule {
  public:
-  explicit FacadeModuleImpl(GpuContext& gpu) : gpu_(gpu) { rebuildPipelines({}); }
+  explicit FacadeModuleImpl(GpuContext& gpu)
+      : gpu_(gpu), detail_(std::make_unique<FacadeDetail>(gpu)) {
+    // Set 0 frame (compatible with the frame layout, so binding set 1 keeps it), set 1 the
+    // detail requests.
+    const VkDescriptorSetLayout sets[] = {gpu.frame_set_layout, detail_->colorSetLayout()};
+    VkPipelineLayoutCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    info.setLayoutCount = 2;
+    info.pSetLayouts = sets;
+    VK_CHECK(vkCreatePipelineLayout(gpu.device.device, &info, nullptr, &layout_));
+    rebuildPipelines({});
+  }
 
   ~FacadeModuleImpl() override {
     for (Piece& piece : pieces_) destroyBuffer(gpu_.allocator, piece.instances);
     for (Piece& piece : retired_) destroyBuffer(gpu_.allocator, piece.instances);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    vkDestroyPipelineLayout(gpu_.device.device, layout_, nullptr);
   }
 
   const char* name() const override { return "facades"; }
@@ -75,7 +88,24 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   // A frame has waited for the uploads staged before it: most retired buffers can go.
-  void prepare(FrameContext&) override { collectRetired(); }
+  void prepare(FrameContext& frame) override {
+    collectRetired();
+    if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
+  }
+
+  bool drawsDetail() const override { return grammar_ && detail_->hasAssets(); }
+  void afterColor(FrameContext& frame) override {
+    if (drawsDetail()) detail_->compact(frame.command_buffer);
+  }
+  void detail(PassContext& pass) override {
+    if (drawsDetail()) detail_->draw(pass.command_buffer);
+  }
+  void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) override {
+    detail_->setAssets(assets);
+  }
+  uint32_t lastDetailInstances() const override {
+    return drawsDetail() ? std::min(detail_->lastRequestCount(), gpu::kDetailMaxInstances) : 0;
+  }
 
  private:
   // A buffer still named by a recorded or running copy must not be destroyed; frames are
@@ -110,12 +140,13 @@ class FacadeModuleImpl final : public FacadeModule {
   void setColorShader(std::span<const uint32_t> fragment_spirv) override {
     // No frame is in flight between render() calls, so the old pipelines can go now.
     rebuildPipelines(fragment_spirv);
+    grammar_ = !fragment_spirv.empty();
   }
 
   uint64_t facadeCount() const override { return count_; }
 
-  void depth(PassContext& pass) override { draw(pass); }
-  void color(PassContext& pass) override { draw(pass); }
+  void depth(PassContext& pass) override { draw(pass, false); }
+  void color(PassContext& pass) override { draw(pass, true); }
 
  private:
   void rebuildPipelines(std::span<const uint32_t> fragment_spirv) {
@@ -131,7 +162,7 @@ class FacadeModuleImpl final : public FacadeModule {
       info.pCode = fragment_spirv.data();
       VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &desc.fragment));
     }
-    desc.layout = gpu_.frame_layout;
+    desc.layout = layout_;
     desc.vertex_input = facadeVertexInput();
     desc.color_format = gpu_.color_format;
     desc.depth_format = gpu_.depth_format;
@@ -140,10 +171,11 @@ class FacadeModuleImpl final : public FacadeModule {
     vkDestroyShaderModule(device, desc.fragment, nullptr);
   }
 
-  void draw(PassContext& pass) {
+  void draw(PassContext& pass, bool color) {
     if (pieces_.empty()) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
+    if (color) detail_->bindForColor(pass.command_buffer, layout_);
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
@@ -153,6 +185,9 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   GpuContext& gpu_;
+  std::unique_ptr<FacadeDetail> detail_;
+  VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  bool grammar_ = false;  // the colour shader is a grammar's (it writes detail requests)
   PassPipelines pipelines_;
   std::vector<Piece> pieces_;
   std::vector<Piece> retired_;  // replaced or removed, waiting for their copies

@@ -9,6 +9,7 @@
 
 #include "city/city_mesh.hpp"
 #include "engine/render_module.hpp"
+#include "importers/facade_assets.hpp"
 #include "shaders/shared/facade_layout.h"
 
 namespace polis {
@@ -29,6 +30,10 @@ class FacadeModule : public RenderModule {
   // and the frame set's layout. An empty span restores the flat shader.
   virtual void setColorShader(std::span<const uint32_t> fragment_spirv) = 0;
   virtual uint64_t facadeCount() const = 0;
+  // Detail meshes for the grammar's assets: assets[i] is asset id i + 1; nullptr: absent.
+  virtual void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) = 0;
+  // Detail instances the last frame asked for (0 without grammar shader or assets).
+  virtual uint32_t lastDetailInstances() const = 0;
 };
 
 // gpu must outlive the module.

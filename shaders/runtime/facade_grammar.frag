@@ -12,6 +12,7 @@
 #include "shared/lighting.glsl"
 #include "shared/facade_inputs.glsl"
 #include "runtime/facade_materials.glsl"
+#include "runtime/facade_requests.glsl"
 
 layout(early_fragment_tests) in;
 
@@ -59,6 +60,7 @@ void main() {
                       0.0, 1.0);
     return;
   }
+  requestDetail(hit);
   SurfacePoint s = facadeSurface(hit, io_facade_uv, eye_f, sun_f);
   if (s.rescan) {
     // The ray reached the back of the recess: the terminal there may differ (glass inside a

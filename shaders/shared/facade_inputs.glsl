@@ -16,5 +16,6 @@ layout(location = 4) flat POLIS_FACADE_IO vec2 io_size;        // width, height 
 layout(location = 5) flat POLIS_FACADE_IO uvec4 io_ids;        // as FacadeInstance::ids
 layout(location = 6) flat POLIS_FACADE_IO vec4 io_entrances;
 layout(location = 7) flat POLIS_FACADE_IO uint io_facade;      // instance index in its piece
+layout(location = 8) flat POLIS_FACADE_IO vec3 io_start;       // wall start at its base
 
 #endif

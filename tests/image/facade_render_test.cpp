@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <limits>
 #include <optional>
+#include <set>
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -16,6 +17,7 @@
 #include "engine/camera.hpp"
 #include "grammar/evaluator.hpp"
 #include "grammar/library.hpp"
+#include "importers/facade_assets.hpp"
 #include "golden.hpp"
 
 namespace polis {
@@ -182,6 +184,45 @@ TEST(FacadeImage, DoorsStandAtTheOsmEntrances) {
       grammar::evaluate(library, library.grammarForClass(front->attributes.building_class),
                         front->attributes, 9.0f, 1.0f);
   EXPECT_NE(library.terminals[between.terminal].material, grammar::Material::Door);
+}
+
+// The colour pass asks for one detail mesh per visible cell with an asset, no more: the set of
+// cells the CPU evaluator finds under the pixels (within each asset's LOD distance).
+TEST(FacadeImage, DetailRequestsMatchTheVisibleAssetCells) {
+  const grammar::Library library = loadShippedLibrary();
+  Diagnostics diagnostics;
+  const FacadeAssetLibrary assets = loadFacadeAssets(
+      fs::path(POLIS_SOURCE_DIR) / "assets" / "facade" / "catalogue.toml", diagnostics);
+  ASSERT_EQ(diagnostics.count(), 0u);
+  for (const std::string view : {"near", "shop"}) {
+    FacadeRender r = render(view, false);
+    ASSERT_TRUE(r.session);
+    ASSERT_EQ(r.validation_messages, 0u);
+    const CityMesh& mesh = r.session->city.mesh;
+    std::set<std::pair<std::ptrdiff_t, uint32_t>> cells;
+    for (uint32_t y = 0; y < kHeight; ++y)
+      for (uint32_t x = 0; x < kWidth; ++x) {
+        const auto hit = wallAtPixel(mesh, r.camera, x, y);
+        if (!hit) continue;
+        const auto e = cpuAt(library, *hit);
+        const uint32_t asset = library.terminals[e.terminal].asset;
+        if (asset == 0) continue;
+        const FacadeAsset* a = assets.find(library.assets[asset - 1]);
+        if (!a) continue;
+        const glm::vec3 along(float(hit->frame->direction.x), float(hit->frame->direction.y), 0);
+        const glm::vec3 world =
+            hit->frame->start_base + along * hit->u + glm::vec3(0, 0, hit->v);
+        if (glm::distance(glm::dvec3(world), r.camera.position) > a->entry.lod_distance_m) continue;
+        cells.insert({hit->frame - mesh.facades.data(), e.cell_key});
+      }
+    std::printf("%s: %u detail instances drawn, %zu asset cells visible on the CPU\n",
+                view.c_str(), r.frame.facade_detail_instances, cells.size());
+    ASSERT_GT(cells.size(), 20u) << view;
+    // Cells seen only through a pixel at their very edge may round either way.
+    EXPECT_NEAR(double(r.frame.facade_detail_instances), double(cells.size()),
+                0.03 * double(cells.size()) + 2.0)
+        << view;
+  }
 }
 
 void expectFacadeGolden(const std::string& name, const std::string& view) {
