@@ -9,16 +9,17 @@
 #include "apps/commands.hpp"
 #include "apps/image_output.hpp"
 #include "city/facade_asset_generator.hpp"
+#include "city/furniture_assets.hpp"
 #include "city/shop_icon_atlas.hpp"
 
 namespace polis {
 namespace {
 
-int writeFacades(const std::filesystem::path& folder) {
+int writeFiles(const std::filesystem::path& folder, const std::vector<GeneratedAssetFile>& files) {
   std::error_code ec;
   std::filesystem::create_directories(folder, ec);
   std::size_t written = 0;
-  for (const GeneratedAssetFile& file : generateFacadeAssetFiles()) {
+  for (const GeneratedAssetFile& file : files) {
     const std::filesystem::path path = folder / file.name;
     std::ofstream out(path, std::ios::binary);
     out << file.text;
@@ -67,12 +68,14 @@ int writePreview(const std::filesystem::path& catalogue, const std::filesystem::
 }  // namespace
 
 bool AssetsCommand::parsed() const {
-  return (facades && facades->parsed()) || (icons && icons->parsed()) ||
+  return (facades && facades->parsed()) || (furniture && furniture->parsed()) || (icons && icons->parsed()) ||
          (preview && preview->parsed());
 }
 
 int AssetsCommand::run() const {
-  if (facades && facades->parsed()) return writeFacades(facades_out);
+  if (facades && facades->parsed()) return writeFiles(facades_out, generateFacadeAssetFiles());
+  if (furniture && furniture->parsed())
+    return writeFiles(furniture_out, generateFurnitureAssetFiles());
   if (icons && icons->parsed()) return writeIcons(icons_out, icon_cell_px);
   if (preview && preview->parsed())
     return writePreview(preview_catalogue, preview_out, preview_tile_px);
@@ -80,11 +83,15 @@ int AssetsCommand::run() const {
 }
 
 void addAssetsCommand(CLI::App& app, AssetsCommand& cmd) {
-  auto* a = app.add_subcommand("assets", "Generated assets: facade detail meshes, shop sign icons");
+  auto* a = app.add_subcommand("assets", "Generated assets: facade detail meshes, furniture models, shop sign icons");
   a->require_subcommand(1);
   cmd.facades =
       a->add_subcommand("facades", "Write the facade detail assets (glTF) and their catalogue");
   cmd.facades->add_option("--out", cmd.facades_out, "Folder to write into")->capture_default_str();
+  cmd.furniture = a->add_subcommand(
+      "furniture", "Write the street furniture models Polis authors (glTF, one per kind)");
+  cmd.furniture->add_option("--out", cmd.furniture_out, "Folder to write into")
+      ->capture_default_str();
   cmd.icons = a->add_subcommand("icons", "Write the shop sign icon atlas as PNG");
   cmd.icons->add_option("--out", cmd.icons_out, "PNG file")->capture_default_str();
   cmd.icons->add_option("--cell-px", cmd.icon_cell_px, "Pixels per icon cell")

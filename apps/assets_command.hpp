@@ -1,6 +1,8 @@
 #pragma once
 // `polis assets facades --out DIR`: writes the generated facade detail assets (one glTF per
 // asset plus catalogue.toml; city/facade_asset_generator.hpp) into DIR.
+// `polis assets furniture --out DIR`: writes the street furniture models Polis authors (one glTF
+// per kind; city/furniture_assets.hpp) into DIR.
 // `polis assets icons --out FILE.png`: writes the shop sign icon atlas (city/shop_icon_atlas.hpp).
 // `polis assets preview --out FILE.png`: draws every asset of a catalogue in a grid on the CPU,
 // to look at them without the engine.
@@ -15,9 +17,11 @@ namespace polis {
 
 struct AssetsCommand {
   CLI::App* facades = nullptr;
+  CLI::App* furniture = nullptr;
   CLI::App* icons = nullptr;
   CLI::App* preview = nullptr;
   std::string facades_out = "assets/facade";
+  std::string furniture_out = "assets/furniture";
   std::string icons_out = "out/shop-icons.png";
   uint32_t icon_cell_px = 64;
   std::string preview_catalogue = "assets/facade/catalogue.toml";

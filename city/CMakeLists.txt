@@ -18,6 +18,7 @@ add_library(polis_city STATIC
   tree_mesh.cpp
   street_furniture.cpp
   furniture_mesh.cpp
+  furniture_assets.cpp
   furniture_catalogue.cpp
   wall_quads.cpp
 )

@@ -44,7 +44,7 @@ target_link_libraries(polis_importers PRIVATE GDAL::GDAL)
 
 # glTF models (tree meshes) through Debian's shared tinygltf; private to importers/.
 find_package(TinyGLTF CONFIG REQUIRED)
-target_sources(polis_importers PRIVATE gltf_model.cpp)
+target_sources(polis_importers PRIVATE gltf_model.cpp gltf_model_writer.cpp)
 target_link_libraries(polis_importers PRIVATE TinyGLTF::TinyGLTF)
 
 # Facade detail assets: glTF meshes in cell space and their TOML catalogue (assets/facade/).

@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -33,5 +35,11 @@ std::optional<ModelMesh> loadGltfModel(const std::filesystem::path& file,
 // glTF is Y-up: rotates into the local frame's Z-up (glTF +Z, the model's front, becomes -Y),
 // scales uniformly to a height of 1 and moves the base's centre to the origin.
 void normalizeModelUpright(ModelMesh& mesh);
+
+// glTF 2.0 text of `mesh` as it stands (glTF's Y-up, front +Z), buffer embedded as base64, one
+// primitive and material per distinct colour (baseColorFactor, linear): loadGltfModel reads
+// the same positions, normals and colours back. Deterministic: the same mesh, the same bytes.
+std::string modelMeshGltf(const ModelMesh& mesh, std::string_view name,
+                          std::string_view generator);
 
 }  // namespace polis
