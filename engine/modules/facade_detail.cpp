@@ -172,6 +172,9 @@ void FacadeDetail::createPipelines() {
 }
 
 void FacadeDetail::setAssets(std::span<const FacadeAssetMesh* const> assets) {
+  // Replacing assets is rare (start-up, reload): the old buffers may still be the target of
+  // staged copies, so those finish first.
+  if (vertices_.buffer) waitStaging(gpu_.staging, flushStaging(gpu_.staging));
   if (vertices_.buffer) destroyBuffer(gpu_.allocator, vertices_);
   if (indices_.buffer) destroyBuffer(gpu_.allocator, indices_);
   asset_count_ = 0;
