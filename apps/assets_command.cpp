@@ -68,8 +68,8 @@ int writePreview(const std::filesystem::path& catalogue, const std::filesystem::
 }  // namespace
 
 bool AssetsCommand::parsed() const {
-  return (facades && facades->parsed()) || (furniture && furniture->parsed()) || (icons && icons->parsed()) ||
-         (preview && preview->parsed());
+  return (facades && facades->parsed()) || (furniture && furniture->parsed()) ||
+         (icons && icons->parsed()) || (preview && preview->parsed());
 }
 
 int AssetsCommand::run() const {
@@ -83,7 +83,8 @@ int AssetsCommand::run() const {
 }
 
 void addAssetsCommand(CLI::App& app, AssetsCommand& cmd) {
-  auto* a = app.add_subcommand("assets", "Generated assets: facade detail meshes, furniture models, shop sign icons");
+  auto* a = app.add_subcommand(
+      "assets", "Generated assets: facade detail meshes, furniture models, shop sign icons");
   a->require_subcommand(1);
   cmd.facades =
       a->add_subcommand("facades", "Write the facade detail assets (glTF) and their catalogue");

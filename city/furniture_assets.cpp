@@ -30,9 +30,9 @@ std::vector<GeneratedAssetFile> generateFurnitureAssetFiles() {
   std::vector<GeneratedAssetFile> files;
   for (FurnitureKind kind : kAuthoredFurnitureKinds) {
     const std::string_view name = kFurnitureKindNames[static_cast<std::size_t>(kind)];
-    files.push_back({furnitureAssetFileName(kind),
-                     modelMeshGltf(toGltfFrame(buildFurnitureMesh(kind)), name,
-                                   "polis assets furniture")});
+    files.push_back(
+        {furnitureAssetFileName(kind),
+         modelMeshGltf(toGltfFrame(buildFurnitureMesh(kind)), name, "polis assets furniture")});
   }
   return files;
 }

@@ -4,11 +4,10 @@
 #include <tiny_gltf.h>
 
 #include <cstring>
+#include <glm/common.hpp>
 #include <map>
 #include <sstream>
 #include <tuple>
-
-#include <glm/common.hpp>
 
 #include "importers/gltf_model.hpp"
 
@@ -56,8 +55,8 @@ std::string modelMeshGltf(const ModelMesh& mesh, std::string_view name,
       colours.push_back(key);
       groups.emplace_back();
     }
-    groups[it->second].insert(groups[it->second].end(),
-                              mesh.indices.begin() + t, mesh.indices.begin() + t + 3);
+    groups[it->second].insert(groups[it->second].end(), mesh.indices.begin() + t,
+                              mesh.indices.begin() + t + 3);
   }
 
   tinygltf::Model model;
@@ -87,18 +86,16 @@ std::string modelMeshGltf(const ModelMesh& mesh, std::string_view name,
     for (uint32_t i : used)
       for (int c = 0; c < 3; ++c) appendBytes(bytes, mesh.normals[i][c]);
     for (uint32_t i : indices) appendBytes(bytes, i);
-    const int positions =
-        addAccessor(model, start, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
-                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+    const int positions = addAccessor(model, start, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                      TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
     // glTF requires POSITION bounds.
     model.accessors[positions].minValues = {lo.x, lo.y, lo.z};
     model.accessors[positions].maxValues = {hi.x, hi.y, hi.z};
     const int normals = addAccessor(model, start + 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
     const int index_accessor =
-        addAccessor(model, start + 24 * n, 4 * indices.size(),
-                    TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT,
-                    TINYGLTF_TYPE_SCALAR, indices.size());
+        addAccessor(model, start + 24 * n, 4 * indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+                    TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
 
     tinygltf::Material material;
     material.name = std::string(name) + "-" + std::to_string(g);

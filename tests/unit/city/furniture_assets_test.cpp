@@ -77,8 +77,8 @@ TEST(FurnitureAssets, LoadBackAsTheBuiltInMeshes) {
     reference.indices = built.indices;
     normalizeModelUpright(reference);
     const auto got = corners(mesh->positions, mesh->normals, mesh->colours, mesh->indices);
-    const auto want = corners(reference.positions, reference.normals, reference.colours,
-                              reference.indices);
+    const auto want =
+        corners(reference.positions, reference.normals, reference.colours, reference.indices);
     ASSERT_EQ(got.size(), want.size());
     for (std::size_t i = 0; i < got.size(); ++i)
       for (int k = 0; k < 9; ++k) ASSERT_NEAR(got[i][k], want[i][k], 2e-4f) << name << " " << i;

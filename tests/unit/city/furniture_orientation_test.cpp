@@ -4,9 +4,8 @@
 
 #include <cmath>
 #include <filesystem>
-#include <numbers>
-
 #include <glm/geometric.hpp>
+#include <numbers>
 
 #include "city/furniture_catalogue.hpp"
 #include "city/furniture_mesh.hpp"
@@ -25,9 +24,9 @@ FurnitureCatalogue parse(const std::string& text, Diagnostics& diagnostics) {
 
 TEST(FurnitureCatalogueYaw, ReadsDegrees) {
   Diagnostics diagnostics;
-  const FurnitureCatalogue c = parse(
-      "[street_lamp]\nyaw_deg = 90\n[bench]\nyaw_deg = -45.5\n[bollard]\nheight = 1.2\n",
-      diagnostics);
+  const FurnitureCatalogue c =
+      parse("[street_lamp]\nyaw_deg = 90\n[bench]\nyaw_deg = -45.5\n[bollard]\nheight = 1.2\n",
+            diagnostics);
   EXPECT_EQ(diagnostics.count(), 0u);
   EXPECT_FLOAT_EQ(c.styles[kLamp].yaw_deg, 90);
   EXPECT_FLOAT_EQ(c.styles[static_cast<std::size_t>(FurnitureKind::Bench)].yaw_deg, -45.5f);
