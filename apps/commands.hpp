@@ -37,6 +37,8 @@ struct RenderArgs {
   std::string timings_json;
   bool no_prepass = false;
   bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
+  bool night = false;         // after dark: no sun, lit windows and shop fronts
+  double hour = 21.5;         // local time of day for the lit-window share (with night)
   bool strict = false;
   bool quiet = false;
 };

@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--timings-json", render.timings_json, "Write GPU pass timings as JSON");
   render_cmd->add_flag("--no-prepass", render.no_prepass,
                        "Shade without the depth prepass (depth LESS + writes), for comparison");
+  render_cmd->add_flag("--night", render.night,
+                       "After dark: no sun, windows lit by the local hour, shop fronts lit");
+  render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 24.0));
   render_cmd->add_flag("--flat-facades", render.flat_facades,
                        "Walls in their colour without facade grammars (comparison mode)");
   render_cmd->add_flag("--strict", render.strict, "Exit 1 when any warning was reported");

@@ -100,6 +100,8 @@ int runRender(const RenderArgs& args) {
   options.width = size->first;
   options.height = size->second;
   options.prepass = !args.no_prepass;
+  options.night = args.night ? 1.0f : 0.0f;
+  options.local_hour = static_cast<float>(args.hour);
   FrameResult frame = renderer->render(*camera, options);
 
   stampAttribution(frame.rgba, frame.width, frame.height, kOsmAttribution);

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
+#include <glm/gtc/type_ptr.hpp>
 
 #include "engine/barriers.hpp"
 #include "engine/camera.hpp"
@@ -20,9 +22,10 @@ constexpr uint32_t kDepthStatistics = 0;
 constexpr uint32_t kColorStatistics = 1;
 
 
-VkClearValue skyClear() {
+// The sky behind everything: the haze colour, so distant geometry fades into it seamlessly.
+VkClearValue skyClear(const glm::vec4& haze) {
   VkClearValue clear{};
-  clear.color = {{kSkyColour.r, kSkyColour.g, kSkyColour.b, 1.0f}};
+  clear.color = {{haze.r, haze.g, haze.b, 1.0f}};
   return clear;
 }
 
@@ -36,16 +39,20 @@ gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& o
   glm::vec3 sun = options.sun_direction;
   sun = glm::length(sun) > 0.0f ? glm::normalize(sun) : glm::vec3(0, 0, 1);
   uniforms.sun_direction = glm::vec4(sun, 0.0f);
-  uniforms.sun_colour = glm::vec4(kSunColour, 0.0f);
-  uniforms.sky_colour = glm::vec4(kAmbientSky, 0.0f);
-  uniforms.ground_colour = glm::vec4(kAmbientGround, 0.0f);
-  uniforms.haze_colour = glm::vec4(kSkyColour, kHazePerMetre);
+  // Night: the sun gone, a dim blue sky light, a dark blue sky and haze.
+  const float night = std::clamp(options.night, 0.0f, 1.0f);
+  uniforms.sun_colour = glm::vec4(kSunColour * (1.0f - night), 0.0f);
+  uniforms.sky_colour = glm::vec4(glm::mix(kAmbientSky, glm::vec3(0.020f, 0.025f, 0.045f), night), 0.0f);
+  uniforms.ground_colour =
+      glm::vec4(glm::mix(kAmbientGround, glm::vec3(0.012f, 0.010f, 0.010f), night), 0.0f);
+  uniforms.haze_colour =
+      glm::vec4(glm::mix(kSkyColour, glm::vec3(0.010f, 0.014f, 0.030f), night), kHazePerMetre);
   uniforms.viewport = glm::vec4(float(options.width), float(options.height),
                                 1.0f / float(options.width), 1.0f / float(options.height));
   uniforms.flags =
       glm::uvec4((options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u) |
                      (options.facade_terminal_ids ? gpu::kFrameFlagFacadeTerminals : 0u),
-                 0, 0, 0);
+                 glm::floatBitsToUint(options.local_hour), glm::floatBitsToUint(night), 0);
   return uniforms;
 }
 
@@ -194,7 +201,7 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
   color.loadOp = kind == PassKind::Detail ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
   color.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
-  color.clearValue = skyClear();
+  color.clearValue = skyClear(sky_);
 
   VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   depth.imageView = targets_.depth.view;
@@ -235,6 +242,7 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   if (options.pipeline_statistics) resetStatistics(command_buffer, statistics_);
   const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
 
+  sky_ = uniforms.haze_colour;
   culling_.clear();
   FrameContext frame{command_buffer, uniforms, camera, options, &culling_};
   for (auto& module : modules_) module->prepare(frame);

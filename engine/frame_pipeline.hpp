@@ -61,7 +61,8 @@ class FramePipeline {
 
   RenderTargets targets_;
   TimestampQueries timestamps_;
-  std::vector<CullCount> culling_;  // filled by the modules' prepare() each frame
+  std::vector<CullCount> culling_;
+  glm::vec4 sky_{0};  // this frame's clear colour (the haze colour, darker at night)  // filled by the modules' prepare() each frame
   StatisticsQueries statistics_;
   VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
 

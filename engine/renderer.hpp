@@ -39,6 +39,10 @@ struct FrameOptions {
   // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
   // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
   bool facade_terminal_ids = false;
+  // 0 day .. 1 night: dims the sun, the sky and the ambient light and lights windows (the
+  // share lit follows local_hour: rising through the evening, thinning after midnight).
+  float night = 0;
+  float local_hour = 12;
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
 };
 

@@ -7,6 +7,7 @@
 #include "shared/facade_detail_clip.glsl"
 #include "shared/frame_counters.glsl"
 #include "shared/lighting.glsl"
+#include "shared/window_light.glsl"
 
 layout(early_fragment_tests) in;
 
@@ -16,6 +17,7 @@ layout(location = 2) flat in uint in_material;
 layout(location = 3) flat in vec3 in_colour;
 layout(location = 4) in vec2 in_opening;
 layout(location = 5) in float in_out_m;
+layout(location = 6) flat in uint in_light;
 
 layout(location = 0) out vec4 out_colour;
 
@@ -39,7 +41,7 @@ void main() {
     float fresnel = 0.04 + 0.96 * pow(1.0 - clamp(dot(v, n), 0.0, 1.0), 5.0);
     vec3 sky = r.z < 0.0 ? frame.ground_colour.rgb * 0.6
                          : mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(r.z));
-    vec3 interior = litDaylight(vec3(0.05, 0.06, 0.07), n, 0.3, 0.7);
+    vec3 interior = litDaylight(vec3(0.05, 0.06, 0.07), n, 0.3, 0.7) + windowEmission(in_light);
     out_colour = vec4(applyHaze(mix(interior, sky, fresnel * 0.9 + 0.06), in_world_position), 1.0);
     return;
   }

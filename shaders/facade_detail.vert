@@ -22,6 +22,7 @@ layout(location = 2) flat out uint out_material;
 layout(location = 3) flat out vec3 out_colour;
 layout(location = 4) out vec2 out_opening;  // cell coordinates where the ray meets the wall
 layout(location = 5) out float out_out_m;    // metres out of the wall (negative: recessed)
+layout(location = 6) flat out uint out_light;  // window light code (shared/window_light.glsl)
 
 invariant gl_Position;
 
@@ -48,4 +49,5 @@ void main() {
   out_opening = vec2(dot(on_wall - in_origin.xyz, t) / width,
                      (on_wall.z - in_origin.z) / max(in_along.w, 1e-4));
   out_out_m = in_position.z;
+  out_light = uint(in_colour.w + 0.5);
 }

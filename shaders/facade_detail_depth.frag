@@ -11,6 +11,7 @@ layout(location = 2) flat in uint in_material;
 layout(location = 3) flat in vec3 in_colour;
 layout(location = 4) in vec2 in_opening;
 layout(location = 5) in float in_out_m;
+layout(location = 6) flat in uint in_light;
 
 void main() {
   if (outsideOpening(in_opening, in_out_m)) discard;

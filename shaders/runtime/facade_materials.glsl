@@ -5,6 +5,7 @@
 #define POLIS_FACADE_MATERIALS_GLSL
 
 #include "shared/lighting.glsl"
+#include "shared/window_light.glsl"
 
 struct SurfacePoint {
   vec2 uv;          // facade metres of the point the eye sees (moved into the recess)
@@ -133,6 +134,17 @@ vec3 skyRadiance(vec3 direction) {
   return mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(direction.z));
 }
 
+// The light code of the window `terminal` shows in this cell (0 when not a window or dark).
+uint cellLight(uint terminal, uint cell_key) {
+  if (kTerminalMaterial[terminal] != kMaterialGlass) return 0u;
+  bool shop_front = (io_ids.z >> 16) != 0u && (kTerminalFlags[terminal] & kTerminalFlagLit) == 0u;
+  if ((kTerminalFlags[terminal] & kTerminalFlagLit) == 0u && !shop_front) return 0u;
+  uint h = cell_key * 2654435761u ^ io_ids.y * 2246822519u ^ floatBitsToUint(io_start.x);
+  h = (h ^ (h >> 15)) * 2246822519u;
+  h ^= h >> 13;
+  return windowLightCode(float(h & 0xFFFFFFu) / 16777216.0, shop_front);
+}
+
 vec3 terminalColour(uint terminal) {
   uint flags = kTerminalFlags[terminal];
   if ((flags & kTerminalFlagColourWall) != 0u) return io_colour.rgb;
@@ -169,7 +181,8 @@ vec3 shadeFacadeTerminal(FacadeHit hit, SurfacePoint s, vec3 world_normal, vec3 
     vec3 r = reflect(-v, normalize(world_normal));
     float cos_theta = clamp(dot(v, normalize(world_normal)), 0.0, 1.0);
     float fresnel = 0.04 + 0.96 * pow(1.0 - cos_theta, 5.0);
-    vec3 interior = litDaylight(colour * 0.35, world_normal, s.sun * 0.3, s.ao);
+    vec3 interior = litDaylight(colour * 0.35, world_normal, s.sun * 0.3, s.ao) +
+                    windowEmission(cellLight(terminal, hit.cell_key));
     return applyHaze(mix(interior, skyRadiance(r) * s.ao, fresnel * 0.9 + 0.06), world_position);
   }
   vec3 albedo = material == kMaterialSign ? signAlbedo(colour, hit.local)

@@ -57,8 +57,10 @@ void requestDetail(FacadeHit hit) {
       d.along = vec4(t * hit.cell_size.x, y_scale);
       // Signs keep their shop's colour; everything else lines its reveals with the wall's.
       uint terminal = min(hit.terminal, kFacadeTerminalCount - 1u);
+      // w: the window's light code, so the mesh's glass glows like the flat pass's would.
       d.colour = vec4(kTerminalMaterial[terminal] == kMaterialSign ? terminalColour(terminal)
-                                                                   : io_colour.rgb, 0.0);
+                                                                   : io_colour.rgb,
+                      float(cellLight(terminal, hit.cell_key)));
       detail_requests.items[i] = d;
       return;
     }

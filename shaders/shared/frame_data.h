@@ -27,7 +27,7 @@ struct FrameUniforms {
   vec4 ground_colour;    // rgb linear ambient bounced from below
   vec4 haze_colour;      // rgb linear colour distant surfaces fade to; w: extinction per metre
   vec4 viewport;         // width, height, 1/width, 1/height in pixels
-  uvec4 flags;           // x: kFrameFlag* bits; yzw unused
+  uvec4 flags;           // x: kFrameFlag* bits; y: local hour, z: night 0..1 (float bits)
 };
 
 // Written by the colour pass, read back per frame (std430).

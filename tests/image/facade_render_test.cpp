@@ -44,7 +44,8 @@ struct FacadeRender {
   uint32_t validation_messages = 0;
 };
 
-FacadeRender render(const std::string& view, bool terminal_ids) {
+FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
+                    float hour = 12) {
   FacadeRender r;
   int exit_code = 0;
   const SourceArgs source{.scene = facadeScene(), .view = view};
@@ -63,6 +64,8 @@ FacadeRender render(const std::string& view, bool terminal_ids) {
   options.width = kWidth;
   options.height = kHeight;
   options.facade_terminal_ids = terminal_ids;
+  options.night = night;
+  options.local_hour = hour;
   r.frame = renderer->render(r.camera, options);
   r.validation_messages = renderer->validationMessageCount();
   return r;
@@ -225,8 +228,29 @@ TEST(FacadeImage, DetailRequestsMatchTheVisibleAssetCells) {
   }
 }
 
-void expectFacadeGolden(const std::string& name, const std::string& view) {
-  FacadeRender r = render(view, false);
+// Windows light up through the evening: more lit at 22:00 than at 17:00, none by day.
+TEST(FacadeImage, WindowsLightUpThroughTheEvening) {
+  auto lit_pixels = [](const FrameResult& f) {
+    std::size_t n = 0;
+    for (std::size_t i = 0; i < f.rgba.size(); i += 4)
+      if (f.rgba[i] > 170 && f.rgba[i + 1] > 120 && f.rgba[i] > f.rgba[i + 2] + 40) ++n;
+    return n;
+  };
+  const FacadeRender day = render("far", false, 0.0f, 21.0f);
+  const FacadeRender evening = render("far", false, 1.0f, 17.0f);
+  const FacadeRender late = render("far", false, 1.0f, 22.0f);
+  ASSERT_TRUE(day.session && evening.session && late.session);
+  EXPECT_EQ(late.validation_messages, 0u);
+  const std::size_t d = lit_pixels(day.frame), e = lit_pixels(evening.frame), l = lit_pixels(late.frame);
+  std::printf("warm lit pixels: day %zu, 17:00 %zu, 22:00 %zu\n", d, e, l);
+  EXPECT_EQ(d, 0u);
+  EXPECT_GT(e, 50u);
+  EXPECT_GT(l, e + e / 2);
+}
+
+void expectFacadeGolden(const std::string& name, const std::string& view, float night = 0,
+                        float hour = 12) {
+  FacadeRender r = render(view, false, night, hour);
   ASSERT_TRUE(r.session);
   ASSERT_EQ(r.validation_messages, 0u) << "Vulkan validation reported messages";
   stampAttribution(r.frame.rgba, r.frame.width, r.frame.height, kOsmAttribution);
@@ -238,6 +262,7 @@ void expectFacadeGolden(const std::string& name, const std::string& view) {
 TEST(FacadeImage, LibraryGrammarsFar) { expectFacadeGolden("facades_far", "far"); }
 TEST(FacadeImage, ApartmentsNear) { expectFacadeGolden("facades_near", "near"); }
 TEST(FacadeImage, ShopFrontNear) { expectFacadeGolden("facades_shop", "shop"); }
+TEST(FacadeImage, ApartmentsAtNight) { expectFacadeGolden("facades_night", "near", 1.0f, 21.5f); }
 
 }  // namespace
 }  // namespace polis
