@@ -173,17 +173,28 @@ int runBench(const BenchArgs& args) {
                  static_cast<unsigned long long>(budget.walls), budget.grammar_bytes / 1048576.0,
                  budget.asset_library_bytes / 1048576.0, budget.explicit_bytes / 1048576.0,
                  budget.asset_cells, ratio);
+    // Every view with the grammars first, then every view flat: the library, its shader and
+    // its assets are set up once, not once per view.
+    options.prepass = true;
+    std::vector<std::pair<std::string, Camera>> cameras;
     for (const auto& view : views) {
       SourceArgs source = args.source;
       source.view = view;
       std::string name;
       const auto camera = resolveCamera(source, *session, &name);
       if (!camera) return kExitUnusable;
-      options.prepass = true;
-      useFacadeGrammars(*renderer, {library_dir}, {}, grammar_diagnostics, true);
-      const ModeResult grammar_mode = measure(*renderer, *camera, options, args.frames);
-      renderer->setFacadeShader({});
-      const ModeResult flat_mode = measure(*renderer, *camera, options, args.frames);
+      cameras.emplace_back(name, *camera);
+    }
+    std::vector<ModeResult> grammar_modes, flat_modes;
+    for (const auto& [name, camera] : cameras)
+      grammar_modes.push_back(measure(*renderer, camera, options, args.frames));
+    renderer->setFacadeShader({});
+    for (const auto& [name, camera] : cameras)
+      flat_modes.push_back(measure(*renderer, camera, options, args.frames));
+    for (std::size_t v = 0; v < cameras.size(); ++v) {
+      const std::string& name = cameras[v].first;
+      const ModeResult& grammar_mode = grammar_modes[v];
+      const ModeResult& flat_mode = flat_modes[v];
       const double color_grammar = grammar_mode.pass_ms.count("color") ? grammar_mode.pass_ms.at("color") : 0;
       const double color_flat = flat_mode.pass_ms.count("color") ? flat_mode.pass_ms.at("color") : 0;
       const double per_pixel = flat_mode.facade_evaluations

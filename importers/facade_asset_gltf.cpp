@@ -8,39 +8,17 @@
 
 #include "grammar/terminal_info.hpp"
 #include "importers/facade_assets.hpp"
+#include "importers/gltf_writing.hpp"
 
 namespace polis {
 namespace {
 
+using gltf_writing::addBufferAccessor;
+using gltf_writing::appendBytes;
+
 constexpr const char* kMaterialAttribute = "_MATERIAL";
 // Asset space allows a hair of rounding outside the unit cell, no more.
 constexpr float kCellSlack = 1e-4f;
-
-template <typename T>
-void appendBytes(std::vector<unsigned char>& out, const T& value) {
-  const auto* p = reinterpret_cast<const unsigned char*>(&value);
-  out.insert(out.end(), p, p + sizeof(T));
-}
-
-int addView(tinygltf::Model& model, std::size_t offset, std::size_t length, int target) {
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = offset;
-  view.byteLength = length;
-  view.target = target;
-  model.bufferViews.push_back(view);
-  return static_cast<int>(model.bufferViews.size()) - 1;
-}
-
-int addAccessor(tinygltf::Model& model, int view, int component_type, int type, std::size_t count) {
-  tinygltf::Accessor accessor;
-  accessor.bufferView = view;
-  accessor.componentType = component_type;
-  accessor.type = type;
-  accessor.count = count;
-  model.accessors.push_back(accessor);
-  return static_cast<int>(model.accessors.size()) - 1;
-}
 
 // Elements of one accessor, bounds-checked against its view and buffer.
 struct ElementView {
@@ -222,16 +200,14 @@ std::string facadeAssetGltf(const FacadeAssetMesh& mesh, std::string_view name) 
   for (uint32_t i : mesh.indices) appendBytes(bytes, i);
   model.buffers.push_back(std::move(buffer));
 
-  const int positions = addAccessor(model, addView(model, 0, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
-                                    TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  const int normals =
-      addAccessor(model, addView(model, 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
-                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
-  const int materials =
-      addAccessor(model, addView(model, 24 * n, 4 * n, TINYGLTF_TARGET_ARRAY_BUFFER),
-                  TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n);
-  const int indices = addAccessor(
-      model, addView(model, 28 * n, 4 * mesh.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER),
+  const int positions = addBufferAccessor(model, 0, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  const int normals = addBufferAccessor(model, 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                        TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
+  const int materials = addBufferAccessor(model, 24 * n, 4 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+                                          TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_SCALAR, n);
+  const int indices = addBufferAccessor(
+      model, 28 * n, 4 * mesh.indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
       TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, mesh.indices.size());
   // glTF requires POSITION bounds.
   model.accessors[positions].minValues = {mesh.bounds_min.x, mesh.bounds_min.y, mesh.bounds_min.z};
@@ -245,20 +221,7 @@ std::string facadeAssetGltf(const FacadeAssetMesh& mesh, std::string_view name) 
   tinygltf::Mesh gltf_mesh;
   gltf_mesh.name = std::string(name);
   gltf_mesh.primitives.push_back(primitive);
-  model.meshes.push_back(gltf_mesh);
-  tinygltf::Node node;
-  node.name = std::string(name);
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes = {0};
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  writer.WriteGltfSceneToStream(&model, out, true, false);
-  return out.str();
+  return gltf_writing::writeSingleMeshGltf(model, std::move(gltf_mesh), name);
 }
 
 std::optional<FacadeAssetMesh> loadFacadeAssetGltf(const std::filesystem::path& file,

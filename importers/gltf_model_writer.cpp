@@ -10,32 +10,13 @@
 #include <tuple>
 
 #include "importers/gltf_model.hpp"
+#include "importers/gltf_writing.hpp"
 
 namespace polis {
 namespace {
 
-template <typename T>
-void appendBytes(std::vector<unsigned char>& out, const T& value) {
-  const auto* p = reinterpret_cast<const unsigned char*>(&value);
-  out.insert(out.end(), p, p + sizeof(T));
-}
-
-int addAccessor(tinygltf::Model& model, std::size_t offset, std::size_t length, int target,
-                int component_type, int type, std::size_t count) {
-  tinygltf::BufferView view;
-  view.buffer = 0;
-  view.byteOffset = offset;
-  view.byteLength = length;
-  view.target = target;
-  model.bufferViews.push_back(view);
-  tinygltf::Accessor accessor;
-  accessor.bufferView = static_cast<int>(model.bufferViews.size()) - 1;
-  accessor.componentType = component_type;
-  accessor.type = type;
-  accessor.count = count;
-  model.accessors.push_back(accessor);
-  return static_cast<int>(model.accessors.size()) - 1;
-}
+using gltf_writing::appendBytes;
+using gltf_writing::addBufferAccessor;
 
 using ColourKey = std::tuple<float, float, float>;
 
@@ -86,15 +67,15 @@ std::string modelMeshGltf(const ModelMesh& mesh, std::string_view name,
     for (uint32_t i : used)
       for (int c = 0; c < 3; ++c) appendBytes(bytes, mesh.normals[i][c]);
     for (uint32_t i : indices) appendBytes(bytes, i);
-    const int positions = addAccessor(model, start, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+    const int positions = addBufferAccessor(model, start, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
                                       TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
     // glTF requires POSITION bounds.
     model.accessors[positions].minValues = {lo.x, lo.y, lo.z};
     model.accessors[positions].maxValues = {hi.x, hi.y, hi.z};
-    const int normals = addAccessor(model, start + 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
+    const int normals = addBufferAccessor(model, start + 12 * n, 12 * n, TINYGLTF_TARGET_ARRAY_BUFFER,
                                     TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, n);
     const int index_accessor =
-        addAccessor(model, start + 24 * n, 4 * indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
+        addBufferAccessor(model, start + 24 * n, 4 * indices.size(), TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER,
                     TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, TINYGLTF_TYPE_SCALAR, indices.size());
 
     tinygltf::Material material;
@@ -112,20 +93,7 @@ std::string modelMeshGltf(const ModelMesh& mesh, std::string_view name,
     primitive.mode = TINYGLTF_MODE_TRIANGLES;
     gltf_mesh.primitives.push_back(primitive);
   }
-  model.meshes.push_back(gltf_mesh);
-  tinygltf::Node node;
-  node.name = std::string(name);
-  node.mesh = 0;
-  model.nodes.push_back(node);
-  tinygltf::Scene scene;
-  scene.nodes = {0};
-  model.scenes.push_back(scene);
-  model.defaultScene = 0;
-
-  std::ostringstream out;
-  tinygltf::TinyGLTF writer;
-  writer.WriteGltfSceneToStream(&model, out, true, false);
-  return out.str();
+  return gltf_writing::writeSingleMeshGltf(model, std::move(gltf_mesh), name);
 }
 
 }  // namespace polis
