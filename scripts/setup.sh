@@ -19,6 +19,10 @@ packages=(
   libtomlplusplus-dev libcli11-dev libgtest-dev nlohmann-json3-dev
   # glTF models (trees)
   libtinygltf-dev
+  # sun and moon positions, weather service client
+  libnova-dev libcurl4-openssl-dev
+  # fly-through viewer (ImGui panel) and its tests under a virtual X server; mesh simplification for LOD
+  libimgui-dev xvfb xauth libmeshoptimizer-dev
 )
 
 missing=()
