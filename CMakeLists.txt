@@ -21,10 +21,11 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 
 # Targets follow folders; dependencies point one way:
-# apps -> engine, city -> importers, grammar -> (libraries)
+# apps -> engine, city -> importers, grammar -> (libraries); engine -> environment (sun, sky, weather)
 add_subdirectory(importers)
 add_subdirectory(grammar)
 add_subdirectory(city)
+add_subdirectory(environment)
 if(POLIS_WITH_VULKAN)
   add_subdirectory(shaders)
   add_subdirectory(engine)

@@ -24,9 +24,11 @@ endfunction()
 polis_unit_tests(importers polis_importers)
 polis_unit_tests(city polis_city)
 polis_unit_tests(grammar polis_grammar)
+polis_unit_tests(environment polis_environment)
 if(POLIS_WITH_VULKAN)
   polis_unit_tests(engine polis_engine)
   add_subdirectory(image)
+  add_subdirectory(viewer)
   # `polis grammar check`: the shipped library is valid (exit 0), a broken file is not (exit 2).
   add_test(NAME cli.grammar_check_library COMMAND polis grammar check ${PROJECT_SOURCE_DIR}/grammar/library)
   add_test(NAME cli.grammar_check_invalid

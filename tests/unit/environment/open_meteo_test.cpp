@@ -1,0 +1,232 @@
+// `--weather live` against a local HTTP server on 127.0.0.1 that replays a recorded Open-Meteo
+// answer, a malformed one, an error status, or never answers; and the cache around it.
+#include "environment/open_meteo.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <chrono>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace polis {
+namespace {
+
+std::string readFixture(const std::string& name) {
+  std::ifstream in(std::string(POLIS_TEST_DATA_DIR) + "/weather/" + name);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// One-thread HTTP/1.0 server: answers every request with `status` and `body`, or with nothing
+// when `hang` (the connection stays open until the server stops).
+class ReplayServer {
+ public:
+  ReplayServer(int status, std::string body, bool hang = false)
+      : status_(status), body_(std::move(body)), hang_(hang) {
+    listener_ = socket(AF_INET, SOCK_STREAM, 0);
+    sockaddr_in address{};
+    address.sin_family = AF_INET;
+    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    address.sin_port = 0;  // ephemeral
+    if (bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
+        listen(listener_, 8) != 0)
+      throw std::runtime_error("test server: cannot listen on 127.0.0.1");
+    socklen_t length = sizeof address;
+    getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &length);
+    port_ = ntohs(address.sin_port);
+    thread_ = std::thread([this] { serve(); });
+  }
+  ~ReplayServer() {
+    stop_ = true;
+    thread_.join();
+    close(listener_);
+  }
+  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1/forecast"; }
+  int requests() const { return requests_; }
+  std::string lastRequestLine() const { return last_line_; }
+
+ private:
+  void serve() {
+    while (!stop_) {
+      pollfd p{listener_, POLLIN, 0};
+      if (poll(&p, 1, 20) <= 0) continue;
+      const int client = accept(listener_, nullptr, nullptr);
+      if (client < 0) continue;
+      std::string request;
+      char buffer[2048];
+      while (request.find("\r\n\r\n") == std::string::npos) {
+        const ssize_t n = recv(client, buffer, sizeof buffer, 0);
+        if (n <= 0) break;
+        request.append(buffer, size_t(n));
+      }
+      ++requests_;
+      last_line_ = request.substr(0, request.find("\r\n"));
+      if (hang_) {
+        while (!stop_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      } else {
+        const std::string response = "HTTP/1.0 " + std::to_string(status_) + " X\r\nContent-Type: application/json\r\nContent-Length: " +
+                                     std::to_string(body_.size()) + "\r\n\r\n" + body_;
+        send(client, response.data(), response.size(), MSG_NOSIGNAL);
+      }
+      close(client);
+    }
+  }
+
+  int status_;
+  std::string body_;
+  bool hang_;
+  int listener_ = -1;
+  uint16_t port_ = 0;
+  std::atomic<bool> stop_{false};
+  std::atomic<int> requests_{0};
+  std::string last_line_;
+  std::thread thread_;
+};
+
+class OpenMeteoTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    cache_ = std::filesystem::temp_directory_path() /
+             ("polis-weather-test-" + std::to_string(getpid()) + "-" +
+              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(cache_);
+  }
+  void TearDown() override { std::filesystem::remove_all(cache_); }
+
+  WeatherFetchOptions options(const ReplayServer& server, int64_t now = 1718994600) const {
+    WeatherFetchOptions o;
+    o.base_url = server.url();
+    o.connect_timeout_ms = 500;
+    o.total_timeout_ms = 300;
+    o.cache_dir = cache_;
+    o.now_unix = now;
+    return o;
+  }
+
+  std::filesystem::path cache_;
+};
+
+TEST(OpenMeteo, ParsesRecordedResponse) {
+  std::string error;
+  auto report = parseOpenMeteo(readFixture("open_meteo_aachen_rain.json"), error);
+  ASSERT_TRUE(report) << error;
+  EXPECT_EQ(report->wmo_code, 63);
+  EXPECT_FLOAT_EQ(*report->cloud_cover, 1.0f);
+  EXPECT_FLOAT_EQ(*report->precipitation_mm, 0.8f);
+  EXPECT_FLOAT_EQ(*report->visibility_m, 7300.0f);
+  const Weather w = weatherFor(*report);
+  EXPECT_EQ(w.state, WeatherState::Rain);
+  EXPECT_GT(w.rain_intensity, 0.4f);
+  EXPECT_GT(w.wetness, 0.8f);
+}
+
+TEST(OpenMeteo, RejectsBadResponsesWithReason) {
+  std::string error;
+  EXPECT_FALSE(parseOpenMeteo("{\"current\": {\"weather_code\": 6", error));
+  EXPECT_EQ(error, "response is not JSON");
+  EXPECT_FALSE(parseOpenMeteo("{\"error\":true,\"reason\":\"Latitude must be in range\"}", error));
+  EXPECT_NE(error.find("Latitude must be in range"), std::string::npos);
+  EXPECT_FALSE(parseOpenMeteo("{\"current\":{\"weather_code\":\"rain\"}}", error));
+  EXPECT_NE(error.find("weather_code"), std::string::npos);
+  EXPECT_FALSE(parseOpenMeteo("{\"current\":{\"weather_code\":42}}", error));
+  EXPECT_NE(error.find("not a WMO code"), std::string::npos);
+  EXPECT_FALSE(parseOpenMeteo("[1,2,3]", error));
+}
+
+TEST(OpenMeteo, UrlCarriesPlaceAndFields) {
+  EXPECT_EQ(openMeteoUrl("http://x/v1/forecast", 50.7753, 6.0839),
+            "http://x/v1/forecast?latitude=50.7753&longitude=6.0839&current=weather_code,cloud_cover,"
+            "precipitation,visibility");
+  EXPECT_NE(openMeteoUrl("http://x/f?key=1", 0, 0).find("?key=1&latitude="), std::string::npos);
+}
+
+TEST_F(OpenMeteoTest, LiveAnswerIsUsedAndCached) {
+  ReplayServer server(200, readFixture("open_meteo_aachen_rain.json"));
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  EXPECT_EQ(live.source, WeatherSource::Live);
+  EXPECT_EQ(live.weather.state, WeatherState::Rain);
+  EXPECT_TRUE(live.warnings.empty()) << live.warnings.front();
+  EXPECT_NE(server.lastRequestLine().find("GET /v1/forecast?latitude=50.7753&longitude=6.0839"), std::string::npos)
+      << server.lastRequestLine();
+  // Ten minutes later the cache answers without asking.
+  const LiveWeather again = fetchLiveWeather(50.7753, 6.0839, options(server, 1718994600 + 600));
+  EXPECT_EQ(again.source, WeatherSource::Cache);
+  EXPECT_EQ(again.age_s, 600);
+  EXPECT_EQ(again.weather.state, WeatherState::Rain);
+  EXPECT_EQ(server.requests(), 1);
+  // After the max age it asks again.
+  const LiveWeather later = fetchLiveWeather(50.7753, 6.0839, options(server, 1718994600 + 3600));
+  EXPECT_EQ(later.source, WeatherSource::Live);
+  EXPECT_EQ(server.requests(), 2);
+}
+
+TEST_F(OpenMeteoTest, MalformedResponseFallsBackToSunnyWithWarning) {
+  ReplayServer server(200, "{\"current\": {\"weather_code\": 6");
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  EXPECT_EQ(live.weather.state, WeatherState::Sunny);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find(server.url()), std::string::npos) << live.warnings[0];
+  EXPECT_NE(live.warnings[0].find("not JSON"), std::string::npos) << live.warnings[0];
+  EXPECT_NE(live.warnings[0].find("sunny"), std::string::npos) << live.warnings[0];
+}
+
+TEST_F(OpenMeteoTest, ErrorStatusFallsBackToStaleCache) {
+  {
+    ReplayServer good(200, readFixture("open_meteo_aachen_rain.json"));
+    ASSERT_EQ(fetchLiveWeather(50.7753, 6.0839, options(good)).source, WeatherSource::Live);
+  }
+  ReplayServer server(503, "{\"error\":true}");
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server, 1718994600 + 7200));
+  EXPECT_EQ(live.source, WeatherSource::StaleCache);
+  EXPECT_EQ(live.weather.state, WeatherState::Rain);
+  EXPECT_EQ(live.age_s, 7200);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("HTTP status 503"), std::string::npos) << live.warnings[0];
+  EXPECT_NE(live.warnings[0].find("120 min ago"), std::string::npos) << live.warnings[0];
+}
+
+TEST_F(OpenMeteoTest, ServerThatNeverAnswersTimesOut) {
+  ReplayServer server(200, "", /*hang=*/true);
+  const auto start = std::chrono::steady_clock::now();
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 2.0);
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("timed out"), std::string::npos) << live.warnings[0];
+}
+
+TEST_F(OpenMeteoTest, NothingListeningFallsBack) {
+  WeatherFetchOptions o;
+  o.base_url = "http://127.0.0.1:1/v1/forecast";  // port 1: refused
+  o.cache_dir = cache_;
+  o.connect_timeout_ms = 300;
+  o.total_timeout_ms = 300;
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, o);
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  EXPECT_EQ(live.warnings.size(), 1u);
+}
+
+TEST_F(OpenMeteoTest, CorruptCacheIsReportedAndIgnored) {
+  ReplayServer server(200, readFixture("open_meteo_aachen_clear.json"));
+  std::filesystem::create_directories(cache_);
+  std::ofstream(cache_ / "open-meteo_50.78_6.08.json") << "garbage";
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  EXPECT_EQ(live.source, WeatherSource::Live);
+  EXPECT_EQ(live.weather.state, WeatherState::Sunny);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("unreadable weather cache"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace polis
