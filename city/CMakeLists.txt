@@ -21,6 +21,10 @@ add_library(polis_city STATIC
   furniture_assets.cpp
   furniture_catalogue.cpp
   wall_quads.cpp
+  opening_hours.cpp
+  light_sources.cpp
+  street_lamps.cpp
+  shop_lights.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)

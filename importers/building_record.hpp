@@ -45,6 +45,7 @@ struct ShopRecord {
   uint32_t kind = 0;       // shop kind id from grammar/shop_kinds.hpp, >= 1
   int64_t osm_id = 0;
   bool from_way = false;   // osm_id names a way (small shop area), else a node
+  std::string opening_hours;  // raw opening_hours=* (city/opening_hours.hpp parses it)
   bool operator==(const ShopRecord&) const = default;
 };
 

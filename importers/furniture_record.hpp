@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <optional>
 #include <string_view>
 
@@ -30,6 +31,30 @@ inline constexpr std::size_t kFurnitureKindCount = 10;
 // Catalogue keys, indexed by FurnitureKind: "street_lamp", "bench", ...
 extern const std::array<std::string_view, kFurnitureKindCount> kFurnitureKindNames;
 
+// lamp_mount=* of a street lamp: where its head sits relative to its foot.
+enum class LampMount : uint8_t {
+  Unknown,         // untagged or unlisted: a straight mast
+  StraightMast,    // straight_mast, cast_steel_mast, mast
+  BentMast,        // bent_mast: the head reaches over the road
+  Wall,            // wall, wall_mounted
+  SuspensionWire,  // suspension_wire: over the middle of the street
+  Ground,          // ground: a light shining up
+  PowerPole,       // power_pole, pole
+};
+
+// The tags of a highway=street_lamp node the lights read; raw where the city interprets them.
+struct LampTags {
+  LampMount mount = LampMount::Unknown;
+  uint8_t light_count = 1;               // light:count=*, clamped to [1, 8]
+  std::optional<glm::vec3> colour;       // light:colour=* (CSS names, #rrggbb): linear RGB
+  std::optional<float> direction_deg;    // light:direction=*: compass degrees the light faces
+  std::optional<float> height_m;         // height=*: of the head above the ground
+  bool operator==(const LampTags&) const = default;
+};
+
+// lamp_mount=* value -> mount (Unknown for unlisted values).
+LampMount lampMountOf(std::string_view value);
+
 struct FurnitureRecord {
   int64_t osm_id = 0;
   glm::dvec2 position{0};  // local metres
@@ -37,6 +62,7 @@ struct FurnitureRecord {
   // direction / traffic_signals:direction = forward|backward, relative to the node order of
   // the way nearest to it.
   NodeDirection direction = NodeDirection::Both;
+  LampTags lamp;  // street lamps only
 };
 
 // Kind for one tag; `shelter` is the node's shelter=yes. Empty for tags that are no furniture.

@@ -29,6 +29,7 @@ struct FacadeTagValues {
   const char* building_part = nullptr;
   const char* building_use = nullptr;
   const char* religion = nullptr;
+  const char* opening_hours = nullptr;
 
   explicit FacadeTagValues(const osmium::TagList& tags) {
     for (const osmium::Tag& tag : tags) {
@@ -82,6 +83,9 @@ struct FacadeTagValues {
         break;
       case 'e':
         if (is(k, "entrance")) return &entrance;
+        break;
+      case 'o':
+        if (is(k, "opening_hours")) return &opening_hours;
         break;
       case 'r':
         if (is(k, "religion")) return &religion;
@@ -153,7 +157,8 @@ void OsmFacadeHandler::node(const osmium::Node& node) {
     setBit(m_entrance_filter, static_cast<uint64_t>(node.id()));
   }
   if (const uint32_t shop = values.shopKind())
-    m_shops.push_back({lat, lon, shop, node.id(), false});
+    m_shops.push_back({lat, lon, shop, node.id(), false,
+                       values.opening_hours ? values.opening_hours : ""});
 }
 
 void OsmFacadeHandler::way(const osmium::Way& way) {
@@ -189,7 +194,8 @@ void OsmFacadeHandler::way(const osmium::Way& way) {
       kMetresPerDegree *
       std::max(lat_max - lat_min, (lon_max - lon_min) * std::cos(lat_centre * M_PI / 180.0));
   if (span_m > kMaxShopAreaSpanM) return;
-  m_shops.push_back({lat_centre, lon_sum / static_cast<double>(n), shop, way.id(), true});
+  m_shops.push_back({lat_centre, lon_sum / static_cast<double>(n), shop, way.id(), true,
+                     values.opening_hours ? values.opening_hours : ""});
 }
 
 void OsmFacadeHandler::area(const osmium::Area& area) {
@@ -279,7 +285,8 @@ void OsmFacadeHandler::finish(const LocalFrame& frame, std::vector<BuildingRecor
   std::vector<ShopRecord> shops;
   shops.reserve(m_shops.size());
   for (const GeoShop& s : m_shops) {
-    shops.push_back({frame.toLocal2d(s.lat_deg, s.lon_deg), s.kind, s.osm_id, s.from_way});
+    shops.push_back(
+        {frame.toLocal2d(s.lat_deg, s.lon_deg), s.kind, s.osm_id, s.from_way, s.opening_hours});
   }
   counts.shop_points = shops.size();
   counts.shops_in_buildings = placeShops(shops, buildings);

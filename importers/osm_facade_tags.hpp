@@ -53,6 +53,7 @@ class OsmFacadeHandler : public osmium::handler::Handler {
     uint32_t kind;
     int64_t osm_id;
     bool from_way;
+    std::string opening_hours;  // raw opening_hours=*, empty when untagged
   };
   // Hints of one building area. Few buildings have any, so they live in flat arrays: one
   // allocation each instead of one per building.

@@ -1,5 +1,8 @@
 #include "importers/osm_furniture_handler.hpp"
 
+#include "importers/tag_values.hpp"
+
+#include <algorithm>
 #include <cstring>
 #include <utility>
 
@@ -26,7 +29,31 @@ constexpr std::array<TagRule, 9> kRules{{
 // The keys the rules read, each once: a node is looked at for every key, not every rule.
 constexpr std::array<const char*, 4> kKeys{"highway", "amenity", "barrier", "emergency"};
 
+LampTags lampTagsOf(const osmium::TagList& tags) {
+  LampTags lamp;
+  if (const char* mount = tags.get_value_by_key("lamp_mount")) lamp.mount = lampMountOf(mount);
+  if (const char* count = tags.get_value_by_key("light:count"))
+    if (const auto n = parseNumber(count)) lamp.light_count = uint8_t(std::clamp(*n, 1.0, 8.0));
+  if (const char* colour = tags.get_value_by_key("light:colour")) lamp.colour = parseColour(colour);
+  if (const char* direction = tags.get_value_by_key("light:direction"))
+    if (const auto d = parseDirection(direction)) lamp.direction_deg = float(*d);
+  if (const char* height = tags.get_value_by_key("height"))
+    if (const auto h = parseLength(height); h && *h > 0.3 && *h < 40) lamp.height_m = float(*h);
+  return lamp;
+}
+
 }  // namespace
+
+LampMount lampMountOf(std::string_view value) {
+  if (value == "straight_mast" || value == "cast_steel_mast" || value == "mast")
+    return LampMount::StraightMast;
+  if (value == "bent_mast") return LampMount::BentMast;
+  if (value == "wall" || value == "wall_mounted") return LampMount::Wall;
+  if (value == "suspension_wire" || value == "wire") return LampMount::SuspensionWire;
+  if (value == "ground") return LampMount::Ground;
+  if (value == "power_pole" || value == "pole") return LampMount::PowerPole;
+  return LampMount::Unknown;
+}
 
 const std::array<std::string_view, kFurnitureKindCount> kFurnitureKindNames{
     "street_lamp", "traffic_signals", "bench",   "post_box", "telephone",
@@ -62,6 +89,7 @@ void OsmFurnitureHandler::node(const osmium::Node& node) {
       record.direction = NodeDirection::Forward;
     if (direction && std::strcmp(direction, "backward") == 0)
       record.direction = NodeDirection::Backward;
+    if (record.kind == FurnitureKind::StreetLamp) record.lamp = lampTagsOf(tags);
     m_furniture.push_back(record);
     return;  // one object per node: a lamp tagged as a bollard too is still one lamp
   }

@@ -52,6 +52,9 @@ enum class CrossingKind : uint8_t {
   Unmarked,        // crossing=unmarked / no: nothing painted
 };
 
+// lit=* on a way: Unknown when untagged (street lights then go by the road class).
+enum class Lit : uint8_t { Unknown, Yes, No };
+
 // traffic_signals:direction (or direction on highway=stop), relative to the way's node order
 // of the way the node lies on.
 enum class NodeDirection : uint8_t { Both, Forward, Backward };
@@ -104,6 +107,7 @@ struct StreetWay {
   int layer = 0;          // layer=*; a bridge without a layer counts as layer 1
   bool crossing = false;  // footway=crossing / cycleway=crossing / path=crossing
   CrossingKind crossing_kind = CrossingKind::None;  // crossing=* on a crossing way
+  Lit lit = Lit::Unknown;  // lit=yes/24/7/automatic/limited/sunset-sunrise: Yes; lit=no: No
 };
 
 }  // namespace polis

@@ -417,6 +417,18 @@ void applyStreetTags(const osmium::TagList& tags, StreetWay& way, const std::str
     }
   }
 
+  if (const char* value = tags.get_value_by_key("lit")) {
+    const std::string v = lower(value);
+    if (v == "no" || v == "disused") {
+      way.lit = Lit::No;
+    } else if (v == "yes" || v == "24/7" || v == "automatic" || v == "limited" ||
+               v == "interval" || v == "sunset-sunrise" || v == "dusk-dawn") {
+      way.lit = Lit::Yes;
+    } else {
+      diagnostics.warn("bad-tag", where, "lit=\"" + std::string(value) + "\" not understood; ignored");
+    }
+  }
+
   const bool road = isVehicleRoad(way.road_class);
   if (road) applyLanes(tags, way, where, diagnostics);
   const auto width = readWidth(tags, "width", where, diagnostics);

@@ -1,0 +1,76 @@
+#include "city/opening_hours.hpp"
+
+#include <gtest/gtest.h>
+
+namespace polis {
+namespace {
+
+TEST(OpeningHours, WeekdaysAndOffDays) {
+  std::string error;
+  const auto h = parseOpeningHours("Mo-Sa 09:00-20:00; Su off", &error);
+  ASSERT_TRUE(h) << error;
+  EXPECT_TRUE(h->isOpen(0, 9.0));
+  EXPECT_TRUE(h->isOpen(5, 19.99));
+  EXPECT_FALSE(h->isOpen(5, 20.0));  // closing time is exclusive
+  EXPECT_FALSE(h->isOpen(2, 8.5));
+  EXPECT_FALSE(h->isOpen(6, 12.0));
+}
+
+TEST(OpeningHours, SplitSpansListsAndCommaRules) {
+  const auto h = parseOpeningHours("Mo,We,Fr 08:00-12:30,14:00-18:00, Sa 10:00-14:00");
+  ASSERT_TRUE(h);
+  EXPECT_TRUE(h->isOpen(0, 12.0));
+  EXPECT_FALSE(h->isOpen(0, 13.0));
+  EXPECT_TRUE(h->isOpen(4, 17.5));
+  EXPECT_FALSE(h->isOpen(1, 10.0));  // Tuesday not named
+  EXPECT_TRUE(h->isOpen(5, 13.0));
+  EXPECT_FALSE(h->isOpen(5, 15.0));
+}
+
+TEST(OpeningHours, PastMidnightAndWrappingDays) {
+  const auto bar = parseOpeningHours("Fr-Sa 18:00-02:00");
+  ASSERT_TRUE(bar);
+  EXPECT_TRUE(bar->isOpen(4, 23.0));
+  EXPECT_TRUE(bar->isOpen(5, 1.5));   // Friday's night goes on into Saturday
+  EXPECT_TRUE(bar->isOpen(6, 1.5));   // and Saturday's into Sunday
+  EXPECT_FALSE(bar->isOpen(0, 1.5));  // Sunday night closed
+  const auto late = parseOpeningHours("Su-Mo 22:00-26:00");
+  ASSERT_TRUE(late);
+  EXPECT_TRUE(late->isOpen(0, 1.0));
+  EXPECT_TRUE(late->isOpen(1, 1.0));
+  EXPECT_FALSE(late->isOpen(2, 1.0));
+}
+
+TEST(OpeningHours, LaterRulesReplaceDaysAndAllDayForms) {
+  const auto h = parseOpeningHours("09:00-18:00; Sa 10:00-13:00; Su closed");
+  ASSERT_TRUE(h);
+  EXPECT_TRUE(h->isOpen(3, 17.0));
+  EXPECT_FALSE(h->isOpen(5, 17.0));
+  EXPECT_TRUE(h->isOpen(5, 12.0));
+  EXPECT_FALSE(h->isOpen(6, 12.0));
+  const auto always = parseOpeningHours(" 24/7 ");
+  ASSERT_TRUE(always);
+  EXPECT_EQ(*always, alwaysOpen());
+  for (int d = 0; d < 7; ++d) EXPECT_TRUE(always->isOpen(d, 3.0));
+}
+
+TEST(OpeningHours, BadInputIsRejectedWithAColumn) {
+  for (const char* bad : {"", "sunrise-sunset", "Mo-Fr 9-17", "Mo-Fr 09:00", "Mo-Fr 25:00-26:00",
+                          "PH off", "Jan-Mar Mo 10:00-12:00", "Mo-Fr 09:00-18:00 \"by appointment\"",
+                          "Mo 08:00-09:00,10:00-11:00,12:00-13:00,14:00-15:00,16:00-17:00",
+                          "Mo-Fr 09:61-10:00", "Mo-Fr 10:00+", ";;;", "Xx 10:00-12:00"}) {
+    std::string error;
+    EXPECT_FALSE(parseOpeningHours(bad, &error)) << bad;
+    EXPECT_NE(error.find("column"), std::string::npos) << bad << ": " << error;
+  }
+}
+
+TEST(OpeningHours, DefaultShopHours) {
+  const OpeningHours h = defaultShopHours();
+  EXPECT_TRUE(h.isOpen(6, 21.9));
+  EXPECT_FALSE(h.isOpen(6, 22.0));
+  EXPECT_FALSE(h.isOpen(0, 7.0));
+}
+
+}  // namespace
+}  // namespace polis
