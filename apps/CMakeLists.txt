@@ -9,7 +9,9 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(polis_app STATIC
   bench_command.cpp
+  city_lights.cpp
   city_loader.cpp
+  light_bench.cpp
   data_paths.cpp
   eval_command.cpp
   image_output.cpp

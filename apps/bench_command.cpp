@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/facade_budget.hpp"
 #include "apps/facade_shader.hpp"
+#include "apps/light_bench.hpp"
 #include "apps/session.hpp"
 
 namespace polis {
@@ -60,6 +61,35 @@ nlohmann::json toJson(const ModeResult& r) {
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
+}
+
+// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
+int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& session,
+                  nlohmann::json report, std::pair<uint32_t, uint32_t> size) {
+  SourceArgs source = args.source;
+  if (source.view.empty() && source.camera.empty()) source.view = "markt";
+  std::string name;
+  const auto camera = resolveCamera(source, session, &name);
+  if (!camera) return kExitUnusable;
+  Diagnostics grammar_diagnostics;
+  const auto library_dir = std::filesystem::path(POLIS_SOURCE_DIR) / "grammar" / "library";
+  useFacadeGrammars(renderer, {library_dir}, {}, grammar_diagnostics, false);
+  LightSweepOptions options;
+  options.frame.width = size.first;
+  options.frame.height = size.second;
+  options.frame.night = 1;
+  options.frame.local_hour = 21.5f;
+  options.frames = args.frames;
+  options.brute_max_lights = args.brute_max_lights;
+  report["view"] = name;
+  report["city_lights"] = lightSummary(session.city.light_stats);
+  std::fputs(lightSummary(session.city.light_stats).c_str(), stderr);
+  report["light_sweep"] = runLightSweep(renderer, session.city, *camera, options);
+  if (std::filesystem::path(args.out).has_parent_path())
+    std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());
+  std::ofstream(args.out) << report.dump(2) << "\n";
+  std::fprintf(stderr, "wrote %s\n", args.out.c_str());
+  return kExitOk;
 }
 
 }  // namespace
@@ -115,6 +145,8 @@ int runBench(const BenchArgs& args) {
                upload_buildings_s, report["buildings_to_gpu_s"].get<double>(),
                session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3,
                session->city.terrain_seconds, session->city.ground_seconds, upload_ground_s);
+
+  if (args.light_sweep) return runLightBench(args, *renderer, *session, report, *size);
 
   std::vector<std::string> views;
   if (!args.source.view.empty()) views.push_back(args.source.view);

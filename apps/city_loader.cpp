@@ -162,9 +162,9 @@ void SideStages::start(LoadedCity& city, const CityOptions& city_options) {
                        : defaultFurnitureCatalogue();
       city.furniture_models =
           loadFurnitureModels(catalogue, city_options.scene_dir, m_furniture_diagnostics);
+      city.furniture_styles = placementStyles(catalogue, city.furniture_models);
       city.furniture = placeFurniture(city.import.furniture, city.import.streets,
-                                      city.import.street_nodes,
-                                      placementStyles(catalogue, city.furniture_models),
+                                      city.import.street_nodes, city.furniture_styles,
                                       ground_height, &city.furniture_stats);
       return secondsSince(furniture_start);
     });
@@ -238,6 +238,7 @@ std::string generationSummary(const LoadedCity& city) {
                 city.geometry_seconds, city.ground_seconds, city.ground.indices.size() / 3);
   std::string summary = line;
   summary += streamingSummary(city.streaming);
+  if (!city.lights.lights.empty()) summary += lightSummary(city.light_stats);
   if (!city.trees.empty()) {
     std::snprintf(line, sizeof line,
                   "trees: %zu (%zu mapped, %zu in rows, %zu in forests%s) in %.2f s\n",
@@ -264,6 +265,7 @@ std::string generationSummary(const LoadedCity& city) {
 void uploadInstances(Renderer& renderer, const LoadedCity& city) {
   const FurnitureDraws furniture = furnitureDraws(city.furniture_models, city.furniture);
   uploadTrees(renderer, city.tree_models, city.trees, furniture.meshes);
+  renderer.setLights(city.lights);
 }
 
 }  // namespace polis

@@ -16,6 +16,7 @@
 #include "city/roof_inference.hpp"
 #include "city/terrain.hpp"
 #include "city/vegetation.hpp"
+#include "apps/city_lights.hpp"
 #include "apps/furniture_models.hpp"
 #include "apps/tree_models.hpp"
 #include "city/street_furniture.hpp"
@@ -73,6 +74,9 @@ struct LoadedCity {
   std::vector<FurnitureInstance> furniture;  // lamps, signals, benches, ... on the terrain
   FurnitureStats furniture_stats;
   FurnitureModelMeshes furniture_models;
+  FurnitureStyles furniture_styles = defaultFurnitureStyles();  // as placed (catalogue's)
+  LightSet lights;  // street lamps, shop fronts, signs (apps/city_lights.hpp)
+  CityLightStats light_stats;
   double furniture_seconds = 0;  // catalogue, placement and model loading
   double geometry_seconds = 0;  // buildings: heights, roofs, meshes
   double heights_seconds = 0;   // of which: heights estimated from neighbours

@@ -39,6 +39,8 @@ struct RenderArgs {
   bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
   bool night = false;         // after dark: no sun, lit windows and shop fronts
   double hour = 21.5;         // local time of day for the lit-window share (with night)
+  std::string lights = "clustered";  // clustered | brute | off (engine/light_options.hpp)
+  int weekday = 0;                   // 0 Monday .. 6 Sunday
   bool strict = false;
   bool quiet = false;
 };
@@ -49,6 +51,8 @@ struct BenchArgs {
   std::string size = "1280x720";
   int frames = 10;
   std::string out = "out/bench.json";
+  bool light_sweep = false;          // the lights benchmark only (apps/light_bench.hpp)
+  uint32_t brute_max_lights = 10000;  // brute-force frames only up to this many lights
 };
 
 struct EvalHeightsArgs {

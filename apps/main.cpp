@@ -54,6 +54,13 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 24.0));
+  render_cmd->add_option("--lights", render.lights,
+                         "Local lights at night: clustered (Forward+), brute (every light per pixel), off")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"clustered", "brute", "off"}));
+  render_cmd->add_option("--weekday", render.weekday, "0 Monday .. 6 Sunday, for shops' opening_hours")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 6));
   render_cmd->add_flag("--flat-facades", render.flat_facades,
                        "Walls in their colour without facade grammars (comparison mode)");
   render_cmd->add_flag("--strict", render.strict, "Exit 1 when any warning was reported");
@@ -67,6 +74,12 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--size", bench.size, "Frame size WxH")->capture_default_str();
   bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
+  bench_cmd->add_flag("--light-sweep", bench.light_sweep,
+                      "Only the lights benchmark: frame time vs 0/1k/10k/50k lights at night, "
+                      "clustered and brute force (bench/README.md)");
+  bench_cmd->add_option("--brute-max-lights", bench.brute_max_lights,
+                        "Light counts above this skip the (slow) brute-force frames")
+      ->capture_default_str();
 
   polis::EvalHeightsArgs eval_heights;
   auto* eval_cmd = app.add_subcommand("eval", "Evaluate estimators against OSM data");

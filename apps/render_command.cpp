@@ -27,6 +27,7 @@ void printTimings(const FrameResult& frame) {
   std::fprintf(stderr, "gpu timings (ms):");
   for (const auto& t : frame.timings) std::fprintf(stderr, "  %s %.3f", t.name.c_str(), t.ms);
   std::fprintf(stderr, "\n");
+  std::fprintf(stderr, "lights: %u on\n", frame.lights_on);
   for (const auto& c : frame.culling)
     std::fprintf(stderr, "culling: %s drawn %u of %u\n", c.name.c_str(), c.drawn, c.total);
 }
@@ -102,6 +103,8 @@ int runRender(const RenderArgs& args) {
   options.prepass = !args.no_prepass;
   options.night = args.night ? 1.0f : 0.0f;
   options.local_hour = static_cast<float>(args.hour);
+  options.weekday = args.weekday;
+  parseLightMode(args.lights, options.lights);  // CLI11 checked the value
   FrameResult frame = renderer->render(*camera, options);
 
   stampAttribution(frame.rgba, frame.width, frame.height, kOsmAttribution);

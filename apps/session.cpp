@@ -70,6 +70,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
     return nullptr;
   }
   session->frame = std::make_unique<LocalFrame>(session->city.import.origin);
+  buildCityLights(session->city, session->osm_file.filename().string(), session->diagnostics);
   if (session->city.mesh.buildings.empty()) {
     session->diagnostics.print(stderr);
     std::fprintf(stderr, "error: %s: no building could be built; nothing to render\n",

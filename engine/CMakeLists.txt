@@ -19,6 +19,8 @@ add_library(polis_engine STATIC
   render_targets.cpp
   barriers.cpp
   frame_pipeline.cpp
+  cluster_math.cpp
+  light_clusters.cpp
   vulkan_context.cpp
   renderer.cpp
   modules/mesh_buffers.cpp

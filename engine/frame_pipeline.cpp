@@ -8,6 +8,7 @@
 
 #include "engine/barriers.hpp"
 #include "engine/camera.hpp"
+#include "engine/cluster_math.hpp"
 #include "engine/device.hpp"
 #include "engine/scene_look.hpp"
 #include "engine/staging.hpp"
@@ -17,7 +18,7 @@ namespace polis {
 namespace {
 
 constexpr uint32_t kMaxExtent = 16384;
-constexpr uint32_t kMaxTimedPasses = 8;
+constexpr uint32_t kMaxTimedPasses = 10;
 constexpr uint32_t kDepthStatistics = 0;
 constexpr uint32_t kColorStatistics = 1;
 
@@ -48,6 +49,7 @@ gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& o
   uniforms.haze_colour =
       glm::vec4(glm::mix(kSkyColour, glm::vec3(0.010f, 0.014f, 0.030f), night), kHazePerMetre);
   uniforms.viewport = glm::vec4(float(options.width), float(options.height),
+  setClusterUniforms(uniforms, camera, aspect, options.clusters);
                                 1.0f / float(options.width), 1.0f / float(options.height));
   uniforms.flags =
       glm::uvec4((options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u) |
@@ -65,12 +67,17 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
 
   const VkDescriptorSetLayoutBinding bindings[] = {
       {gpu::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-       VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+       VK_SHADER_STAGE_VERTEX_BIT | kLightStages, nullptr},
+  // The light bindings serve the cluster build (compute) and every colour shader.
+  constexpr VkShaderStageFlags kLightStages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
       {gpu::kFrameCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
   };
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 2;
+  set_info.bindingCount = 5;
+      {gpu::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
+      {gpu::kClusterCountsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
+      {gpu::kClusterIndicesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
   set_info.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(vk, &set_info, nullptr, &frame_set_layout_));
 
@@ -82,7 +89,7 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   gpu_.frame_layout = frame_layout_;
 
   const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1}};
+                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
   pool_info.poolSizeCount = 2;
@@ -120,6 +127,8 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
 
   VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+  lights_ = std::make_unique<LightClusters>(device, allocator_, frame_layout_);
+  lights_->updateDescriptors(frame_set_, true);
   command_pool.queueFamilyIndex = device.queue_family;
   VK_CHECK(vkCreateCommandPool(vk, &command_pool, nullptr, &command_pool_));
   VkCommandBufferAllocateInfo command_buffer{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -151,6 +160,7 @@ FramePipeline::~FramePipeline() {
   destroyRenderTargets(allocator_, targets_);
   destroyTimestampQueries(vk, timestamps_);
   destroyStatisticsQueries(vk, statistics_);
+  lights_.reset();
   vkDestroyPipeline(vk, query_anchor_pipeline_, nullptr);
   vkDestroyFence(vk, fence_, nullptr);
   vkDestroyCommandPool(vk, command_pool_, nullptr);
@@ -250,6 +260,14 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   if (options.pipeline_statistics) {
     vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
     // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
+  // Light lists for this view before any colour shader reads them; brute force and off read
+  // no lists, so they skip the pass.
+  if (options.lights == LightMode::Clustered) {
+    const uint32_t clusters_slot = beginTimestamp(command_buffer, timestamps_, "clusters");
+    lights_->recordBuild(command_buffer, frame_set_, uniforms.lights.x);
+    endTimestamp(command_buffer, timestamps_, clusters_slot);
+  }
+
     recordMemoryDependency(
         command_buffer, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -327,6 +345,7 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   recordReadback(command_buffer, targets_);  // ends with copy -> host, covering the counters too
   endTimestamp(command_buffer, timestamps_, total);
 }
+  if (options.read_clusters) lights_->recordReadback(command_buffer);
 
 FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& options) {
   ENGINE_REQUIRE(options.width >= 1 && options.height >= 1 && options.width <= kMaxExtent &&
@@ -335,7 +354,18 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   VkDevice vk = device_.device;
   ensureTargets({options.width, options.height});
 
-  const gpu::FrameUniforms uniforms = makeFrameUniforms(camera, options);
+  gpu::FrameUniforms uniforms = makeFrameUniforms(camera, options);
+  lights_->ensureGrid(options.clusters);
+  const uint32_t lights_on =
+      options.lights == LightMode::Off
+          ? 0
+          : lights_->select(std::clamp(options.night, 0.0f, 1.0f), options.local_hour, options.weekday);
+  lights_->updateDescriptors(frame_set_);
+  uniforms.lights = glm::uvec4(lights_on,
+                               options.lights == LightMode::Clustered ? gpu::kLightModeClustered
+                               : options.lights == LightMode::Brute   ? gpu::kLightModeBrute
+                                                                      : gpu::kLightModeOff,
+                               0, 0);
   std::memcpy(uniforms_.data, &uniforms, sizeof(uniforms));
 
   VK_CHECK(vkResetCommandBuffer(command_buffer_, 0));
@@ -376,6 +406,8 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   result.timings = readTimestamps(vk, timestamps_);
   // "total" was begun first but reads best last: depth, color, total.
   if (!result.timings.empty())
+  result.lights_on = lights_on;
+  if (options.read_clusters && options.lights == LightMode::Clustered) result.clusters = lights_->readback();
     std::rotate(result.timings.begin(), result.timings.begin() + 1, result.timings.end());
 
   if (options.pipeline_statistics) {

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "engine/render_module.hpp"
+#include "engine/light_clusters.hpp"
 #include "engine/render_targets.hpp"
 #include "engine/statistics_queries.hpp"
 #include "engine/timestamps.hpp"
@@ -34,6 +35,9 @@ class FramePipeline {
   void clearModules();
 
   // Waits on the GPU for every upload staged so far, then renders. width/height in [1, 16384].
+  // Local lights (engine/light_clusters.hpp): the city's, switched per frame, and extras
+  // always on.
+  LightClusters& lights() { return *lights_; }
   FrameResult render(const Camera& camera, const FrameOptions& options);
 
  private:
@@ -69,6 +73,7 @@ class FramePipeline {
   std::vector<std::unique_ptr<RenderModule>> modules_;
 };
 
+  std::unique_ptr<LightClusters> lights_;
 // The uniforms for a camera and options (sun normalised, default look from scene_look.hpp).
 gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& options);
 

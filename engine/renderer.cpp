@@ -42,6 +42,11 @@ class VulkanRenderer final : public Renderer {
   // Modules by name, each in its place: buildings before the ground (without a prepass they
   // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
   void setCity(const CityMesh& mesh) override {
+  void setLights(const LightSet& lights, std::span<const LightSource> extra) override {
+    frame_->lights().setLights(lights);
+    frame_->lights().setExtraLights(extra);
+  }
+
     beginCity();
     appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
   }

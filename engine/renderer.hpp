@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "city/city_mesh.hpp"
+#include "city/light_sources.hpp"
+#include "engine/light_options.hpp"
 #include "importers/facade_assets.hpp"
 
 namespace polis {
@@ -43,6 +45,11 @@ struct FrameOptions {
   // share lit follows local_hour: rising through the evening, thinning after midnight).
   float night = 0;
   float local_hour = 12;
+  int weekday = 0;  // 0 Monday .. 6 Sunday: shops' opening_hours switch their lights
+  // Local lights (Renderer::setLights): clustered Forward+, brute force or none; the grid.
+  LightMode lights = LightMode::Clustered;
+  ClusterGrid clusters;
+  bool read_clusters = false;  // FrameResult::clusters: the build pass's lists (clustered only)
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
 };
 
@@ -73,6 +80,8 @@ struct FrameResult {
   uint64_t facade_evaluations = 0;
   uint32_t facade_detail_instances = 0;  // detail meshes drawn (one per visible asset cell)
   std::vector<CullCount> culling;  // per module that culls, in module order
+  uint32_t lights_on = 0;          // local lights switched on and shaded this frame
+  ClusterReadback clusters;        // when read_clusters
 };
 
 // The ground for Renderer::setGround. Both pointers need only stay valid during the call.
@@ -147,6 +156,10 @@ class Renderer {
   // Replaces every instanced model (trees) with `meshes`: one instanced draw per mesh in the
   // depth and colour passes. An empty span removes them. Uploads like setCity.
   virtual void setInstances(std::span<const InstancedMesh> meshes) = 0;
+  // The city's local lights (city/light_sources.hpp), copied; each frame shades those
+  // lightIsOn() by FrameOptions::night, local_hour and weekday. `extra` lights are always on
+  // (benchmarks' synthetic lights). Replaces the previous lights.
+  virtual void setLights(const LightSet& lights, std::span<const LightSource> extra = {}) = 0;
   virtual FrameResult render(const Camera& camera, const FrameOptions& options) = 0;
   // Host wait until every staged upload has reached device memory. Frames never need it (they
   // wait on the GPU); benchmarks call it to time "imported to GPU-resident".

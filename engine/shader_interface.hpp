@@ -10,11 +10,12 @@
 #include "shaders/shared/facade_layout.h"
 #include "shaders/shared/frame_data.h"
 #include "shaders/shared/instance_layout.h"
+#include "shaders/shared/light_data.h"
 #include "shaders/shared/vertex_layout.h"
 
 namespace polis {
 
-static_assert(sizeof(gpu::FrameUniforms) == 192, "FrameUniforms: std140 size changed, update GLSL");
+static_assert(sizeof(gpu::FrameUniforms) == 304, "FrameUniforms: std140 size changed, update GLSL");
 static_assert(offsetof(gpu::FrameUniforms, view_proj) == 0);
 static_assert(offsetof(gpu::FrameUniforms, camera_position) == 64);
 static_assert(offsetof(gpu::FrameUniforms, sun_direction) == 80);
@@ -24,6 +25,11 @@ static_assert(offsetof(gpu::FrameUniforms, ground_colour) == 128);
 static_assert(offsetof(gpu::FrameUniforms, haze_colour) == 144);
 static_assert(offsetof(gpu::FrameUniforms, viewport) == 160);
 static_assert(offsetof(gpu::FrameUniforms, flags) == 176);
+static_assert(offsetof(gpu::FrameUniforms, view) == 192);
+static_assert(offsetof(gpu::FrameUniforms, projection) == 256);
+static_assert(offsetof(gpu::FrameUniforms, clusters) == 272);
+static_assert(offsetof(gpu::FrameUniforms, lights) == 288);
+static_assert(sizeof(gpu::GpuLight) == 48, "GpuLight: std430 size changed, update GLSL");
 static_assert(sizeof(gpu::FrameCounters) == 16);
 static_assert(offsetof(gpu::FrameCounters, shaded_fragments) == 0);
 

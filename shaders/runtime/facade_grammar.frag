@@ -70,6 +70,11 @@ void main() {
     if (back.terminal == hit.terminal || back.depth >= hit.depth - 1e-3) hit = back;
   }
   vec3 world_normal = s.normal_f.x * t + s.normal_f.y * vec3(0, 0, 1) + s.normal_f.z * n;
+  // Local lights see the terminal's surface; glass is shaded apart from the lights, so lamps
+  // add their reflections on it here.
+  uint light_surface = s.reveal ? kMaterialWall : kTerminalMaterial[min(hit.terminal, kFacadeTerminalCount - 1u)];
+  setFacadeSurface(light_surface);
   vec3 colour = shadeFacadeTerminal(hit, s, world_normal, io_world_position, to_eye);
+  if (light_surface == kMaterialGlass) colour += localLightsHazed(vec3(0.0), world_normal, io_world_position);
   out_colour = vec4(colour, 1.0);
 }

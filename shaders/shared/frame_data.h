@@ -28,6 +28,12 @@ struct FrameUniforms {
   vec4 haze_colour;      // rgb linear colour distant surfaces fade to; w: extinction per metre
   vec4 viewport;         // width, height, 1/width, 1/height in pixels
   uvec4 flags;           // x: kFrameFlag* bits; y: local hour, z: night 0..1 (float bits)
+  // Clustered lights (light_data.h, shared/clusters.glsl).
+  mat4 view;             // world -> view: camera looks down -z, x right, y up
+  vec4 projection;       // x: P[0][0] (focal / aspect), y: focal, z: near metres,
+                         // w: depth slices per unit of ln(distance / near)
+  uvec4 clusters;        // x, y: screen tiles; z: depth slices; w: max lights per cluster
+  uvec4 lights;          // x: lights in the buffer; y: kLightMode*; z, w unused
 };
 
 // Written by the colour pass, read back per frame (std430).

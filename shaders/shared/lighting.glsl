@@ -1,15 +1,146 @@
-// Outdoor daylight shared by the opaque modules: Lambert sun + hemisphere ambient + distance haze.
+// Shading shared by the opaque modules: daylight (Lambert sun + hemisphere ambient + distance
+// haze) and the local lights of the clustered Forward+ pass (GGX specular + Lambert diffuse).
 // Inputs and output are linear RGB; the sRGB colour target encodes on store.
+//
+// Radiometric convention: a light's colour (GpuLight::colour_inner.rgb) and the sun colour are
+// both the irradiance a surface facing them receives, so a Lambert surface reflects
+// albedo * colour * cos. The GGX term is scaled alike (by pi against the textbook BRDF).
 #ifndef POLIS_LIGHTING_GLSL
 #define POLIS_LIGHTING_GLSL
 
 #include "frame_bindings.glsl"
+#include "clusters.glsl"
+
+const float kPi = 3.14159265;
+const float kDefaultRoughness = 0.8;  // weathered plaster, asphalt, roof tiles: mostly matte
+
+// The surface the next shade*() call lights with local lights. Shaders set these before
+// shading (setSurface); untouched they give a rough dielectric.
+float g_surface_roughness = kDefaultRoughness;
+float g_surface_metalness = 0.0;
+
+void setSurface(float roughness, float metalness) {
+  g_surface_roughness = clamp(roughness, 0.03, 1.0);
+  g_surface_metalness = clamp(metalness, 0.0, 1.0);
+}
+
+// Facade surfaces by grammar::Material id (grammar/terminal_info.hpp order: wall, plaster,
+// brick, stone, concrete, glass, frame, wood, metal, door, sign, awning, roof; checked by
+// tests/unit/engine/light_clusters.cpp).
+const float kFacadeRoughness[13] = float[13](0.85, 0.9, 0.85, 0.7, 0.8, 0.05, 0.45, 0.65, 0.35,
+                                             0.55, 0.45, 0.8, 0.7);
+void setFacadeSurface(uint material) {
+  uint m = min(material, 12u);
+  setSurface(kFacadeRoughness[m], m == 8u ? 1.0 : 0.0);
+}
 
 // Haze fades distant surfaces into the sky colour, which hides the ground's far edge.
-vec3 applyHaze(vec3 lit, vec3 world_position) {
+float hazeAmount(vec3 world_position) {
   float distance_m = distance(world_position, frame.camera_position.xyz);
-  float haze = 1.0 - exp(-distance_m * frame.haze_colour.w);
-  return mix(lit, frame.haze_colour.rgb, haze);
+  return 1.0 - exp(-distance_m * frame.haze_colour.w);
+}
+vec3 applyHaze(vec3 lit, vec3 world_position) {
+  return mix(lit, frame.haze_colour.rgb, hazeAmount(world_position));
+}
+
+// GGX (Trowbridge-Reitz) normal distribution; alpha = roughness^2.
+float ggxDistribution(float n_dot_h, float alpha) {
+  float a2 = alpha * alpha;
+  float d = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+  return a2 / (kPi * d * d);
+}
+
+// Smith-Schlick visibility with k = (r + 1)^2 / 8 (Karis 2013), divided by 4 n.l n.v.
+float smithVisibility(float n_dot_v, float n_dot_l, float roughness) {
+  float k = (roughness + 1.0) * (roughness + 1.0) / 8.0;
+  float gv = n_dot_v / (n_dot_v * (1.0 - k) + k);
+  float gl = n_dot_l / (n_dot_l * (1.0 - k) + k);
+  return gv * gl / max(4.0 * n_dot_v * n_dot_l, 1e-4);
+}
+
+vec3 fresnelSchlick(vec3 f0, float cos_theta) {
+  return f0 + (1.0 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
+}
+
+// Reflected share of irradiance arriving from l (unit, towards the light) seen from v (unit,
+// towards the eye): Lambert diffuse + GGX specular, in the convention above.
+vec3 brdfDirect(vec3 albedo, vec3 n, vec3 v, vec3 l, float roughness, float metalness) {
+  vec3 h = normalize(l + v);
+  float n_dot_l = max(dot(n, l), 0.0);
+  float n_dot_v = max(dot(n, v), 1e-3);
+  float n_dot_h = max(dot(n, h), 0.0);
+  vec3 f0 = mix(vec3(0.04), albedo, metalness);
+  vec3 f = fresnelSchlick(f0, dot(v, h));
+  float alpha = roughness * roughness;
+  vec3 specular = f * (ggxDistribution(n_dot_h, alpha) * smithVisibility(n_dot_v, n_dot_l, roughness));
+  vec3 diffuse = (1.0 - f) * (1.0 - metalness) * albedo;
+  return diffuse + specular * kPi;
+}
+
+// Inverse square with a window that reaches 0 smoothly at the range (Karis 2013); distances
+// under 10 cm are clamped so a light touching a surface stays finite.
+float lightFalloff(float distance2, float range) {
+  float ratio2 = distance2 / (range * range);
+  float window = clamp(1.0 - ratio2 * ratio2, 0.0, 1.0);
+  return window * window / max(distance2, 0.01);
+}
+
+vec3 shadeLocalLight(GpuLight light, vec3 albedo, vec3 n, vec3 v, vec3 p, float roughness,
+                     float metalness) {
+  vec3 to_light = light.position_range.xyz - p;
+  float d2 = dot(to_light, to_light);
+  float range = light.position_range.w;
+  if (d2 >= range * range) return vec3(0.0);
+  vec3 l = to_light * inversesqrt(max(d2, 1e-8));
+  float n_dot_l = dot(n, l);
+  if (n_dot_l <= 0.0) return vec3(0.0);
+  float attenuation = lightFalloff(d2, range);
+  float cos_outer = light.direction_outer.w;
+  if (cos_outer > -1.0) {
+    float cos_angle = dot(-l, light.direction_outer.xyz);
+    attenuation *= smoothstep(cos_outer, max(light.colour_inner.w, cos_outer + 1e-4), cos_angle);
+  }
+  if (attenuation <= 0.0) return vec3(0.0);
+  return brdfDirect(albedo, n, v, l, roughness, metalness) * light.colour_inner.rgb *
+         (attenuation * n_dot_l);
+}
+
+// Cluster of this fragment (fragment shaders only): its tile, and its slice by the distance
+// the reversed-Z depth encodes (depth = near / distance).
+uint fragmentCluster() {
+  uvec2 tile = min(uvec2(gl_FragCoord.xy * frame.viewport.zw * vec2(frame.clusters.xy)),
+                   frame.clusters.xy - 1u);
+  float d = clusterNear() / max(gl_FragCoord.z, 1e-9);
+  return clusterIndex(uvec3(tile, sliceOfDepth(d)));
+}
+
+// Every local light reaching point p: the fragment's cluster list, or all lights in the brute
+// force comparison mode. Zero with lights off or none on (daylight stays unchanged).
+vec3 localLights(vec3 albedo, vec3 normal, vec3 p) {
+  uint mode = frame.lights.y;
+  uint count = frame.lights.x;
+  if (mode == kLightModeOff || count == 0u) return vec3(0.0);
+  vec3 n = normalize(normal);
+  vec3 v = normalize(frame.camera_position.xyz - p);
+  float roughness = g_surface_roughness, metalness = g_surface_metalness;
+  vec3 sum = vec3(0.0);
+  if (mode == kLightModeBrute) {
+    for (uint i = 0u; i < count; ++i)
+      sum += shadeLocalLight(lights[i], albedo, n, v, p, roughness, metalness);
+    return sum;
+  }
+  uint cluster = fragmentCluster();
+  uint capacity = frame.clusters.w;
+  uint listed = min(cluster_counts[cluster], capacity);
+  for (uint i = 0u; i < listed; ++i)
+    sum += shadeLocalLight(lights[cluster_indices[cluster * capacity + i]], albedo, n, v, p,
+                           roughness, metalness);
+  return sum;
+}
+
+// Local lights on a surface whose colour was already hazed (glass): what reaches the eye.
+vec3 localLightsHazed(vec3 albedo, vec3 normal, vec3 p) {
+  return localLights(albedo, normal, p) * (1.0 - hazeAmount(p));
 }
 
 // sun_visibility: share of direct sun reaching the point (1 unshadowed, 0 in shadow);
@@ -25,7 +156,9 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
 
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
-  return applyHaze(litDaylight(albedo, normal, sun_visibility, ambient_occlusion), world_position);
+  vec3 lit = litDaylight(albedo, normal, sun_visibility, ambient_occlusion) +
+             localLights(albedo, normal, world_position);
+  return applyHaze(lit, world_position);
 }
 
 vec3 shadeDaylight(vec3 albedo, vec3 normal, vec3 world_position) {

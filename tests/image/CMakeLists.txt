@@ -36,3 +36,11 @@ target_compile_definitions(test_image_facades PRIVATE
   POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
 gtest_discover_tests(test_image_facades PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Night lights: clustered Forward+ equals brute force, light sources of a hand-written scene.
+add_executable(test_image_lights lights_render_test.cpp)
+target_link_libraries(test_image_lights PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_lights PRIVATE
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+  POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
+gtest_discover_tests(test_image_lights PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
