@@ -29,6 +29,7 @@ add_library(polis_app STATIC
   facade_budget.cpp
   assets_command.cpp
   asset_preview.cpp
+  gpu_city.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -38,3 +39,19 @@ target_link_libraries(polis_app
 
 add_executable(polis main.cpp)
 target_link_libraries(polis PRIVATE polis_app CLI11::CLI11)
+
+# polis fly: the viewer. GLFW for the window; Dear ImGui from Debian's libimgui-dev, whose
+# static library already holds the GLFW and Vulkan backends, built from the same 1.86 sources
+# as /usr/include/imgui/backends (no copies of them here).
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+add_library(polis_fly STATIC
+  fly/camera_path.cpp
+  fly/fly_controls.cpp
+  fly/fly_ui.cpp
+  fly/fly_command.cpp
+)
+target_link_libraries(polis_fly
+  PUBLIC polis_app
+  PRIVATE PkgConfig::GLFW PkgConfig::IMGUI nlohmann_json::nlohmann_json)
+target_link_libraries(polis PRIVATE polis_fly)

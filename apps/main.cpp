@@ -5,6 +5,7 @@
 
 #include "apps/assets_command.hpp"
 #include "apps/commands.hpp"
+#include "apps/fly/fly_command.hpp"
 #include "apps/grammar_command.hpp"
 
 namespace {
@@ -81,6 +82,28 @@ int main(int argc, char** argv) {
                         "Light counts above this skip the (slow) brute-force frames")
       ->capture_default_str();
 
+  polis::FlyArgs fly;
+  auto* fly_cmd = app.add_subcommand(
+      "fly", "Fly through a scene in a window (WASD/QE, mouse, wheel; docs/fly.md)");
+  addSourceOptions(*fly_cmd, fly.source);
+  addDeviceOptions(*fly_cmd, fly.device);
+  fly_cmd->add_option("--size", fly.size, "Window size WxH")->capture_default_str();
+  fly_cmd->add_option("--frames", fly.frames, "Render this many frames, then exit (0: until closed)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  fly_cmd->add_option("--screenshot", fly.screenshot, "With --frames: the last frame as PNG");
+  fly_cmd->add_option("--path", fly.path, "Play back a camera path (JSON), one pose per frame");
+  fly_cmd->add_option("--record", fly.record, "Record a camera path from the first frame (JSON)");
+  fly_cmd->add_option("--screenshot-dir", fly.screenshot_dir, "Where F12 writes PNGs")
+      ->capture_default_str();
+  fly_cmd->add_flag("--no-ui", fly.no_ui, "No panel or overlay: the window shows what polis render writes");
+  fly_cmd->add_flag("--walk", fly.walk, "Start in walk mode (eye 1.7 m above the terrain)");
+  fly_cmd->add_flag("--flat-facades", fly.flat_facades, "Walls in their colour without grammars");
+  fly_cmd->add_flag("--night", fly.night, "Start after dark");
+  fly_cmd->add_option("--hour", fly.hour, "Local hour 0-24")->capture_default_str()->check(CLI::Range(0.0, 24.0));
+  fly_cmd->add_flag("--strict", fly.strict, "Exit 1 when any warning was reported");
+  fly_cmd->add_flag("--quiet", fly.quiet, "Only errors on stderr");
+
   polis::EvalHeightsArgs eval_heights;
   auto* eval_cmd = app.add_subcommand("eval", "Evaluate estimators against OSM data");
   eval_cmd->require_subcommand(1);
@@ -105,6 +128,7 @@ int main(int argc, char** argv) {
   }
   if (render_cmd->parsed()) return polis::runRender(render);
   if (bench_cmd->parsed()) return polis::runBench(bench);
+  if (fly_cmd->parsed()) return polis::runFly(fly);
   if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
   if (assets.parsed()) return assets.run();
   if (grammar.parsed()) return grammar.run();

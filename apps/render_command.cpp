@@ -1,11 +1,10 @@
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
-#include "apps/facade_shader.hpp"
+#include "apps/gpu_city.hpp"
 #include "apps/image_output.hpp"
 #include "apps/session.hpp"
 #include "apps/stage_report.hpp"
@@ -59,43 +58,16 @@ int runRender(const RenderArgs& args) {
   // The device first, so building geometry streams into device buffers while the rest of the
   // city is still being generated.
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
-  renderer->beginCity();
   int exit_code = kExitOk;
-  // Tiles from the parser thread by default (--tile-size); whole-file pieces with 0.
-  const CityTileSinks tiles{
-      [&](uint64_t key, const CityMesh& mesh) { renderer->setCityPiece(key, mesh); },
-      [&](uint64_t key) { renderer->removeCityPiece(key); }};
-  auto session = openSession(
-      args.source, exit_code,
-      [&](const CityMesh& mesh, const CityMeshRange& range) { renderer->appendCity(mesh, range); },
-      tiles);
-  if (!session) return exit_code;
-  // What is still in flight once generation is done: the upload the stream did not hide.
-  const auto upload_start = std::chrono::steady_clock::now();
-  if (args.timings || !args.timings_json.empty()) renderer->finishUploads();
   UploadTimes upload;
-  upload.buildings_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - upload_start).count();
-  if (!args.quiet)
-    std::fprintf(stderr, "%s%s", importSummary(session->city.import, session->diagnostics).c_str(),
-                 generationSummary(session->city).c_str());
+  const bool time_uploads = args.timings || !args.timings_json.empty();
+  auto session = loadCityOnGpu(*renderer, args.source,
+                               {args.flat_facades, args.quiet, time_uploads}, exit_code, &upload);
+  if (!session) return exit_code;
 
   std::string view_name;
   const auto camera = resolveCamera(args.source, *session, &view_name);
   if (!camera) return kExitUnusable;
-
-  renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
-  if (!args.flat_facades)
-    useFacadeGrammars(*renderer, {}, session->scene.file.parent_path(), session->diagnostics,
-                      args.quiet);
-
-  uploadInstances(*renderer, session->city);
-  if (args.timings || !args.timings_json.empty()) {
-    const auto ground_start = std::chrono::steady_clock::now();
-    renderer->finishUploads();
-    upload.ground_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - ground_start).count();
-  }
 
   FrameOptions options;
   options.width = size->first;

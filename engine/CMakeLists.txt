@@ -32,6 +32,8 @@ add_library(polis_engine STATIC
   modules/instanced_module.cpp
   modules/facade_module.cpp
   modules/facade_detail.cpp
+  swapchain.cpp
+  window_surface.cpp
 )
 target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_engine

@@ -1,6 +1,7 @@
 #include "engine/device.hpp"
 
 #include <cstdio>
+#include <cstring>
 #include <optional>
 #include <vector>
 
@@ -139,7 +140,21 @@ VkPhysicalDevice pickPhysicalDevice(VkInstance instance, const std::string& gpu_
   return best;
 }
 
-Device createDevice(VkPhysicalDevice physical) {
+namespace {
+
+bool deviceExtensionAvailable(VkPhysicalDevice physical, const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateDeviceExtensionProperties(physical, nullptr, &count, extensions.data()));
+  for (const VkExtensionProperties& extension : extensions)
+    if (std::strcmp(extension.extensionName, name) == 0) return true;
+  return false;
+}
+
+}  // namespace
+
+Device createDevice(VkPhysicalDevice physical, bool swapchain) {
   Device device;
   device.physical = physical;
   device.queue_family = *findQueueFamily(physical);
@@ -165,6 +180,13 @@ Device createDevice(VkPhysicalDevice physical) {
   info.pNext = &features.core;
   info.queueCreateInfoCount = 1;
   info.pQueueCreateInfos = &queue_info;
+  const char* swapchain_extension = VK_KHR_SWAPCHAIN_EXTENSION_NAME;
+  if (swapchain) {
+    ENGINE_REQUIRE(deviceExtensionAvailable(physical, swapchain_extension),
+                   "a window was asked for but the device has no VK_KHR_swapchain");
+    info.enabledExtensionCount = 1;
+    info.ppEnabledExtensionNames = &swapchain_extension;
+  }
   VK_CHECK(vkCreateDevice(physical, &info, nullptr, &device.device));
   vkGetDeviceQueue(device.device, device.queue_family, 0, &device.queue);
   return device;

@@ -28,8 +28,9 @@ VkPhysicalDevice pickPhysicalDevice(VkInstance instance, const std::string& gpu_
 
 // Enables pipelineStatisticsQuery, multiDrawIndirect, fragmentStoresAndAtomics,
 // drawIndirectCount, timelineSemaphore, synchronization2 and dynamicRendering;
-// pickPhysicalDevice guarantees they exist.
-Device createDevice(VkPhysicalDevice physical);
+// pickPhysicalDevice guarantees they exist. `swapchain` also enables VK_KHR_swapchain for a
+// window sink (aborts with a message when the device lacks it); headless devices leave it off.
+Device createDevice(VkPhysicalDevice physical, bool swapchain = false);
 void destroyDevice(Device& device);
 
 }  // namespace polis

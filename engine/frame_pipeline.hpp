@@ -25,6 +25,8 @@ class FramePipeline {
 
   // For creating modules; valid as long as this pipeline.
   GpuContext& gpuContext() { return gpu_; }
+  // The targets of the last render() (empty before the first).
+  const RenderTargets& targets() const { return targets_; }
 
   // Modules draw in the order added (opaque modules: nearer-first order saves work without a
   // prepass). No frame is in flight between render() calls, so replacing them is safe.

@@ -22,6 +22,16 @@ bool layerAvailable(const char* name) {
   return false;
 }
 
+bool instanceExtensionAvailable(const char* name) {
+  uint32_t count = 0;
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, nullptr));
+  std::vector<VkExtensionProperties> extensions(count);
+  VK_CHECK(vkEnumerateInstanceExtensionProperties(nullptr, &count, extensions.data()));
+  for (const VkExtensionProperties& extension : extensions)
+    if (std::strcmp(extension.extensionName, name) == 0) return true;
+  return false;
+}
+
 // Driver (not validation) messages about valid input, matched narrowly so that everything else
 // still counts:
 // - Mesa 22.3's SPIR-V parser warns on `invariant gl_Position` (glslang decorates the
@@ -70,7 +80,8 @@ bool validationWanted(bool requested) {
   return requested || (env && std::strcmp(env, "1") == 0);
 }
 
-Instance createInstance(bool validate, std::atomic<uint32_t>* message_count) {
+Instance createInstance(bool validate, std::atomic<uint32_t>* message_count,
+                        const std::vector<std::string>& window_extensions) {
   uint32_t api_version = 0;
   VK_CHECK(vkEnumerateInstanceVersion(&api_version));
   ENGINE_REQUIRE(api_version >= VK_API_VERSION_1_3, "the Vulkan loader is older than 1.3");
@@ -102,6 +113,13 @@ Instance createInstance(bool validate, std::atomic<uint32_t>* message_count) {
     layers.push_back(kValidationLayer);
     extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     info.pNext = &features;
+  }
+  for (const std::string& name : window_extensions) {
+    if (!instanceExtensionAvailable(name.c_str()))
+      ENGINE_FATAL(("the window system needs instance extension " + name +
+                    ", which the Vulkan loader does not offer")
+                       .c_str());
+    extensions.push_back(name.c_str());
   }
   info.enabledLayerCount = static_cast<uint32_t>(layers.size());
   info.ppEnabledLayerNames = layers.data();

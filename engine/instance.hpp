@@ -5,6 +5,8 @@
 
 #include <atomic>
 #include <cstdint>
+#include <string>
+#include <vector>
 
 namespace polis {
 
@@ -20,8 +22,10 @@ bool validationWanted(bool requested);
 // Vulkan 1.3 instance, no surface extensions (headless). With `validate`, enables
 // VK_LAYER_KHRONOS_validation (aborts with a message if it is not installed) plus synchronization
 // validation, and a messenger that increments *message_count per warning/error. message_count
-// must outlive the instance.
-Instance createInstance(bool validate, std::atomic<uint32_t>* message_count);
+// must outlive the instance. `window_extensions` (a window system's surface extensions) are
+// enabled too; aborts with a message when one is missing.
+Instance createInstance(bool validate, std::atomic<uint32_t>* message_count,
+                        const std::vector<std::string>& window_extensions = {});
 void destroyInstance(Instance& instance);
 
 }  // namespace polis

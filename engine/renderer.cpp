@@ -161,6 +161,8 @@ class VulkanRenderer final : public Renderer {
   }
 
   uint32_t validationMessageCount() const override { return context_->validation_messages.load(); }
+  VulkanContext& vulkanContext() override { return *context_; }
+  const RenderTargets& renderTargets() const override { return frame_->targets(); }
 
  private:
   // The flat quad grows with the city; a replaced tile never shrinks it (its buildings are the

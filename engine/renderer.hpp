@@ -16,11 +16,16 @@
 namespace polis {
 
 struct TerrainChunk;  // city/terrain.hpp
+struct RenderTargets;  // engine/render_targets.hpp
+struct VulkanContext;  // engine/vulkan_context.hpp
 struct GroundMesh;    // city/ground_layers.hpp
 
 struct DeviceOptions {
   bool validate = false;  // enable VK_LAYER_KHRONOS_validation + debug messenger
   std::string gpu_name;   // substring of the device name; empty: discrete > integrated > CPU
+  // Instance extensions a window system needs for its surface (glfwGetRequiredInstanceExtensions);
+  // non-empty also enables VK_KHR_swapchain on the device. Empty: headless, no WSI at all.
+  std::vector<std::string> window_extensions;
 };
 
 // Camera in the local frame. heading: compass degrees (0 = looking north, 90 = east);
@@ -167,6 +172,11 @@ class Renderer {
   virtual GpuMemoryReport gpuMemory() const = 0;
   // Validation messages (warnings + errors) seen so far; tests require 0.
   virtual uint32_t validationMessageCount() const = 0;
+  // For a window sink on the same device (engine/window_surface.hpp): the Vulkan core, and the
+  // targets the last render() drew, colour left in TRANSFER_SRC_OPTIMAL; the next render()
+  // may recreate them (size change) and its first barrier waits for COPY-stage readers only.
+  virtual VulkanContext& vulkanContext() = 0;
+  virtual const RenderTargets& renderTargets() const = 0;
 };
 
 }  // namespace polis

@@ -8,9 +8,10 @@ std::unique_ptr<VulkanContext> createVulkanContext(const DeviceOptions& options,
                                                    VkDeviceSize staging_size,
                                                    VkDeviceSize staging_chunk) {
   auto context = std::make_unique<VulkanContext>();
-  context->instance =
-      createInstance(validationWanted(options.validate), &context->validation_messages);
-  context->device = createDevice(pickPhysicalDevice(context->instance.instance, options.gpu_name));
+  context->instance = createInstance(validationWanted(options.validate),
+                                     &context->validation_messages, options.window_extensions);
+  context->device = createDevice(pickPhysicalDevice(context->instance.instance, options.gpu_name),
+                                 !options.window_extensions.empty());
   context->allocator = createMemoryAllocator(context->device);
   const MemoryKindScope kind(context->allocator, MemoryKind::Staging);
   context->staging =
