@@ -68,6 +68,10 @@ class Cursor {
     return hours * 60 + minutes;
   }
   std::size_t column() const { return m_pos + 1; }
+  // Past everything up to the next ';' (left for the caller).
+  void skipRule() {
+    while (m_pos < m_text.size() && m_text[m_pos] != ';') ++m_pos;
+  }
 
  private:
   std::string_view m_text;
@@ -109,6 +113,12 @@ bool weekdays(Cursor& c, uint8_t& days) {
 bool parseRule(Cursor& c, OpeningHours& hours, std::string* error) {
   if (c.acceptWord("24/7")) {
     hours = alwaysOpen();
+    return true;
+  }
+  // Public and school holiday rules (PH off, SH 10:00-12:00) say nothing about ordinary days,
+  // which is what a frame's weekday is.
+  if (c.acceptWord("PH") || c.acceptWord("SH")) {
+    c.skipRule();
     return true;
   }
   uint8_t days = 0;

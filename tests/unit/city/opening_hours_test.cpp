@@ -56,13 +56,20 @@ TEST(OpeningHours, LaterRulesReplaceDaysAndAllDayForms) {
 
 TEST(OpeningHours, BadInputIsRejectedWithAColumn) {
   for (const char* bad : {"", "sunrise-sunset", "Mo-Fr 9-17", "Mo-Fr 09:00", "Mo-Fr 25:00-26:00",
-                          "PH off", "Jan-Mar Mo 10:00-12:00", "Mo-Fr 09:00-18:00 \"by appointment\"",
+                          "Jan-Mar Mo 10:00-12:00", "Mo-Fr 09:00-18:00 \"by appointment\"",
                           "Mo 08:00-09:00,10:00-11:00,12:00-13:00,14:00-15:00,16:00-17:00",
                           "Mo-Fr 09:61-10:00", "Mo-Fr 10:00+", ";;;", "Xx 10:00-12:00"}) {
     std::string error;
     EXPECT_FALSE(parseOpeningHours(bad, &error)) << bad;
     EXPECT_NE(error.find("column"), std::string::npos) << bad << ": " << error;
   }
+}
+
+TEST(OpeningHours, HolidayRulesAreSkipped) {
+  const auto h = parseOpeningHours("Mo-Sa 10:00-20:00; PH off; SH Mo-Fr 10:00-12:00");
+  ASSERT_TRUE(h);
+  EXPECT_TRUE(h->isOpen(2, 15.0));
+  EXPECT_FALSE(h->isOpen(6, 15.0));
 }
 
 TEST(OpeningHours, DefaultShopHours) {
