@@ -88,6 +88,7 @@ int main(int argc, char** argv) {
   addSourceOptions(*fly_cmd, fly.source);
   addDeviceOptions(*fly_cmd, fly.device);
   fly_cmd->add_option("--size", fly.size, "Window size WxH")->capture_default_str();
+  fly_cmd->add_option("--resize-to", fly.resize_to, "With --frames: resize the window to WxH halfway");
   fly_cmd->add_option("--frames", fly.frames, "Render this many frames, then exit (0: until closed)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);

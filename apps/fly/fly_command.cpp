@@ -138,6 +138,14 @@ int runFly(const FlyArgs& args) {
                  args.size.c_str());
     return kExitUnusable;
   }
+  std::optional<std::pair<uint32_t, uint32_t>> resize_to;
+  if (!args.resize_to.empty()) {
+    resize_to = parseSize(args.resize_to);
+    if (!resize_to || args.frames < 2) {
+      std::fprintf(stderr, "error: --resize-to wants WxH in [16, 16384] and --frames 2 or more\n");
+      return kExitUnusable;
+    }
+  }
   std::optional<CameraPath> path;
   if (!args.path.empty()) {
     try {
@@ -247,7 +255,12 @@ int runFly(const FlyArgs& args) {
   double fps = 0;
   auto last = Clock::now();
   int result = kExitOk;
+  const auto loop_began = Clock::now();
   for (std::size_t frame = 0; !glfwWindowShouldClose(window.window);) {
+    if (resize_to && frame == std::size_t(args.frames / 2)) {
+      glfwSetWindowSize(window.window, int(resize_to->first), int(resize_to->second));
+      resize_to.reset();
+    }
     glfwPollEvents();
     glfwGetFramebufferSize(window.window, &fb_width, &fb_height);
     if (fb_width == 0 || fb_height == 0) {  // minimised: nothing to draw, wait for the window
@@ -316,6 +329,10 @@ int runFly(const FlyArgs& args) {
       controller.update(camera, input, dt_s, ground);
     }
 
+    // A new size makes the next render() destroy its targets, which the last frame's blit may
+    // still be reading.
+    if (options.width != uint32_t(fb_width) || options.height != uint32_t(fb_height))
+      sink.waitIdle();
     options.width = uint32_t(fb_width);
     options.height = uint32_t(fb_height);
     frame_result = renderer->render(camera, options);
@@ -346,7 +363,14 @@ int runFly(const FlyArgs& args) {
       ui_state.status = message;
     }
     ++frame;
-    if (args.frames > 0 && frame >= std::size_t(args.frames)) break;
+    if (args.frames > 0 && frame >= std::size_t(args.frames)) {
+      const double seconds = std::chrono::duration<double>(Clock::now() - loop_began).count();
+      if (!args.quiet)
+        std::fprintf(stderr, "fly: %zu frames in %.2f s (%.1f ms per frame, %ux%u, on %s)\n", frame,
+                     seconds, 1000 * seconds / double(frame), options.width, options.height,
+                     renderer->deviceName().c_str());
+      break;
+    }
   }
   sink.waitIdle();
   if (recording) {

@@ -12,7 +12,9 @@ namespace polis {
 struct FlyArgs {
   SourceArgs source;
   DeviceArgs device;
-  std::string size = "1280x720";       // the window's initial size
+  std::string size = "1280x720";  // the window's initial size
+  // With frames: resize the window to WxH halfway through (tests the swapchain recreation).
+  std::string resize_to;
   int frames = 0;                      // > 0: render this many frames, then exit; 0: until closed
   std::string screenshot;              // with frames: the last frame's PNG
   std::string path;                    // camera path to play back, one pose per frame

@@ -203,4 +203,30 @@ TEST(FlyWindow, BadCameraPathIsReportedWithLineAndColumn) {
   EXPECT_NE(run.output.find(bad + ":3:"), std::string::npos) << run.output;
 }
 
+TEST(FlyWindow, ResizeRecreatesTheSwapchain) {
+  REQUIRE_XVFB();
+  const std::string shot = actual("fly_resized.png");
+  const CommandRun run =
+      fly("--scene " + scene("block") +
+          " --frames 8 --no-ui --size 160x120 --resize-to 240x200 --screenshot " + shot);
+  expectClean(run);
+  const Rgba image = readPng(shot);
+  EXPECT_EQ(image.width, 240) << run.output;
+  EXPECT_EQ(image.height, 200);
+}
+
+TEST(FlyWindow, WalkModeStandsOnTheGround) {
+  REQUIRE_XVFB();
+  const std::string recorded = actual("fly_walk.json");
+  expectClean(fly("--scene " + scene("block") +
+                  " --walk --frames 2 --no-ui --size 96x96 --record " + recorded));
+  const polis::CameraPath path = polis::loadCameraPath(recorded);
+  ASSERT_EQ(path.poses.size(), 2u);
+  // The block scene has no DEM: flat ground at 0 m, the eye 1.7 m above it, looking level.
+  for (const polis::CameraPose& pose : path.poses) {
+    EXPECT_DOUBLE_EQ(pose.camera.position.z, 1.7);
+    EXPECT_EQ(pose.camera.pitch_deg, 0);
+  }
+}
+
 }  // namespace
