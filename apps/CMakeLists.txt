@@ -23,6 +23,7 @@ add_library(polis_app STATIC
   stage_report.cpp
   tile_streamer.cpp
   tree_models.cpp
+  environment_args.cpp
   furniture_models.cpp
   grammar_command.cpp
   facade_shader.cpp

@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "apps/environment_args.hpp"
+
 namespace polis {
 
 inline constexpr int kExitOk = 0;
@@ -41,6 +43,7 @@ struct RenderArgs {
   double hour = 21.5;         // local time of day for the lit-window share (with night)
   std::string lights = "clustered";  // clustered | brute | off (engine/light_options.hpp)
   int weekday = 0;                   // 0 Monday .. 6 Sunday
+  EnvironmentArgs environment;       // --time, --tz, --weather: sun, sky and weather
   bool strict = false;
   bool quiet = false;
 };

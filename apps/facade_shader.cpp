@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <sstream>
@@ -19,6 +20,10 @@ namespace polis {
 namespace {
 
 constexpr const char* kTemplate = "runtime/facade_grammar.frag";
+constexpr const char* kProxyTemplate = "runtime/facade_proxy.frag";
+// Assets reaching less than this out of the wall (sills, frames) are left to the wall's own
+// pixels: a ray cannot see them without seeing the wall around them.
+constexpr float kProxyMinOutM = 0.15f;
 
 std::string folderOf(const std::string& path) {
   const auto slash = path.rfind('/');
@@ -98,22 +103,44 @@ std::string constants() {
   return s.str();
 }
 
-// Per asset id (0: none): LOD distance (0: absent), anchor and nominal height.
+}  // namespace
+
+FacadeProxyReach facadeProxyReach(const grammar::Library& library,
+                                  const FacadeAssetLibrary* assets) {
+  FacadeProxyReach reach;
+  for (const std::string& name : library.assets) {
+    const FacadeAsset* a = assets ? assets->find(name) : nullptr;
+    if (!a || a->mesh.bounds_max.z < kProxyMinOutM) continue;
+    reach.depth_m = std::max(reach.depth_m, a->mesh.bounds_max.z);
+    reach.lod_m = std::max(reach.lod_m, a->entry.lod_distance_m);
+  }
+  return reach;
+}
+
+namespace {
+
+// Per asset id (0: none): LOD distance (0: absent), anchor, nominal height and how far the
+// mesh reaches out of the wall; the proxy volumes' depth.
 std::string assetTables(const grammar::Library& library, const FacadeAssetLibrary* assets) {
   const std::size_t slots = library.assets.size() + 1;
-  std::ostringstream lod, anchor, nominal;
+  std::ostringstream lod, anchor, nominal, out;
   for (std::size_t id = 0; id < slots; ++id) {
     const FacadeAsset* a = id > 0 && assets ? assets->find(library.assets[id - 1]) : nullptr;
     const char* sep = id ? ", " : "";
     lod << sep << grammar::glslFloat(a ? a->entry.lod_distance_m : 0.0f);
     anchor << sep << (a ? static_cast<uint32_t>(a->entry.anchor) : 0u) << "u";
     nominal << sep << grammar::glslFloat(a ? a->entry.nominal_size_m.y : 1.0f);
+    out << sep << grammar::glslFloat(a ? std::max(a->mesh.bounds_max.z, 0.0f) : 0.0f);
   }
+  const FacadeProxyReach reach = facadeProxyReach(library, assets);
   std::ostringstream s;
   s << "const uint kAssetSlots = " << slots << "u;\n"
     << "const float kAssetLodM[" << slots << "] = float[](" << lod.str() << ");\n"
     << "const uint kAssetAnchor[" << slots << "] = uint[](" << anchor.str() << ");\n"
-    << "const float kAssetNominalH[" << slots << "] = float[](" << nominal.str() << ");\n";
+    << "const float kAssetNominalH[" << slots << "] = float[](" << nominal.str() << ");\n"
+    << "const float kAssetOutM[" << slots << "] = float[](" << out.str() << ");\n"
+    << "const float kProxyDepthM = " << grammar::glslFloat(std::max(reach.depth_m, 0.01f)) << ";\n"
+    << "const float kProxyMinOutM = " << grammar::glslFloat(kProxyMinOutM) << ";\n";
   return s.str();
 }
 
@@ -159,9 +186,10 @@ std::string flattenEmbeddedSource(const std::string& path, std::string& error) {
 }
 
 std::string composeFacadeShaderSource(const grammar::Library& library,
-                                      const FacadeAssetLibrary* assets) {
+                                      const FacadeAssetLibrary* assets, FacadeShaderKind kind) {
   std::string error;
-  std::string body = flattenEmbeddedSource(kTemplate, error);
+  std::string body =
+      flattenEmbeddedSource(kind == FacadeShaderKind::Proxy ? kProxyTemplate : kTemplate, error);
   std::ostringstream s;
   s << "#version 450\n"
     << constants() << grammarForClassTable(library) << grammar::generateGlsl(library)
@@ -176,6 +204,7 @@ FacadeShader buildFacadeShader(const grammar::Library& library,
   FacadeShader shader;
   std::string error;
   flattenEmbeddedSource(kTemplate, error);
+  flattenEmbeddedSource(kProxyTemplate, error);
   if (!error.empty()) {
     shader.error = error;
     return shader;
@@ -186,6 +215,16 @@ FacadeShader buildFacadeShader(const grammar::Library& library,
   shader.spirv = spirv.words;
   shader.error = spirv.error;
   shader.cache_hit = spirv.cache_hit;
+  shader.proxy_reach = facadeProxyReach(library, assets);
+  if (spirv.ok && shader.proxy_reach.depth_m > 0) {
+    const grammar::SpirvResult proxy = grammar::compileToSpirv(
+        composeFacadeShaderSource(library, assets, FacadeShaderKind::Proxy),
+        grammar::ShaderStage::Fragment, cache_dir);
+    shader.ok = proxy.ok;
+    shader.proxy_spirv = proxy.words;
+    shader.error = proxy.error;
+    shader.cache_hit = shader.cache_hit && proxy.cache_hit;
+  }
   shader.seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return shader;
@@ -230,6 +269,8 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
                  result.library.grammars.size(), result.library.terminals.size(),
                  shader.cache_hit ? "from cache" : "compiled", shader.seconds);
   renderer.setFacadeShader(shader.spirv);
+  renderer.setFacadeProxyShader(shader.proxy_spirv, shader.proxy_reach.depth_m,
+                                shader.proxy_reach.lod_m);
   std::vector<const FacadeAssetMesh*> meshes;
   for (const std::string& name : result.library.assets) {
     const FacadeAsset* a = assets.find(name);

@@ -12,15 +12,32 @@
 
 namespace polis {
 
+enum class FacadeShaderKind {
+  Color,  // runtime/facade_grammar.frag: the walls' colour pass
+  Proxy,  // runtime/facade_proxy.frag: detail requests from the proxy volumes
+};
+
 // The complete GLSL source (with #version): constants, generated grammars, the template.
 // `assets`: the detail meshes by name (LOD distance, anchor); nullptr or a missing asset: its
 // terminals are shaded flat and never ask for a mesh.
 std::string composeFacadeShaderSource(const grammar::Library& library,
-                                      const FacadeAssetLibrary* assets = nullptr);
+                                      const FacadeAssetLibrary* assets = nullptr,
+                                      FacadeShaderKind kind = FacadeShaderKind::Color);
+
+// How far the library's protruding assets (balconies, cornices) reach out of the wall, and the
+// farthest of their LOD distances: the proxy volumes' size. Zero depth: nothing protrudes.
+struct FacadeProxyReach {
+  float depth_m = 0;
+  float lod_m = 0;
+};
+FacadeProxyReach facadeProxyReach(const grammar::Library& library,
+                                  const FacadeAssetLibrary* assets);
 
 struct FacadeShader {
   bool ok = false;
   std::vector<uint32_t> spirv;
+  std::vector<uint32_t> proxy_spirv;  // empty when nothing protrudes
+  FacadeProxyReach proxy_reach;
   std::string error;  // glslang's log or a missing embedded source
   bool cache_hit = false;
   double seconds = 0;

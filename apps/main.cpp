@@ -64,6 +64,17 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 6));
   render_cmd->add_flag("--flat-facades", render.flat_facades,
                        "Walls in their colour without facade grammars (comparison mode)");
+  render_cmd->add_option("--time", render.environment.time,
+                         "Local date and time YYYY-MM-DDTHH:MM[:SS]: the real sun, moon and sky at the "
+                         "scene origin (sets --hour and the night lighting)");
+  render_cmd->add_option("--tz", render.environment.tz,
+                         "Time zone of --time: IANA name (Europe/Berlin) or offset (+02:00)")
+      ->capture_default_str();
+  render_cmd->add_option("--weather", render.environment.weather,
+                         "live (Open-Meteo, cached 30 min), sunny, cloudy, overcast, rain, fog, snow");
+  render_cmd->add_option("--weather-url", render.environment.weather_url,
+                         "Weather service base URL for --weather live (default $POLIS_WEATHER_URL, "
+                         "else Open-Meteo)");
   render_cmd->add_flag("--strict", render.strict, "Exit 1 when any warning was reported");
   render_cmd->add_flag("--quiet", render.quiet, "Only errors on stderr");
 

@@ -55,6 +55,12 @@ int runRender(const RenderArgs& args) {
     std::fprintf(stderr, "error: --size '%s' is not WxH with both in [16, 16384]\n", args.size.c_str());
     return kExitUnusable;
   }
+  std::string environment_error;
+  const auto environment = parseEnvironmentArgs(args.environment, environment_error);
+  if (!environment) {
+    std::fprintf(stderr, "error: %s\n", environment_error.c_str());
+    return kExitUnusable;
+  }
   // The device first, so building geometry streams into device buffers while the rest of the
   // city is still being generated.
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
@@ -77,6 +83,9 @@ int runRender(const RenderArgs& args) {
   options.local_hour = static_cast<float>(args.hour);
   options.weekday = args.weekday;
   parseLightMode(args.lights, options.lights);  // CLI11 checked the value
+  const std::string sky = applyEnvironment(*environment, session->frame->origin(), options,
+                                           session->diagnostics, &options.weekday);
+  if (!sky.empty() && !args.quiet) std::fprintf(stderr, "%s\n", sky.c_str());
   FrameResult frame = renderer->render(*camera, options);
 
   stampAttribution(frame.rgba, frame.width, frame.height, kOsmAttribution);

@@ -32,12 +32,15 @@ add_library(polis_engine STATIC
   modules/instanced_module.cpp
   modules/facade_module.cpp
   modules/facade_detail.cpp
+  atmosphere_uniforms.cpp
+  modules/uniform_block.cpp
+  modules/sky_module.cpp
   swapchain.cpp
   window_surface.cpp
 )
 target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_engine
-  PUBLIC polis_city Vulkan::Vulkan glm::glm
+  PUBLIC polis_city polis_environment Vulkan::Vulkan glm::glm
   PRIVATE polis_shaders)
 # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};` (sType set, the rest zero) is the idiom for
 # Vulkan structs; -Wextra's missing-field-initializers would flag every one of them.

@@ -10,6 +10,7 @@
 #include "engine/camera.hpp"
 #include "engine/cluster_math.hpp"
 #include "engine/device.hpp"
+#include "engine/atmosphere_uniforms.hpp"
 #include "engine/scene_look.hpp"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
@@ -48,13 +49,15 @@ gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& o
       glm::vec4(glm::mix(kAmbientGround, glm::vec3(0.012f, 0.010f, 0.010f), night), 0.0f);
   uniforms.haze_colour =
       glm::vec4(glm::mix(kSkyColour, glm::vec3(0.010f, 0.014f, 0.030f), night), kHazePerMetre);
-  uniforms.viewport = glm::vec4(float(options.width), float(options.height),
   setClusterUniforms(uniforms, camera, aspect, options.clusters);
+  uniforms.viewport = glm::vec4(float(options.width), float(options.height),
                                 1.0f / float(options.width), 1.0f / float(options.height));
   uniforms.flags =
       glm::uvec4((options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u) |
                      (options.facade_terminal_ids ? gpu::kFrameFlagFacadeTerminals : 0u),
                  glm::floatBitsToUint(options.local_hour), glm::floatBitsToUint(night), 0);
+  uniforms.weather = glm::vec4(0, 0, 0, 1);
+  if (options.atmosphere) applyAtmosphere(uniforms, frameAtmosphere(camera, *options.atmosphere));
   return uniforms;
 }
 
@@ -65,19 +68,19 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
       gpu_{device, allocator, staging, VK_NULL_HANDLE, VK_NULL_HANDLE, kColorFormat, kDepthFormat} {
   VkDevice vk = device.device;
 
+  // The light bindings serve the cluster build (compute) and every colour shader.
+  constexpr VkShaderStageFlags kLightStages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
   const VkDescriptorSetLayoutBinding bindings[] = {
       {gpu::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
        VK_SHADER_STAGE_VERTEX_BIT | kLightStages, nullptr},
-  // The light bindings serve the cluster build (compute) and every colour shader.
-  constexpr VkShaderStageFlags kLightStages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
       {gpu::kFrameCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
        VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-  };
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 5;
       {gpu::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
       {gpu::kClusterCountsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
       {gpu::kClusterIndicesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
+  };
+  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  set_info.bindingCount = 5;
   set_info.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(vk, &set_info, nullptr, &frame_set_layout_));
 
@@ -124,11 +127,11 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
   writes[1].pBufferInfo = &counters_info;
   vkUpdateDescriptorSets(vk, 2, writes, 0, nullptr);
+  lights_ = std::make_unique<LightClusters>(device, allocator_, frame_layout_);
+  lights_->updateDescriptors(frame_set_, true);
 
   VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
-  lights_ = std::make_unique<LightClusters>(device, allocator_, frame_layout_);
-  lights_->updateDescriptors(frame_set_, true);
   command_pool.queueFamilyIndex = device.queue_family;
   VK_CHECK(vkCreateCommandPool(vk, &command_pool, nullptr, &command_pool_));
   VkCommandBufferAllocateInfo command_buffer{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
@@ -157,10 +160,10 @@ FramePipeline::~FramePipeline() {
   // Frames are synchronous; uploads for modules may still be in flight.
   waitStaging(staging_, flushStaging(staging_));
   modules_.clear();
+  lights_.reset();
   destroyRenderTargets(allocator_, targets_);
   destroyTimestampQueries(vk, timestamps_);
   destroyStatisticsQueries(vk, statistics_);
-  lights_.reset();
   vkDestroyPipeline(vk, query_anchor_pipeline_, nullptr);
   vkDestroyFence(vk, fence_, nullptr);
   vkDestroyCommandPool(vk, command_pool_, nullptr);
@@ -257,9 +260,6 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   FrameContext frame{command_buffer, uniforms, camera, options, &culling_};
   for (auto& module : modules_) module->prepare(frame);
 
-  if (options.pipeline_statistics) {
-    vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-    // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
   // Light lists for this view before any colour shader reads them; brute force and off read
   // no lists, so they skip the pass.
   if (options.lights == LightMode::Clustered) {
@@ -268,6 +268,9 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
     endTimestamp(command_buffer, timestamps_, clusters_slot);
   }
 
+  if (options.pipeline_statistics) {
+    vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+    // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
     recordMemoryDependency(
         command_buffer, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
         VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -342,10 +345,10 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
     const VkBufferCopy region{0, 0, sizeof(gpu::FrameCounters)};
     vkCmdCopyBuffer(command_buffer, counters_.buffer, counters_readback_.buffer, 1, &region);
   }
+  if (options.read_clusters) lights_->recordReadback(command_buffer);
   recordReadback(command_buffer, targets_);  // ends with copy -> host, covering the counters too
   endTimestamp(command_buffer, timestamps_, total);
 }
-  if (options.read_clusters) lights_->recordReadback(command_buffer);
 
 FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& options) {
   ENGINE_REQUIRE(options.width >= 1 && options.height >= 1 && options.width <= kMaxExtent &&
@@ -403,11 +406,11 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
       uint64_t(std::count_if(depth, depth + pixels, [](float d) { return d != kDepthClear; }));
 
   result.culling = culling_;
+  result.lights_on = lights_on;
+  if (options.read_clusters && options.lights == LightMode::Clustered) result.clusters = lights_->readback();
   result.timings = readTimestamps(vk, timestamps_);
   // "total" was begun first but reads best last: depth, color, total.
   if (!result.timings.empty())
-  result.lights_on = lights_on;
-  if (options.read_clusters && options.lights == LightMode::Clustered) result.clusters = lights_->readback();
     std::rotate(result.timings.begin(), result.timings.begin() + 1, result.timings.end());
 
   if (options.pipeline_statistics) {
@@ -418,6 +421,8 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
     const auto* counters = static_cast<const gpu::FrameCounters*>(counters_readback_.data);
     result.color_shaded_fragments = counters->shaded_fragments;
     result.facade_evaluations = counters->facade_evaluations;
+    result.facade_proxy_fragments = counters->proxy_fragments;
+    result.facade_proxy_evaluations = counters->proxy_evaluations;
   }
   return result;
 }

@@ -35,11 +35,11 @@ class FramePipeline {
   // when there is none; a null `module` removes it.
   void replaceModule(std::string_view name, std::unique_ptr<RenderModule> module);
   void clearModules();
-
-  // Waits on the GPU for every upload staged so far, then renders. width/height in [1, 16384].
   // Local lights (engine/light_clusters.hpp): the city's, switched per frame, and extras
   // always on.
   LightClusters& lights() { return *lights_; }
+
+  // Waits on the GPU for every upload staged so far, then renders. width/height in [1, 16384].
   FrameResult render(const Camera& camera, const FrameOptions& options);
 
  private:
@@ -73,9 +73,9 @@ class FramePipeline {
   VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
 
   std::vector<std::unique_ptr<RenderModule>> modules_;
+  std::unique_ptr<LightClusters> lights_;
 };
 
-  std::unique_ptr<LightClusters> lights_;
 // The uniforms for a camera and options (sun normalised, default look from scene_look.hpp).
 gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& options);
 

@@ -15,6 +15,9 @@ VkShaderModule createShaderModule(VkDevice device, std::string_view name);
 struct GraphicsPipelineDesc {
   VkShaderModule vertex = VK_NULL_HANDLE;
   VkShaderModule fragment = VK_NULL_HANDLE;  // VK_NULL_HANDLE: depth only, no fragment shader
+  // Constants of the vertex shader fixed at pipeline creation (nullptr: none); must outlive the
+  // call. Unlike push constants they leave the pipeline layout, and so set compatibility, alone.
+  const VkSpecializationInfo* vertex_specialization = nullptr;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VertexInput vertex_input;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
@@ -24,6 +27,10 @@ struct GraphicsPipelineDesc {
   VkFormat depth_format = VK_FORMAT_UNDEFINED;
   VkCompareOp depth_compare = VK_COMPARE_OP_GREATER;  // reversed-Z: nearer is greater
   bool depth_write = true;
+  // false: the colour attachment is left alone (shaders that only write storage buffers).
+  bool color_write = true;
+  // Premultiplied-style "over" blending (src alpha, 1 - src alpha): rain, particles.
+  bool alpha_blend = false;
   // Depth bias enabled, its factors dynamic: set with vkCmdSetDepthBias before each draw.
   // Positive factors move geometry towards the camera (reversed-Z).
   bool depth_bias = false;

@@ -13,6 +13,7 @@
 #include "engine/staging.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/sky_module.hpp"
 #include "engine/modules/facade_module.hpp"
 #include "engine/modules/instanced_module.hpp"
 #include "engine/modules/static_mesh_module.hpp"
@@ -27,7 +28,11 @@ class VulkanRenderer final : public Renderer {
   explicit VulkanRenderer(const DeviceOptions& options)
       : context_(createVulkanContext(options)),
         frame_(std::make_unique<FramePipeline>(context_->device, context_->allocator,
-                                               context_->staging)) {}
+                                               context_->staging)) {
+    // Both draw nothing unless a frame brings FrameOptions::atmosphere.
+    frame_->addModule(createSkyModule(frame_->gpuContext()));
+    frame_->addModule(createPrecipitationModule(frame_->gpuContext()));
+  }
 
   ~VulkanRenderer() override {
     // Modules and targets first: their memory goes back to the allocator the context destroys.
@@ -37,16 +42,16 @@ class VulkanRenderer final : public Renderer {
 
   std::string deviceName() const override { return context_->device.properties.deviceName; }
 
-  void finishUploads() override { waitStaging(context_->staging, flushStaging(context_->staging)); }
-
-  // Modules by name, each in its place: buildings before the ground (without a prepass they
-  // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
-  void setCity(const CityMesh& mesh) override {
   void setLights(const LightSet& lights, std::span<const LightSource> extra) override {
     frame_->lights().setLights(lights);
     frame_->lights().setExtraLights(extra);
   }
 
+  void finishUploads() override { waitStaging(context_->staging, flushStaging(context_->staging)); }
+
+  // Modules by name, each in its place: buildings before the ground (without a prepass they
+  // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
+  void setCity(const CityMesh& mesh) override {
     beginCity();
     appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
   }
@@ -58,6 +63,7 @@ class VulkanRenderer final : public Renderer {
     auto facades = createFacadeModule(frame_->gpuContext());
     facades_ = facades.get();
     if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_);
+    facades_->setProxyShader(proxy_spirv_, proxy_depth_m_, proxy_lod_m_);
     applyFacadeAssets();
     frame_->replaceModule("facades", std::move(facades));
     city_min_ = glm::vec3(std::numeric_limits<float>::max());
@@ -116,6 +122,14 @@ class VulkanRenderer final : public Renderer {
     std::vector<const FacadeAssetMesh*> meshes;
     for (const FacadeAssetMesh& m : facade_assets_) meshes.push_back(m.indices.empty() ? nullptr : &m);
     facades_->setDetailAssets(meshes);
+  }
+
+  void setFacadeProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
+                            float lod_m) override {
+    proxy_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
+    proxy_depth_m_ = depth_m;
+    proxy_lod_m_ = lod_m;
+    if (facades_) facades_->setProxyShader(proxy_spirv_, depth_m, lod_m);
   }
 
   void setFacadeShader(std::span<const uint32_t> fragment_spirv) override {
@@ -195,6 +209,8 @@ class VulkanRenderer final : public Renderer {
   StaticMeshModule* buildings_ = nullptr;  // owned by frame_
   FacadeModule* facades_ = nullptr;        // owned by frame_
   std::vector<uint32_t> facade_spirv_;     // empty: flat walls
+  std::vector<uint32_t> proxy_spirv_;      // empty: no detail proxy volumes
+  float proxy_depth_m_ = 0, proxy_lod_m_ = 0;
   std::vector<FacadeAssetMesh> facade_assets_;  // by asset id - 1; empty mesh: absent
   bool ground_stale_ = false;
   bool has_terrain_ = false;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <glm/vec3.hpp>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -11,6 +12,7 @@
 #include "city/city_mesh.hpp"
 #include "city/light_sources.hpp"
 #include "engine/light_options.hpp"
+#include "environment/atmosphere.hpp"
 #include "importers/facade_assets.hpp"
 
 namespace polis {
@@ -46,6 +48,9 @@ struct FrameOptions {
   // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
   // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
   bool facade_terminal_ids = false;
+  // Grammar facades with detail meshes: proxy volumes also ask for protruding detail whose wall
+  // is not on screen (silhouettes, the image's edge). false: only visible wall pixels ask.
+  bool facade_detail_proxies = true;
   // 0 day .. 1 night: dims the sun, the sky and the ambient light and lights windows (the
   // share lit follows local_hour: rising through the evening, thinning after midnight).
   float night = 0;
@@ -56,6 +61,11 @@ struct FrameOptions {
   ClusterGrid clusters;
   bool read_clusters = false;  // FrameResult::clusters: the build pass's lists (clustered only)
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
+  // Sun, moon and weather (apps/environment_args.hpp): when set, the light, ambient and haze
+  // come from it pre-exposed (sun_direction and the night dimming above are ignored for
+  // lighting; night and local_hour still light the windows), and the sky pass draws the sky,
+  // clouds and rain. Unset: the fixed daylight look of scene_look.hpp and a flat sky colour.
+  std::optional<AtmosphereState> atmosphere;
 };
 
 struct PassTiming {
@@ -84,6 +94,10 @@ struct FrameResult {
   // When pipeline_statistics: grammar evaluations in the colour pass (flat walls: wall pixels).
   uint64_t facade_evaluations = 0;
   uint32_t facade_detail_instances = 0;  // detail meshes drawn (one per visible asset cell)
+  // When pipeline_statistics: the detail proxy volumes' fragments and grammar evaluations,
+  // the extra shading that conservative detail visibility costs.
+  uint64_t facade_proxy_fragments = 0;
+  uint64_t facade_proxy_evaluations = 0;
   std::vector<CullCount> culling;  // per module that culls, in module order
   uint32_t lights_on = 0;          // local lights switched on and shaded this frame
   ClusterReadback clusters;        // when read_clusters
@@ -152,6 +166,11 @@ class Renderer {
   // shaders/shared/facade_inputs.glsl (a compiled grammar library, see apps/facade_shader).
   // Empty: flat walls in their colour. Kept across beginCity(); takes effect at once.
   virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv) = 0;
+  // Proxy volumes for detail that protrudes (see engine/modules/facade_module.hpp): a fragment
+  // shader composed with the colour shader's grammars, the slab depth and the farthest LOD
+  // distance of a protruding asset. Empty: none. Kept across beginCity().
+  virtual void setFacadeProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
+                                    float lod_m) = 0;
   // Detail meshes the grammar shader instances over visible cells: assets[i] is the library's
   // asset id i + 1, nullptr when absent. Copied; kept across beginCity().
   virtual void setFacadeAssets(std::span<const FacadeAssetMesh* const> assets) = 0;

@@ -15,7 +15,8 @@
 
 namespace polis {
 
-static_assert(sizeof(gpu::FrameUniforms) == 304, "FrameUniforms: std140 size changed, update GLSL");
+static_assert(sizeof(gpu::FrameUniforms) == 320, "FrameUniforms: std140 size changed, update GLSL");
+static_assert(offsetof(gpu::FrameUniforms, weather) == 304);
 static_assert(offsetof(gpu::FrameUniforms, view_proj) == 0);
 static_assert(offsetof(gpu::FrameUniforms, camera_position) == 64);
 static_assert(offsetof(gpu::FrameUniforms, sun_direction) == 80);

@@ -1,7 +1,8 @@
 #version 450
 // Facade detail meshes over the cells the colour pass found visible. Positions: asset x across
 // the cell, y up it (scaled per instance), z metres out of the wall. Depth is flattened onto the
-// wall plane along the view ray and ordered by z (facade_detail.h), so recessed parts pass the
+// wall plane along the view ray and ordered by z (facade_detail.h; protruding parts never lie
+// behind their true depth), so recessed parts pass the
 // depth test where their own wall is the visible surface and nowhere else matters: fragments
 // whose ray enters the wall outside the cell are discarded in the fragment shaders.
 #extension GL_GOOGLE_include_directive : require
@@ -39,6 +40,16 @@ void main() {
   vec3 on_wall = eye + ray * s;
   vec4 clip = frame.view_proj * vec4(on_wall, 1.0);
   clip.z *= 1.0 + kDetailDepthBase + kDetailDepthPerMetre * in_position.z;
+  if (in_position.z > 0.0) {
+    // Protruding parts keep at least their true depth: at a silhouette the ray misses the wall
+    // and the plane's depth beyond its edge would hide the part behind whatever stands there.
+    // The nearer of the two is monotonic in z along any ray, so the order stays exact.
+    vec4 true_clip = frame.view_proj * vec4(world, 1.0);
+    bool eye_in_front = dot(eye - in_origin.xyz, n) > 0.0;
+    float flattened = s >= 1.0 && eye_in_front ? clip.z / clip.w : 0.0;
+    true_clip.z = max(true_clip.z / true_clip.w, flattened) * true_clip.w;
+    clip = true_clip;
+  }
   gl_Position = clip;
   out_world_position = world;
   // Normals under the cell's non-uniform scale: the inverse transpose, then renormalised.

@@ -13,6 +13,12 @@ namespace polis {
 namespace {
 
 constexpr uint32_t kVerticesPerWall = 6;
+constexpr uint32_t kVerticesPerProxy = 30;  // five faces of the slab in front of the wall
+
+struct ProxyParameters {
+  float depth_m;
+  float lod_m;
+};
 
 VertexInput facadeVertexInput() {
   VertexInput input;
@@ -58,6 +64,7 @@ class FacadeModuleImpl final : public FacadeModule {
     for (Piece& piece : pieces_) destroyBuffer(gpu_.allocator, piece.instances);
     for (Piece& piece : retired_) destroyBuffer(gpu_.allocator, piece.instances);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    if (proxy_pipeline_) vkDestroyPipeline(gpu_.device.device, proxy_pipeline_, nullptr);
     vkDestroyPipelineLayout(gpu_.device.device, layout_, nullptr);
   }
 
@@ -90,6 +97,7 @@ class FacadeModuleImpl final : public FacadeModule {
   // A frame has waited for the uploads staged before it: most retired buffers can go.
   void prepare(FrameContext& frame) override {
     collectRetired();
+    proxies_this_frame_ = frame.options.facade_detail_proxies;
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
   }
 
@@ -143,10 +151,47 @@ class FacadeModuleImpl final : public FacadeModule {
     grammar_ = !fragment_spirv.empty();
   }
 
+  void setProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
+                      float lod_m) override {
+    VkDevice device = gpu_.device.device;
+    if (proxy_pipeline_) vkDestroyPipeline(device, proxy_pipeline_, nullptr);
+    proxy_pipeline_ = VK_NULL_HANDLE;
+    proxy_ = {depth_m, lod_m};
+    if (fragment_spirv.empty() || depth_m <= 0 || lod_m <= 0) return;
+    GraphicsPipelineDesc desc;
+    desc.vertex = createShaderModule(device, "facade_proxy.vert");
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = fragment_spirv.size_bytes();
+    info.pCode = fragment_spirv.data();
+    VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &desc.fragment));
+    const VkSpecializationMapEntry entries[] = {
+        {0, offsetof(ProxyParameters, depth_m), sizeof(float)},
+        {1, offsetof(ProxyParameters, lod_m), sizeof(float)}};
+    const VkSpecializationInfo specialization{2, entries, sizeof(ProxyParameters), &proxy_};
+    desc.vertex_specialization = &specialization;
+    desc.layout = layout_;
+    desc.vertex_input = facadeVertexInput();
+    desc.color_format = gpu_.color_format;
+    desc.depth_format = gpu_.depth_format;
+    // Entry points nothing opaque hides: the prepass depth, tested, never written.
+    desc.depth_compare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+    desc.depth_write = false;
+    desc.color_write = false;
+    proxy_pipeline_ = createGraphicsPipeline(device, desc);
+    vkDestroyShaderModule(device, desc.vertex, nullptr);
+    vkDestroyShaderModule(device, desc.fragment, nullptr);
+  }
+
   uint64_t facadeCount() const override { return count_; }
 
   void depth(PassContext& pass) override { draw(pass, false); }
-  void color(PassContext& pass) override { draw(pass, true); }
+  void color(PassContext& pass) override {
+    draw(pass, true);
+    // Only over a finished prepass: without one, depth is still being written by the modules.
+    if (pass.kind == PassKind::ColorAfterPrepass && proxies_this_frame_ && proxy_pipeline_ &&
+        drawsDetail())
+      drawProxies(pass);
+  }
 
  private:
   void rebuildPipelines(std::span<const uint32_t> fragment_spirv) {
@@ -184,8 +229,23 @@ class FacadeModuleImpl final : public FacadeModule {
     }
   }
 
+  void drawProxies(PassContext& pass) {
+    if (pieces_.empty()) return;
+    vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, proxy_pipeline_);
+    detail_->bindForColor(pass.command_buffer, layout_);
+    for (const Piece& piece : pieces_) {
+      const VkDeviceSize offset = 0;
+      vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
+                             &offset);
+      vkCmdDraw(pass.command_buffer, kVerticesPerProxy, piece.count, 0, 0);
+    }
+  }
+
   GpuContext& gpu_;
   std::unique_ptr<FacadeDetail> detail_;
+  VkPipeline proxy_pipeline_ = VK_NULL_HANDLE;
+  ProxyParameters proxy_{0, 0};
+  bool proxies_this_frame_ = true;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   bool grammar_ = false;  // the colour shader is a grammar's (it writes detail requests)
   PassPipelines pipelines_;

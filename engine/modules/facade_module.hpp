@@ -29,6 +29,11 @@ class FacadeModule : public RenderModule {
   // Replaces the colour shader: SPIR-V of a fragment shader with facade_inputs.glsl's inputs
   // and the frame set's layout. An empty span restores the flat shader.
   virtual void setColorShader(std::span<const uint32_t> fragment_spirv) = 0;
+  // Proxy volumes for protruding detail (shaders/facade_proxy.vert + a fragment shader composed
+  // like the colour shader, runtime/facade_proxy.frag): the slab `depth_m` out of each wall
+  // within `lod_m` of the eye. An empty span: none (detail only where its wall is visible).
+  virtual void setProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
+                              float lod_m) = 0;
   virtual uint64_t facadeCount() const = 0;
   // Detail meshes for the grammar's assets: assets[i] is asset id i + 1; nullptr: absent.
   virtual void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) = 0;

@@ -22,4 +22,13 @@ void countFacadeEvaluation() {
   if ((frame.flags.x & kFrameFlagCountFragments) != 0u) atomicAdd(counters.facade_evaluations, 1u);
 }
 
+// The proxy volumes' work is counted apart: it is the extra shading conservative detail costs.
+void countProxyFragment() {
+  if ((frame.flags.x & kFrameFlagCountFragments) != 0u) atomicAdd(counters.proxy_fragments, 1u);
+}
+
+void countProxyEvaluation() {
+  if ((frame.flags.x & kFrameFlagCountFragments) != 0u) atomicAdd(counters.proxy_evaluations, 1u);
+}
+
 #endif

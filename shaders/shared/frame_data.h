@@ -34,6 +34,9 @@ struct FrameUniforms {
                          // w: depth slices per unit of ln(distance / near)
   uvec4 clusters;        // x, y: screen tiles; z: depth slices; w: max lights per cluster
   uvec4 lights;          // x: lights in the buffer; y: kLightMode*; z, w unused
+  // Weather for surface shading (environment/weather.hpp): x wetness 0..1, y rain 0..1,
+  // z snow 0..1, w the exposure the colours above were multiplied by (1 without atmosphere).
+  vec4 weather;
 };
 
 // Written by the colour pass, read back per frame (std430).
@@ -42,8 +45,9 @@ struct FrameCounters {
   // Grammar facades: evaluations of the facade grammar; flat walls: wall fragments shaded
   // (the visible wall pixels), so the two modes measured alike give evaluations per pixel.
   uint facade_evaluations;
-  uint unused1;
-  uint unused2;
+  // Detail proxy volumes (facade_proxy.frag): fragments that ran, grammar evaluations they made.
+  uint proxy_fragments;
+  uint proxy_evaluations;
 };
 
 POLIS_GPU_END

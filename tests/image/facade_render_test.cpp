@@ -45,7 +45,7 @@ struct FacadeRender {
 };
 
 FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
-                    float hour = 12) {
+                    float hour = 12, bool proxies = true) {
   FacadeRender r;
   int exit_code = 0;
   const SourceArgs source{.scene = facadeScene(), .view = view};
@@ -66,6 +66,7 @@ FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
   options.facade_terminal_ids = terminal_ids;
   options.night = night;
   options.local_hour = hour;
+  options.facade_detail_proxies = proxies;
   r.frame = renderer->render(r.camera, options);
   r.validation_messages = renderer->validationMessageCount();
   return r;
@@ -190,7 +191,9 @@ TEST(FacadeImage, DoorsStandAtTheOsmEntrances) {
 }
 
 // The colour pass asks for one detail mesh per visible cell with an asset, no more: the set of
-// cells the CPU evaluator finds under the pixels (within each asset's LOD distance).
+// cells the CPU evaluator finds under the pixels (within each asset's LOD distance). Proxy
+// volumes, which add protruding detail whose wall is off screen, are off here
+// (facade_proxy_test.cpp covers them).
 TEST(FacadeImage, DetailRequestsMatchTheVisibleAssetCells) {
   const grammar::Library library = loadShippedLibrary();
   Diagnostics diagnostics;
@@ -198,7 +201,7 @@ TEST(FacadeImage, DetailRequestsMatchTheVisibleAssetCells) {
       fs::path(POLIS_SOURCE_DIR) / "assets" / "facade" / "catalogue.toml", diagnostics);
   ASSERT_EQ(diagnostics.count(), 0u);
   for (const std::string view : {"near", "shop"}) {
-    FacadeRender r = render(view, false);
+    FacadeRender r = render(view, false, 0, 12, false);
     ASSERT_TRUE(r.session);
     ASSERT_EQ(r.validation_messages, 0u);
     const CityMesh& mesh = r.session->city.mesh;
