@@ -1,5 +1,7 @@
 #include "apps/fly/fly_command.hpp"
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -114,6 +116,30 @@ bool writeScreenshot(const std::string& file, PresentResult& image, bool credit_
             std::to_string(image.height) + ", from the window) - " + kOsmAttribution;
   return true;
 }
+
+// Frames per second over the last frames' wall-clock intervals (the first interval, from
+// before the loop, is left out).
+class FrameRate {
+ public:
+  void add(double dt_s) {
+    if (!started_) {
+      started_ = true;
+      return;
+    }
+    intervals_[next_++ % intervals_.size()] = dt_s;
+    count_ = std::min(count_ + 1, intervals_.size());
+  }
+  double fps() const {
+    double sum = 0;
+    for (std::size_t i = 0; i < count_; ++i) sum += intervals_[i];
+    return sum > 0 ? double(count_) / sum : 0;
+  }
+
+ private:
+  std::array<double, 30> intervals_{};
+  std::size_t next_ = 0, count_ = 0;
+  bool started_ = false;
+};
 
 struct GlfwLibrary {
   bool ok = glfwInit() == GLFW_TRUE;
@@ -252,7 +278,7 @@ int runFly(const FlyArgs& args) {
   ui_state.view_names = &view_names;
   FrameResult frame_result;
   int screenshots = 0;
-  double fps = 0;
+  FrameRate frame_rate;
   auto last = Clock::now();
   int result = kExitOk;
   const auto loop_began = Clock::now();
@@ -271,7 +297,7 @@ int runFly(const FlyArgs& args) {
     const auto now = Clock::now();
     const double dt_s = std::chrono::duration<double>(now - last).count();
     last = now;
-    if (dt_s > 0) fps = fps == 0 ? 1.0 / dt_s : 0.9 * fps + 0.1 / dt_s;
+    frame_rate.add(dt_s);
 
     events.ui_wants_keyboard = ui_visible && ui->wantsKeyboard();
     events.ui_wants_mouse = ui_visible && ui->wantsMouse();
@@ -298,7 +324,7 @@ int runFly(const FlyArgs& args) {
       ui_state.speed_mps = &controller.speed();
       ui_state.recording = recording.has_value();
       if (!status.empty()) ui_state.status = status;
-      ui_state.fps = fps;
+      ui_state.fps = frame_rate.fps();
       ui_state.last_frame = frame_result.timings.empty() ? nullptr : &frame_result;
       ui_state.camera = camera;
       ui_state.view_clicked = -1;
@@ -318,7 +344,8 @@ int runFly(const FlyArgs& args) {
     const FlyMode wanted_mode = ui_state.walk ? FlyMode::Walk : FlyMode::BirdsEye;
     if (wanted_mode != controller.mode) controller.setMode(wanted_mode, camera, ground);
 
-    if (path) {
+    // Scripted runs hold the last pose; interactive ones hand the camera back when it ends.
+    if (path && (args.frames > 0 || frame < path->poses.size())) {
       camera = path->cameraAt(frame);  // by frame number: the same frames at any speed
     } else {
       if (view >= 0 && std::size_t(view) < view_cameras.size()) {

@@ -128,7 +128,8 @@ void FlyUi::build(FlyUiState& state) {
       drawEnvironment(state);
     if (ImGui::CollapsingHeader("Navigation", ImGuiTreeNodeFlags_DefaultOpen))
       drawNavigation(state);
-    ImGui::TextUnformatted("F12 screenshot  R record  Tab walk/fly  H hide");
+    ImGui::TextUnformatted("F12 screenshot   R record path");
+    ImGui::TextUnformatted("Tab walk/fly   H hide   Esc quit");
     if (!state.status.empty()) ImGui::TextWrapped("%s", state.status.c_str());
     ImGui::PopItemWidth();
   }
