@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "apps/data_paths.hpp"
+#include "city/shop_icon_atlas.hpp"
 #include "engine/renderer.hpp"
 #include "grammar/diagnostics.hpp"
 #include "grammar/glsl_codegen.hpp"
@@ -96,6 +97,12 @@ std::string constants() {
   // kTerminalFlag* come with the generated grammar code.
   const auto shops = grammar::shopKinds();
   u("kShopKindCount", static_cast<uint32_t>(shops.size()));
+  u("kShopIconColumns", kShopIconAtlasColumns);
+  u("kShopIconRows", kShopIconAtlasRows);
+  s << "const uint kShopIcon[" << shops.size() << "] = uint[](";
+  for (std::size_t i = 0; i < shops.size(); ++i)
+    s << (i ? ", " : "") << static_cast<uint32_t>(shops[i].icon) << "u";
+  s << ");\n";
   s << "const vec3 kShopSignColour[" << shops.size() << "] = vec3[](";
   for (std::size_t i = 0; i < shops.size(); ++i)
     s << (i ? ", " : "") << linearGlsl(shops[i].sign_srgb);

@@ -32,6 +32,7 @@ add_library(polis_engine STATIC
   modules/instanced_module.cpp
   modules/facade_module.cpp
   modules/facade_detail.cpp
+  modules/facade_textures.cpp
   atmosphere_uniforms.cpp
   modules/uniform_block.cpp
   modules/sky_module.cpp

@@ -124,6 +124,10 @@ class VulkanRenderer final : public Renderer {
     facades_->setDetailAssets(meshes);
   }
 
+  std::vector<uint8_t> bakedFacadeAsset(uint32_t id) override {
+    return facades_ ? facades_->bakedDetailAsset(id) : std::vector<uint8_t>{};
+  }
+
   void setFacadeProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
                             float lod_m) override {
     proxy_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());

@@ -174,6 +174,10 @@ class Renderer {
   // Detail meshes the grammar shader instances over visible cells: assets[i] is the library's
   // asset id i + 1, nullptr when absent. Copied; kept across beginCity().
   virtual void setFacadeAssets(std::span<const FacadeAssetMesh* const> assets) = 0;
+  // The far LOD the renderer baked from asset id (1-based) at setFacadeAssets: kDetailBakeSize^2
+  // RGBA8 texels, coverage of frames, wood, stone and metal (facade_textures.hpp). Empty
+  // before a city exists. For tests.
+  virtual std::vector<uint8_t> bakedFacadeAsset(uint32_t id) = 0;
   // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
   // Uploads like setCity; may be called before or after it.
   virtual void setGround(const GroundScene& ground) = 0;

@@ -69,9 +69,45 @@ void computeBarrier(VkCommandBuffer command_buffer) {
                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
+// Set 1 of the facade colour pipelines: the request buffers, the baked far LOD, the icons.
+VkDescriptorSetLayout detailColorSetLayout(VkDevice device) {
+  const VkDescriptorSetLayoutBinding bindings[] = {
+      {gpu::kDetailHashBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
+       nullptr},
+      {gpu::kDetailRequestsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {gpu::kDetailBakeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {gpu::kDetailIconsBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
+  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+  info.bindingCount = 4;
+  info.pBindings = bindings;
+  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
+  return layout;
+}
+
+void writeSamplers(VkDevice device, VkDescriptorSet set, const FacadeTextures& textures) {
+  const VkDescriptorImageInfo images[] = {
+      {textures.sampler(), textures.bakeView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL},
+      {textures.sampler(), textures.iconView(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL}};
+  VkWriteDescriptorSet writes[2]{};
+  for (uint32_t i = 0; i < 2; ++i) {
+    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    writes[i].dstSet = set;
+    writes[i].dstBinding = i == 0 ? gpu::kDetailBakeBinding : gpu::kDetailIconsBinding;
+    writes[i].descriptorCount = 1;
+    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    writes[i].pImageInfo = &images[i];
+  }
+  vkUpdateDescriptorSets(device, 2, writes, 0, nullptr);
+}
+
 }  // namespace
 
-FacadeDetail::FacadeDetail(GpuContext& gpu) : gpu_(gpu) {
+FacadeDetail::FacadeDetail(GpuContext& gpu)
+    : gpu_(gpu), textures_(std::make_unique<FacadeTextures>(gpu)) {
   VkDevice device = gpu.device.device;
   MemoryAllocator& a = gpu.allocator;
   hash_ = storage(a, gpu::kDetailHashSlots * 4, 0);
@@ -87,13 +123,14 @@ FacadeDetail::FacadeDetail(GpuContext& gpu) : gpu_(gpu) {
                            MemoryUsage::Readback);
   std::memset(readback_.data, 0, sizeof(gpu::DetailRequestHeader));
 
-  color_set_layout_ = storageSetLayout(device, 2, VK_SHADER_STAGE_FRAGMENT_BIT);
+  color_set_layout_ = detailColorSetLayout(device);
   compact_set_layout_ = storageSetLayout(device, 5, VK_SHADER_STAGE_COMPUTE_BIT);
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7};
+  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
+                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
   VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool.maxSets = 2;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
+  pool.poolSizeCount = 2;
+  pool.pPoolSizes = sizes;
   VK_CHECK(vkCreateDescriptorPool(device, &pool, nullptr, &pool_));
   const VkDescriptorSetLayout layouts[] = {color_set_layout_, compact_set_layout_};
   VkDescriptorSet sets[2];
@@ -106,6 +143,7 @@ FacadeDetail::FacadeDetail(GpuContext& gpu) : gpu_(gpu) {
   compact_set_ = sets[1];
   const Buffer* color_buffers[] = {&hash_, &requests_};
   writeSet(device, color_set_, color_buffers);
+  writeSamplers(device, color_set_, *textures_);
   const Buffer* compact_buffers[] = {&requests_, &asset_draws_, &commands_, &counters_, &instances_};
   writeSet(device, compact_set_, compact_buffers);
   createPipelines();
@@ -191,7 +229,10 @@ void FacadeDetail::setAssets(std::span<const FacadeAssetMesh* const> assets) {
     vertices.insert(vertices.end(), assets[i]->vertices.begin(), assets[i]->vertices.end());
     indices.insert(indices.end(), assets[i]->indices.begin(), assets[i]->indices.end());
   }
-  if (indices.empty()) return;
+  if (indices.empty()) {
+    textures_->bake(VK_NULL_HANDLE, VK_NULL_HANDLE, {});  // no asset: no far LOD either
+    return;
+  }
   asset_count_ = uint32_t(count);
   vertices_ = createBuffer(gpu_.allocator, vertices.size() * sizeof(FacadeAssetVertex),
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -204,6 +245,9 @@ void FacadeDetail::setAssets(std::span<const FacadeAssetMesh* const> assets) {
   stageBufferUpload(gpu_.staging, indices_.buffer, 0, indices.data(), indices.size() * 4);
   stageBufferUpload(gpu_.staging, asset_draws_.buffer, 0, draws.data(),
                     draws.size() * sizeof(gpu::DetailAssetDraw));
+  // The bake reads the meshes just staged: start-up work, so waiting for them is fine.
+  waitStaging(gpu_.staging, flushStaging(gpu_.staging));
+  textures_->bake(vertices_.buffer, indices_.buffer, draws);
 }
 
 void FacadeDetail::clearRequests(VkCommandBuffer command_buffer) {

@@ -9,8 +9,10 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <vector>
 
 #include "engine/render_module.hpp"
+#include "engine/modules/facade_textures.hpp"
 #include "engine/resources.hpp"
 #include "importers/facade_assets.hpp"
 
@@ -36,11 +38,14 @@ class FacadeDetail {
   void draw(VkCommandBuffer command_buffer);                          // in the detail pass
   // Instances the last rendered frame asked for (read back with the frame).
   uint32_t lastRequestCount() const;
+  // The far LOD baked from asset `id` (facade_textures.hpp), mip 0 as RGBA8.
+  std::vector<uint8_t> bakedAsset(uint32_t id) { return textures_->readBake(id); }
 
  private:
   void createPipelines();
 
   GpuContext& gpu_;
+  std::unique_ptr<FacadeTextures> textures_;
   VkDescriptorSetLayout color_set_layout_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout compact_set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout compact_layout_ = VK_NULL_HANDLE;

@@ -111,6 +111,7 @@ class FacadeModuleImpl final : public FacadeModule {
   void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) override {
     detail_->setAssets(assets);
   }
+  std::vector<uint8_t> bakedDetailAsset(uint32_t id) override { return detail_->bakedAsset(id); }
   uint32_t lastDetailInstances() const override {
     return drawsDetail() ? std::min(detail_->lastRequestCount(), gpu::kDetailMaxInstances) : 0;
   }

@@ -39,6 +39,8 @@ class FacadeModule : public RenderModule {
   virtual void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) = 0;
   // Detail instances the last frame asked for (0 without grammar shader or assets).
   virtual uint32_t lastDetailInstances() const = 0;
+  // The far LOD baked from asset `id` (engine/modules/facade_textures.hpp), mip 0 as RGBA8.
+  virtual std::vector<uint8_t> bakedDetailAsset(uint32_t id) = 0;
 };
 
 // gpu must outlive the module.

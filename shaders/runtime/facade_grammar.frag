@@ -62,6 +62,7 @@ void main() {
   }
   requestDetail(hit);
   SurfacePoint s = facadeSurface(hit, io_facade_uv, eye_f, sun_f);
+  FacadeHit front = hit;  // the cell the wall point is in: its asset, if any
   if (s.rescan) {
     // The ray reached the back of the recess: the terminal there may differ (glass inside a
     // frame), so the grammar runs once more at that point.
@@ -76,5 +77,6 @@ void main() {
   setFacadeSurface(light_surface);
   vec3 colour = shadeFacadeTerminal(hit, s, world_normal, io_world_position, to_eye);
   if (light_surface == kMaterialGlass) colour += localLightsHazed(vec3(0.0), world_normal, io_world_position);
+  colour = withBakedDetail(colour, front, io_facade_uv, n, io_world_position);
   out_colour = vec4(colour, 1.0);
 }

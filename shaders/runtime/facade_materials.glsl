@@ -6,6 +6,7 @@
 
 #include "shared/lighting.glsl"
 #include "shared/window_light.glsl"
+#include "runtime/facade_textures.glsl"
 
 struct SurfacePoint {
   vec2 uv;          // facade metres of the point the eye sees (moved into the recess)
@@ -155,13 +156,16 @@ vec3 terminalColour(uint terminal) {
   return kTerminalColour[terminal];
 }
 
-// Shop sign: its colour with a row of light "letters", different per building.
-vec3 signAlbedo(vec3 colour, vec2 local) {
+// Shop sign: its colour, the shop kind's icon at the left end and a row of light "letters"
+// after it, different per building.
+vec3 signAlbedo(vec3 colour, vec2 local, vec2 size) {
+  float icon = signIcon(local, size);
+  float text_start = size.x >= size.y * 2.0 ? (kSignIconPadM * 2.0 + size.y) / size.x : 0.12;
   float row = step(0.3, local.y) * step(local.y, 0.7);
   float glyph = step(0.35, hash12(vec2(floor(local.x * 14.0), float(io_ids.y & 1023u))));
   float gap = step(0.15, fract(local.x * 14.0));
-  float inset = step(0.12, local.x) * step(local.x, 0.88);
-  return mix(colour, vec3(0.92), row * glyph * gap * inset);
+  float inset = step(text_start, local.x) * step(local.x, 0.88);
+  return mix(mix(colour, vec3(0.92), row * glyph * gap * inset), vec3(0.95), icon);
 }
 
 vec3 shadeFacadeTerminal(FacadeHit hit, SurfacePoint s, vec3 world_normal, vec3 world_position,
@@ -185,7 +189,7 @@ vec3 shadeFacadeTerminal(FacadeHit hit, SurfacePoint s, vec3 world_normal, vec3 
                     windowEmission(cellLight(terminal, hit.cell_key));
     return applyHaze(mix(interior, skyRadiance(r) * s.ao, fresnel * 0.9 + 0.06), world_position);
   }
-  vec3 albedo = material == kMaterialSign ? signAlbedo(colour, hit.local)
+  vec3 albedo = material == kMaterialSign ? signAlbedo(colour, hit.local, hit.cell_size)
                                           : materialAlbedo(material, colour, s.uv);
   return shadeDaylightOccluded(albedo, world_normal, world_position, s.sun, s.ao);
 }

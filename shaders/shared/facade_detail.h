@@ -12,6 +12,14 @@ POLIS_GPU_BEGIN
 POLIS_CONSTANT(uint, kDetailSet, 1)
 POLIS_CONSTANT(uint, kDetailHashBinding, 0)      // uint slots[kDetailHashSlots]
 POLIS_CONSTANT(uint, kDetailRequestsBinding, 1)  // DetailRequestHeader + DetailInstance[]
+POLIS_CONSTANT(uint, kDetailBakeBinding, 2)      // sampler2DArray: far LOD of each asset
+POLIS_CONSTANT(uint, kDetailIconsBinding, 3)     // sampler2D: shop sign icons
+
+// Baked far LOD (engine/modules/facade_textures.hpp): texels per side and mip levels, and the
+// coverage channels by material group.
+POLIS_CONSTANT(uint, kDetailBakeSize, 128)
+POLIS_CONSTANT(uint, kDetailBakeMips, 8)
+// r: frames (light paint); g: wood and doors; b: stone (sills, cornices); a: metal (railings).
 
 // Open addressing with a handful of probes: twice the instances keeps probe chains short.
 POLIS_CONSTANT(uint, kDetailHashSlots, 131072)

@@ -28,7 +28,7 @@ gtest_discover_tests(test_image_tile_stream PROPERTIES LABELS "image" DISCOVERY_
 
 # Grammar facades: GPU terminals equal the CPU evaluator's per pixel, doors at OSM entrances,
 # goldens near and far.
-add_executable(test_image_facades facade_render_test.cpp facade_proxy_test.cpp golden.cpp)
+add_executable(test_image_facades facade_render_test.cpp facade_proxy_test.cpp facade_bake_test.cpp golden.cpp)
 target_link_libraries(test_image_facades PRIVATE polis_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_image_facades PRIVATE
   POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"

@@ -266,6 +266,19 @@ TEST(FacadeImage, LibraryGrammarsFar) { expectFacadeGolden("facades_far", "far")
 TEST(FacadeImage, ApartmentsNear) { expectFacadeGolden("facades_near", "near"); }
 TEST(FacadeImage, ShopFrontNear) { expectFacadeGolden("facades_shop", "shop"); }
 TEST(FacadeImage, ApartmentsAtNight) { expectFacadeGolden("facades_night", "near", 1.0f, 21.5f); }
+// Every library grammar near, with its detail meshes: office, industrial, garage, plain brick,
+// church (residential and commercial above).
+TEST(FacadeImage, OfficeNear) { expectFacadeGolden("facades_office", "office"); }
+TEST(FacadeImage, IndustrialNear) { expectFacadeGolden("facades_industrial", "industrial"); }
+TEST(FacadeImage, GarageNear) { expectFacadeGolden("facades_garage", "garage"); }
+TEST(FacadeImage, PlainBrickNear) { expectFacadeGolden("facades_plain", "plain"); }
+TEST(FacadeImage, ChurchNear) { expectFacadeGolden("facades_church", "church"); }
+// Beyond the assets' LOD distances: the baked far LOD on the flat pass, no meshes.
+TEST(FacadeImage, LibraryGrammarsDistantBaked) {
+  expectFacadeGolden("facades_distant", "distant");
+  const FacadeRender r = render("distant", false);
+  EXPECT_EQ(r.frame.facade_detail_instances, 0u);
+}
 
 }  // namespace
 }  // namespace polis
