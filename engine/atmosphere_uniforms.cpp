@@ -6,6 +6,8 @@
 #include <glm/matrix.hpp>
 
 #include "engine/camera.hpp"
+#include "engine/modules/ground_module.hpp"
+#include "engine/scene_look.hpp"
 
 namespace polis {
 namespace {
@@ -59,6 +61,7 @@ gpu::SkyUniforms makeSkyUniforms(const AtmosphereLook& look, const glm::mat4& vi
   u.haze = glm::vec4(look.haze_colour, 0.0f);
   u.precipitation = glm::vec4(look.weather.rain_intensity, look.weather.snow_intensity, 0.0f,
                               look.weather.wetness);
+  u.ground = glm::vec4(kGroundAlbedo, kGroundZ);
   return u;
 }
 

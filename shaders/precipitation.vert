@@ -45,12 +45,15 @@ void main() {
   vec2 screen_dir = bottom.xy / max(bottom.w, 1e-3) - top.xy / max(top.w, 1e-3);
   if (snow || length(screen_dir) < 1e-5) screen_dir = vec2(0.0, 1.0);
   vec2 across = normalize(vec2(-screen_dir.y, screen_dir.x)) * frame.viewport.zw;
-  float width_px = snow ? max(1.2, 0.05 * frame.viewport.y / max(clip.w, 0.5)) : 0.8;
+  // Flakes grow with nearness only up to a few pixels: one passing the lens would fill the view.
+  float width_px = snow ? clamp(0.012 * frame.viewport.y / max(clip.w, 0.5), 1.0, 3.0) : 0.8;
   clip.xy += across * c.x * width_px * clip.w;
   if (snow) clip.xy += vec2(0.0, c.y - 0.5) * width_px * 2.0 * frame.viewport.w * clip.w;
   // Streaks behind the camera or right at it are dropped (w <= near).
   if (top.w < 0.5 || bottom.w < 0.5) clip = vec4(0.0, 0.0, -1.0, 1.0);
   gl_Position = clip;
   out_streak = c;
-  out_fade = clamp(1.0 - length(p - camera) / (0.6 * kBoxM), 0.0, 1.0);
+  // Thinner with distance, and gone right at the camera (no streak across the whole image).
+  float distance_m = length(p - camera);
+  out_fade = clamp(1.0 - distance_m / (0.6 * kBoxM), 0.0, 1.0) * smoothstep(1.0, 2.5, distance_m);
 }

@@ -64,8 +64,23 @@ float fbm(vec2 p) {
   return sum / 0.96875;
 }
 
+// Below the horizon the sky pass sees past the ground quad's far edge: the ground goes on there,
+// lit like ground.frag's and hazed by distance, so it meets the quad without a seam and reaches
+// the haze colour only at the horizon itself, where the sky above starts from it.
+vec3 groundBeyond(vec3 d) {
+  float height_m = max(frame.camera_position.z - sky.ground.w, 0.1);
+  float distance_m = height_m / max(-d.z, 1e-6);
+  vec3 albedo = sky.ground.rgb * mix(1.0, 0.6, sky.precipitation.w);  // wet_surface.glsl
+  vec3 lit = albedo * (frame.sun_colour.rgb * max(frame.sun_direction.z, 0.0) + frame.sky_colour.rgb);
+  return mix(lit, frame.haze_colour.rgb, 1.0 - exp(-distance_m * frame.haze_colour.w));
+}
+
 void main() {
   vec3 d = normalize(in_ray);
+  if (d.z < 0.0) {
+    out_colour = vec4(groundBeyond(d), 1.0);
+    return;
+  }
   vec3 colour = clearSky(d);
 
   // Discs: the sun limb-darkened, the moon lit by the sun (its phase) on a sphere.
@@ -90,7 +105,9 @@ void main() {
     vec2 p = frame.camera_position.xy + d.xy / max(d.z, 0.02) * kCloudHeightM +
              kWindMPerS * sky.cloud_dark.w;
     float n = fbm(p / 2200.0);
-    float density = smoothstep(1.0 - cover - 0.12, 1.0 - cover + 0.28, n) * smoothstep(0.0, 0.06, d.z);
+    // Fog hides the cloud layer above it.
+    float density = smoothstep(1.0 - cover - 0.12, 1.0 - cover + 0.28, n) * smoothstep(0.0, 0.06, d.z) *
+                    (1.0 - 0.85 * sky.night_sky.w);
     float thickness = clamp(cover * 0.7 + (n - 0.5) * 0.8, 0.0, 1.0);
     vec3 cloud = mix(sky.cloud_lit.rgb, sky.cloud_dark.rgb, thickness);
     // Thin edges towards the sun glow (forward scattering).

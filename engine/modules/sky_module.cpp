@@ -11,9 +11,10 @@
 namespace polis {
 namespace {
 
-static_assert(sizeof(gpu::SkyUniforms) == 64 + 17 * 16, "SkyUniforms: std140 size, update sky_data.h");
+static_assert(sizeof(gpu::SkyUniforms) == 64 + 18 * 16, "SkyUniforms: std140 size, update sky_data.h");
 static_assert(offsetof(gpu::SkyUniforms, perez) == 64);
 static_assert(offsetof(gpu::SkyUniforms, precipitation) == 64 + 16 * 16);
+static_assert(offsetof(gpu::SkyUniforms, ground) == 64 + 17 * 16);
 
 // Streaks at full intensity within kPrecipitationBoxM of the camera (precipitation.vert): dense
 // enough to read as rain at street level, cheap enough for lavapipe (6 vertices each).

@@ -154,8 +154,13 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
   return albedo * (frame.sun_colour.rgb * lambert + ambient);
 }
 
+#include "wet_surface.glsl"
+
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
+  if (frame.weather.x > 0.0)
+    return shadeWetDaylight(albedo, normal, world_position, sun_visibility, ambient_occlusion,
+                            min(frame.weather.x, 1.0));
   vec3 lit = litDaylight(albedo, normal, sun_visibility, ambient_occlusion) +
              localLights(albedo, normal, world_position);
   return applyHaze(lit, world_position);

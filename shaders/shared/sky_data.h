@@ -27,6 +27,7 @@ struct SkyUniforms {
   vec4 cloud_dark;         // rgb: thick cloud base; w: time in seconds
   vec4 haze;               // rgb: the frame's haze colour; w: unused
   vec4 precipitation;      // x: rain 0..1, y: snow 0..1, z: streaks drawn, w: wetness
+  vec4 ground;             // rgb: the ground's albedo; w: its height, metres (ground_module)
 };
 
 POLIS_GPU_END
