@@ -5,6 +5,7 @@ add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
   facade_attributes.cpp
+  window_lights.cpp
   height_estimator.cpp
   roof_inference.cpp
   footprint.cpp
@@ -25,6 +26,7 @@ add_library(polis_city STATIC
   light_sources.cpp
   street_lamps.cpp
   shop_lights.cpp
+  tile_file.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)

@@ -14,6 +14,7 @@
 #include "apps/facade_shader.hpp"
 #include "apps/image_output.hpp"
 #include "apps/session.hpp"
+#include "city/window_lights.hpp"
 #include "engine/camera.hpp"
 #include "grammar/evaluator.hpp"
 #include "grammar/library.hpp"
@@ -249,6 +250,63 @@ TEST(FacadeImage, WindowsLightUpThroughTheEvening) {
   EXPECT_EQ(d, 0u);
   EXPECT_GT(e, 50u);
   EXPECT_GT(l, e + e / 2);
+}
+
+// The lit windows the CPU lists as light candidates are ones the image shows lit: pixels inside
+// each visible lit cell of the street at 21:30 (a CPU ray cast confirms the wall is in front).
+TEST(FacadeImage, LitWindowCandidatesAreTheWindowsTheImageShowsLit) {
+  const grammar::Library library = loadShippedLibrary();
+  const FacadeRender r = render("near", false, 1.0f, 21.5f);
+  ASSERT_TRUE(r.session);
+  ASSERT_EQ(r.validation_messages, 0u);
+  const CityMesh& mesh = r.session->city.mesh;
+  const auto lit = litWindows(library, mesh.facades, 1.0f, 21.5f);
+  ASSERT_FALSE(lit.empty());
+  const glm::dmat4 vp = viewProjection(r.camera, double(kWidth) / kHeight);
+  auto warm = [&](uint32_t x, uint32_t y) {
+    const uint8_t* p = &r.frame.rgba[(size_t(y) * kWidth + x) * 4];
+    return p[0] > 170 && p[1] > 120 && p[0] > p[2] + 40;
+  };
+  // Warm pixels in the middle of a cell's projection (frames and mullions cover its edges).
+  auto warmPixelsIn = [&](const WindowLightCandidate& w, int& pixels_in_view) {
+    const FacadeFrame& f = mesh.facades[w.facade];
+    const glm::dvec3 along(f.direction, 0.0);
+    int warm_count = 0;
+    pixels_in_view = 0;
+    for (int iy = -3; iy <= 3; ++iy)
+      for (int ix = -3; ix <= 3; ++ix) {
+        const double sx = ix * 0.1, sy = iy * 0.1;
+        const glm::dvec3 p = glm::dvec3(w.position) + along * (sx * w.size_m.x) +
+                             glm::dvec3(0, 0, sy * w.size_m.y);
+        const glm::dvec4 clip = vp * glm::dvec4(p, 1.0);
+        if (clip.w <= 0) continue;
+        const double x = (clip.x / clip.w * 0.5 + 0.5) * kWidth, y = (clip.y / clip.w * 0.5 + 0.5) * kHeight;
+        if (x < 0 || y < 0 || x >= kWidth || y >= kHeight) continue;
+        const auto seen = wallAtPixel(mesh, r.camera, uint32_t(x), uint32_t(y));
+        if (!seen || seen->frame != &f) continue;  // another wall is in front
+        ++pixels_in_view;
+        warm_count += warm(uint32_t(x), uint32_t(y));
+      }
+    return warm_count;
+  };
+  std::size_t lit_seen = 0, lit_shown = 0;
+  for (const WindowLightCandidate& w : lit) {
+    if (w.light == WindowLight::Office) continue;  // cool light: not "warm" by the test's rule
+    const FacadeFrame& f = mesh.facades[w.facade];
+    if (glm::dot(glm::dvec3(f.normal), r.camera.position - glm::dvec3(w.position)) <= 0) continue;
+    int in_view = 0;
+    const int warm_count = warmPixelsIn(w, in_view);
+    if (in_view < 40) continue;  // mostly off screen
+    ++lit_seen;
+    lit_shown += warm_count * 2 > in_view;
+  }
+  std::printf("lit window candidates: %zu; %zu of %zu warm ones in view show lit\n", lit.size(),
+              lit_shown, lit_seen);
+  ASSERT_GT(lit_seen, 8u);
+  EXPECT_GE(double(lit_shown), 0.9 * double(lit_seen));
+  // By day there are none, and the late evening has more than the afternoon.
+  EXPECT_TRUE(litWindows(library, mesh.facades, 0.0f, 21.5f).empty());
+  EXPECT_LT(litWindows(library, mesh.facades, 1.0f, 17.0f).size(), lit.size());
 }
 
 void expectFacadeGolden(const std::string& name, const std::string& view, float night = 0,
