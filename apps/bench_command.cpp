@@ -29,6 +29,8 @@ struct ModeResult {
   uint64_t covered_pixels = 0;
   uint64_t facade_evaluations = 0;  // grammar evaluations (flat mode: visible wall pixels)
   uint32_t detail_instances = 0;    // facade detail meshes drawn
+  uint64_t proxy_fragments = 0;     // detail proxy volumes: fragments and grammar evaluations
+  uint64_t proxy_evaluations = 0;
 };
 
 ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
@@ -47,6 +49,8 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.covered_pixels = stats.covered_pixels;
   result.facade_evaluations = stats.facade_evaluations;
   result.detail_instances = stats.facade_detail_instances;
+  result.proxy_fragments = stats.facade_proxy_fragments;
+  result.proxy_evaluations = stats.facade_proxy_evaluations;
   return result;
 }
 
@@ -58,6 +62,8 @@ nlohmann::json toJson(const ModeResult& r) {
   j["covered_pixels"] = r.covered_pixels;
   j["facade_evaluations"] = r.facade_evaluations;
   j["facade_detail_instances"] = r.detail_instances;
+  j["facade_proxy_fragments"] = r.proxy_fragments;
+  j["facade_proxy_evaluations"] = r.proxy_evaluations;
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
@@ -217,9 +223,14 @@ int runBench(const BenchArgs& args) {
       if (!camera) return kExitUnusable;
       cameras.emplace_back(name, *camera);
     }
-    std::vector<ModeResult> grammar_modes, flat_modes;
+    std::vector<ModeResult> grammar_modes, no_proxy_modes, flat_modes;
     for (const auto& [name, camera] : cameras)
       grammar_modes.push_back(measure(*renderer, camera, options, args.frames));
+    // What conservative detail visibility costs: the same views without the proxy volumes.
+    FrameOptions no_proxies = options;
+    no_proxies.facade_detail_proxies = false;
+    for (const auto& [name, camera] : cameras)
+      no_proxy_modes.push_back(measure(*renderer, camera, no_proxies, args.frames));
     renderer->setFacadeShader({});
     for (const auto& [name, camera] : cameras)
       flat_modes.push_back(measure(*renderer, camera, options, args.frames));
@@ -227,6 +238,9 @@ int runBench(const BenchArgs& args) {
       const std::string& name = cameras[v].first;
       const ModeResult& grammar_mode = grammar_modes[v];
       const ModeResult& flat_mode = flat_modes[v];
+      const ModeResult& no_proxy_mode = no_proxy_modes[v];
+      const double color_no_proxy =
+          no_proxy_mode.pass_ms.count("color") ? no_proxy_mode.pass_ms.at("color") : 0;
       const double color_grammar = grammar_mode.pass_ms.count("color") ? grammar_mode.pass_ms.at("color") : 0;
       const double color_flat = flat_mode.pass_ms.count("color") ? flat_mode.pass_ms.at("color") : 0;
       const double per_pixel = flat_mode.facade_evaluations
@@ -240,7 +254,23 @@ int runBench(const BenchArgs& args) {
           {"grammar_evaluations", grammar_mode.facade_evaluations},
           {"evaluations_per_wall_pixel", per_pixel},
           {"detail_instances", grammar_mode.detail_instances},
-          {"asset_cells_city", budget.asset_cells}};
+          {"asset_cells_city", budget.asset_cells},
+          {"without_proxies", toJson(no_proxy_mode)},
+          {"proxy_color_ratio", color_no_proxy > 0 ? color_grammar / color_no_proxy : 0},
+          {"proxy_evaluations_per_wall_evaluation",
+           grammar_mode.facade_evaluations
+               ? double(grammar_mode.proxy_evaluations) / grammar_mode.facade_evaluations
+               : 0}};
+      std::fprintf(stderr,
+                   "view %-9s detail proxies: %llu fragments, %llu evaluations (%.1f%% of the "
+                   "walls'), %u vs %u detail meshes, color %.2f vs %.2f ms without\n",
+                   name.c_str(), static_cast<unsigned long long>(grammar_mode.proxy_fragments),
+                   static_cast<unsigned long long>(grammar_mode.proxy_evaluations),
+                   grammar_mode.facade_evaluations
+                       ? 100.0 * grammar_mode.proxy_evaluations / grammar_mode.facade_evaluations
+                       : 0.0,
+                   grammar_mode.detail_instances, no_proxy_mode.detail_instances, color_grammar,
+                   color_no_proxy);
       std::fprintf(stderr,
                    "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx); %llu "
                    "evaluations for %llu visible wall pixels (%.2f each); %u detail meshes drawn "
