@@ -23,8 +23,9 @@ struct Expected {
   double azimuth_deg, elevation_deg;
 };
 
-// NOAA Solar Calculator (gml.noaa.gov/grad/solcalc; its spreadsheet's Meeus formulas with its
-// refraction correction) for Aachen, 50.7753 N 6.0839 E.
+// Reference values for Aachen (50.7753 N 6.0839 E) computed from the formulas of NOAA's
+// published solar calculation spreadsheet (gml.noaa.gov/grad/solcalc/calcdetails.html: Meeus's
+// algorithms with its atmospheric refraction correction), not read off the web calculator.
 TEST(Celestial, SunMatchesNoaaForAachen) {
   const Expected cases[] = {
       {"2024-06-21T11:30Z", 1718969400, 176.215, 62.631},

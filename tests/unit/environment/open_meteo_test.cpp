@@ -2,12 +2,6 @@
 // answer, a malformed one, an error status, or never answers; and the cache around it.
 #include "environment/open_meteo.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -16,8 +10,12 @@
 #include <sstream>
 #include <thread>
 
+#include "../../support/replay_server.hpp"
+
 namespace polis {
 namespace {
+
+using test::ReplayServer;
 
 std::string readFixture(const std::string& name) {
   std::ifstream in(std::string(POLIS_TEST_DATA_DIR) + "/weather/" + name);
@@ -25,72 +23,6 @@ std::string readFixture(const std::string& name) {
   s << in.rdbuf();
   return s.str();
 }
-
-// One-thread HTTP/1.0 server: answers every request with `status` and `body`, or with nothing
-// when `hang` (the connection stays open until the server stops).
-class ReplayServer {
- public:
-  ReplayServer(int status, std::string body, bool hang = false)
-      : status_(status), body_(std::move(body)), hang_(hang) {
-    listener_ = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in address{};
-    address.sin_family = AF_INET;
-    address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    address.sin_port = 0;  // ephemeral
-    if (bind(listener_, reinterpret_cast<sockaddr*>(&address), sizeof address) != 0 ||
-        listen(listener_, 8) != 0)
-      throw std::runtime_error("test server: cannot listen on 127.0.0.1");
-    socklen_t length = sizeof address;
-    getsockname(listener_, reinterpret_cast<sockaddr*>(&address), &length);
-    port_ = ntohs(address.sin_port);
-    thread_ = std::thread([this] { serve(); });
-  }
-  ~ReplayServer() {
-    stop_ = true;
-    thread_.join();
-    close(listener_);
-  }
-  std::string url() const { return "http://127.0.0.1:" + std::to_string(port_) + "/v1/forecast"; }
-  int requests() const { return requests_; }
-  std::string lastRequestLine() const { return last_line_; }
-
- private:
-  void serve() {
-    while (!stop_) {
-      pollfd p{listener_, POLLIN, 0};
-      if (poll(&p, 1, 20) <= 0) continue;
-      const int client = accept(listener_, nullptr, nullptr);
-      if (client < 0) continue;
-      std::string request;
-      char buffer[2048];
-      while (request.find("\r\n\r\n") == std::string::npos) {
-        const ssize_t n = recv(client, buffer, sizeof buffer, 0);
-        if (n <= 0) break;
-        request.append(buffer, size_t(n));
-      }
-      ++requests_;
-      last_line_ = request.substr(0, request.find("\r\n"));
-      if (hang_) {
-        while (!stop_) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-      } else {
-        const std::string response = "HTTP/1.0 " + std::to_string(status_) + " X\r\nContent-Type: application/json\r\nContent-Length: " +
-                                     std::to_string(body_.size()) + "\r\n\r\n" + body_;
-        send(client, response.data(), response.size(), MSG_NOSIGNAL);
-      }
-      close(client);
-    }
-  }
-
-  int status_;
-  std::string body_;
-  bool hang_;
-  int listener_ = -1;
-  uint16_t port_ = 0;
-  std::atomic<bool> stop_{false};
-  std::atomic<int> requests_{0};
-  std::string last_line_;
-  std::thread thread_;
-};
 
 class OpenMeteoTest : public ::testing::Test {
  protected:
