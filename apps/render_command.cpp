@@ -28,7 +28,8 @@ void printTimings(const FrameResult& frame) {
   std::fprintf(stderr, "\n");
   std::fprintf(stderr, "lights: %u on\n", frame.lights_on);
   for (const auto& c : frame.culling)
-    std::fprintf(stderr, "culling: %s drawn %u of %u\n", c.name.c_str(), c.drawn, c.total);
+    std::fprintf(stderr, "culling: %s drawn %u of %u (by level %u/%u/%u)\n", c.name.c_str(),
+                 c.drawn, c.total, c.drawn_per_level[0], c.drawn_per_level[1], c.drawn_per_level[2]);
 }
 
 bool writeTimingsJson(const std::string& file, const FrameResult& frame, const std::string& view,
@@ -79,6 +80,8 @@ int runRender(const RenderArgs& args) {
   options.width = size->first;
   options.height = size->second;
   options.prepass = !args.no_prepass;
+  options.cull = !args.no_cull;
+  options.lod = !args.no_lod;
   options.night = args.night ? 1.0f : 0.0f;
   options.local_hour = static_cast<float>(args.hour);
   options.weekday = args.weekday;

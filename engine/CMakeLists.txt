@@ -25,9 +25,12 @@ add_library(polis_engine STATIC
   renderer.cpp
   modules/mesh_buffers.cpp
   modules/static_mesh_module.cpp
+  modules/culled_ranges.cpp
   modules/ground_module.cpp
   modules/terrain_module.cpp
   frustum.cpp
+  gpu_cull.cpp
+  mesh_lod.cpp
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
   modules/facade_module.cpp
@@ -46,3 +49,8 @@ target_link_libraries(polis_engine
 # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};` (sType set, the rest zero) is the idiom for
 # Vulkan structs; -Wextra's missing-field-initializers would flag every one of them.
 target_compile_options(polis_engine PUBLIC -Wno-missing-field-initializers)
+# Distance levels of instanced meshes are simplified at load (engine/mesh_lod.hpp).
+find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
+find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
+target_include_directories(polis_engine PRIVATE ${MESHOPTIMIZER_INCLUDE_DIR})
+target_link_libraries(polis_engine PRIVATE ${MESHOPTIMIZER_LIBRARY})

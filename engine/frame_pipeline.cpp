@@ -256,8 +256,7 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
 
   sky_ = uniforms.haze_colour;
-  culling_.clear();
-  FrameContext frame{command_buffer, uniforms, camera, options, &culling_};
+  FrameContext frame{command_buffer, uniforms, camera, options};
   for (auto& module : modules_) module->prepare(frame);
 
   // Light lists for this view before any colour shader reads them; brute force and off read
@@ -405,7 +404,7 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   result.covered_pixels =
       uint64_t(std::count_if(depth, depth + pixels, [](float d) { return d != kDepthClear; }));
 
-  result.culling = culling_;
+  for (const auto& module : modules_) module->reportCulling(result.culling);
   result.lights_on = lights_on;
   if (options.read_clusters && options.lights == LightMode::Clustered) result.clusters = lights_->readback();
   result.timings = readTimestamps(vk, timestamps_);

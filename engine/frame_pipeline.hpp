@@ -67,8 +67,7 @@ class FramePipeline {
 
   RenderTargets targets_;
   TimestampQueries timestamps_;
-  std::vector<CullCount> culling_;
-  glm::vec4 sky_{0};  // this frame's clear colour (the haze colour, darker at night)  // filled by the modules' prepare() each frame
+  glm::vec4 sky_{0};  // this frame's clear colour (the haze colour, darker at night)
   StatisticsQueries statistics_;
   VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
 

@@ -39,8 +39,6 @@ struct FrameContext {
   const gpu::FrameUniforms& uniforms;
   const Camera& camera;
   const FrameOptions& options;
-  // Modules that cull on the CPU add what they drew of how many; ends in FrameResult::culling.
-  std::vector<CullCount>* culling = nullptr;
 };
 
 enum class PassKind {
@@ -79,6 +77,9 @@ class RenderModule {
   virtual void depth(PassContext& pass) = 0;
   virtual void color(PassContext& pass) = 0;
   virtual void transparent(PassContext& pass) {}
+  // After the frame finished on the GPU: modules that cull add what they drew of how many
+  // (read back from the cull pass); ends in FrameResult::culling.
+  virtual void reportCulling(std::vector<CullCount>& counts) const {}
   // Geometry that exists only where the colour pass found it visible (Krecklau et al. 2013):
   // afterColor() runs outside rendering once every colour() is recorded (compute compaction
   // of requests the colour shaders wrote), detail() in a pass of its own after it.

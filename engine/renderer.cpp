@@ -57,7 +57,7 @@ class VulkanRenderer final : public Renderer {
   }
 
   void beginCity() override {
-    auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag");
+    auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag", "buildings");
     buildings_ = module.get();
     frame_->replaceModule("buildings", std::move(module));
     auto facades = createFacadeModule(frame_->gpuContext());
@@ -74,7 +74,8 @@ class VulkanRenderer final : public Renderer {
   void setCityPiece(uint64_t key, const CityMesh& mesh) override {
     if (!buildings_) beginCity();
     const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
-    buildings_->setPiece(key, mesh.vertices, mesh.indices);
+    buildings_->setPiece(key, mesh.vertices, mesh.indices,
+                         buildingRanges(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, 0}));
     facades_->setPiece(key, mesh.facades);
     growCityBounds(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
   }
@@ -105,7 +106,7 @@ class VulkanRenderer final : public Renderer {
     const auto base = static_cast<uint32_t>(range.first_vertex);
     for (std::size_t i = 0; i < range.index_count; ++i)
       indices[i] = mesh.indices[range.first_index + i] - base;
-    buildings_->append(vertices, indices);
+    buildings_->append(vertices, indices, buildingRanges(mesh, range));
     facades_->append(std::span<const FacadeFrame>(mesh.facades.data() + range.first_facade,
                                                   range.facade_count));
     growCityBounds(mesh, range);
@@ -183,6 +184,17 @@ class VulkanRenderer final : public Renderer {
   const RenderTargets& renderTargets() const override { return frame_->targets(); }
 
  private:
+  // Each building's indices, relative to `range` (a piece): the objects the GPU culls.
+  static std::vector<MeshRange> buildingRanges(const CityMesh& mesh, const CityMeshRange& range) {
+    std::vector<MeshRange> ranges;
+    const std::size_t end = range.first_index + range.index_count;
+    for (const BuildingDraw& b : mesh.buildings) {
+      if (b.index_count == 0 || b.first_index < range.first_index || b.first_index >= end) continue;
+      ranges.push_back({static_cast<uint32_t>(b.first_index - range.first_index), b.index_count});
+    }
+    return ranges;
+  }
+
   // The flat quad grows with the city; a replaced tile never shrinks it (its buildings are the
   // same footprints at other heights), so the quad depends only on what was ever uploaded.
   void growCityBounds(const CityMesh& mesh, const CityMeshRange& range) {

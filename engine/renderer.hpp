@@ -44,6 +44,14 @@ struct FrameOptions {
   uint32_t width = 1280;
   uint32_t height = 720;
   bool prepass = true;  // false: no depth pass, colour pass with GREATER + writes (comparison mode)
+  // GPU-driven frustum culling of buildings, walls, terrain chunks and instances (a compute
+  // pass writes the indirect draws both passes consume). false: everything drawn, at full
+  // detail, with no compute pass (comparison mode, --no-cull); FrameResult::culling then
+  // reports everything drawn.
+  bool cull = true;
+  // With cull: instanced meshes switch to their simplified levels by distance
+  // (InstancedMesh::lod_distances_m). false: level 0 everywhere (culling alone, for tests).
+  bool lod = true;
   bool pipeline_statistics = false;  // fragment invocations per pass + shaded-fragment count
   // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
   // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
@@ -73,12 +81,13 @@ struct PassTiming {
   double ms = 0;
 };
 
-// Pieces of geometry a module culled on the CPU in one frame.
+// Pieces of geometry a module culled in one frame, read back from the GPU after it.
 struct CullCount {
   std::string name;  // e.g. "terrain chunks"
   uint32_t drawn = 0;
   uint32_t total = 0;
-};
+  // Drawn per distance level (instanced meshes; others draw everything at level 0).
+  uint32_t drawn_per_level[3] = {0, 0, 0};
 
 struct FrameResult {
   uint32_t width = 0, height = 0;
@@ -127,7 +136,9 @@ struct InstancedMesh {
   std::span<const CityVertex> vertices;
   std::span<const uint32_t> indices;
   std::span<const InstancePlacement> instances;
-};
+  // Beyond these distances (m, eye to the instance's bounds) the renderer draws the mesh's
+  // simplified levels 1 and 2 (engine/mesh_lod.hpp, built at setInstances).
+  float lod_distances_m[2] = {120, 300};
 
 // Device memory by what it holds (engine/memory.hpp MemoryKind), in bytes requested.
 struct GpuMemoryReport {

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "engine/device.hpp"
+#include "engine/gpu_cull.hpp"
 #include "engine/modules/facade_detail.hpp"
 #include "shaders/shared/facade_detail.h"
 #include "engine/staging.hpp"
@@ -14,6 +15,10 @@ namespace {
 
 constexpr uint32_t kVerticesPerWall = 6;
 constexpr uint32_t kVerticesPerProxy = 30;  // five faces of the slab in front of the wall
+// Wall bounds grow by this much before the GPU's float frustum test.
+constexpr float kBoundsMarginM = 0.25f;
+constexpr uint32_t kInstanceWords = sizeof(gpu::FacadeInstance) / 4;
+static_assert(kInstanceWords <= gpu::kCullMaxPayloadWords);
 
 struct ProxyParameters {
   float depth_m;
@@ -41,6 +46,7 @@ VertexInput facadeVertexInput() {
 
 struct Piece {
   Buffer instances;
+  CullBatch cull;  // one object per wall; its output: the visible walls' instances, in order
   uint32_t count = 0;
   std::optional<uint64_t> key;  // keyed pieces only (setPiece)
   uint64_t staged_value = 0;    // staging timeline value that completes its copy
@@ -49,7 +55,8 @@ struct Piece {
 class FacadeModuleImpl final : public FacadeModule {
  public:
   explicit FacadeModuleImpl(GpuContext& gpu)
-      : gpu_(gpu), detail_(std::make_unique<FacadeDetail>(gpu)) {
+      : gpu_(gpu), detail_(std::make_unique<FacadeDetail>(gpu)),
+        cull_pipeline_(createCullPipeline(gpu.device.device)) {
     // Set 0 frame (compatible with the frame layout, so binding set 1 keeps it), set 1 the
     // detail requests.
     const VkDescriptorSetLayout sets[] = {gpu.frame_set_layout, detail_->colorSetLayout()};
@@ -61,9 +68,10 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   ~FacadeModuleImpl() override {
-    for (Piece& piece : pieces_) destroyBuffer(gpu_.allocator, piece.instances);
-    for (Piece& piece : retired_) destroyBuffer(gpu_.allocator, piece.instances);
+    for (Piece& piece : pieces_) destroyPiece(piece);
+    for (Piece& piece : retired_) destroyPiece(piece);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    destroyCullPipeline(gpu_.device.device, cull_pipeline_);
     if (proxy_pipeline_) vkDestroyPipeline(gpu_.device.device, proxy_pipeline_, nullptr);
     vkDestroyPipelineLayout(gpu_.device.device, layout_, nullptr);
   }
@@ -95,10 +103,28 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   // A frame has waited for the uploads staged before it: most retired buffers can go.
+  // Walls are culled once per frame: the prepass and the colour pass draw the same compacted
+  // instances through the same facade.vert, so their depth is bit-identical.
   void prepare(FrameContext& frame) override {
     collectRetired();
     proxies_this_frame_ = frame.options.facade_detail_proxies;
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
+    culled_ = frame.options.cull;
+    if (!culled_) return;
+    std::vector<const CullBatch*> batches;
+    for (const Piece& piece : pieces_) batches.push_back(&piece.cull);
+    recordCull(frame.command_buffer, cull_pipeline_, batches,
+               cullView(frame.uniforms.view_proj, frame.camera.position));
+  }
+
+  void reportCulling(std::vector<CullCount>& counts) const override {
+    CullCount count{"walls"};
+    for (const Piece& piece : pieces_) {
+      count.total += piece.count;
+      count.drawn += culled_ ? readCullCounts(piece.cull).x : piece.count;
+    }
+    count.drawn_per_level[0] = count.drawn;
+    counts.push_back(count);
   }
 
   bool drawsDetail() const override { return grammar_ && detail_->hasAssets(); }
@@ -124,24 +150,48 @@ class FacadeModuleImpl final : public FacadeModule {
     const uint64_t completed = stagingCompleted(gpu_.staging);
     std::erase_if(retired_, [&](Piece& piece) {
       if (piece.staged_value > completed) return false;
-      destroyBuffer(gpu_.allocator, piece.instances);
+      destroyPiece(piece);
       return true;
     });
   }
 
   Piece upload(std::span<const FacadeFrame> frames) {
     std::vector<gpu::FacadeInstance> instances;
+    std::vector<gpu::CullObject> bounds;
     instances.reserve(frames.size());
-    for (const FacadeFrame& frame : frames) instances.push_back(facadeInstance(frame));
+    bounds.reserve(frames.size());
+    for (const FacadeFrame& frame : frames) {
+      instances.push_back(facadeInstance(frame));
+      const glm::vec3 lo = glm::min(frame.start_base, frame.end_top) - glm::vec3(kBoundsMarginM);
+      const glm::vec3 hi = glm::max(frame.start_base, frame.end_top) + glm::vec3(kBoundsMarginM);
+      bounds.push_back({glm::vec4(lo, 0), glm::vec4(hi, 0)});
+    }
     Piece piece;
     piece.count = static_cast<uint32_t>(instances.size());
     const VkDeviceSize bytes = instances.size() * sizeof(gpu::FacadeInstance);
+    // Storage too: the cull pass copies the visible walls' instances out of it.
     piece.instances = createBuffer(gpu_.allocator, bytes,
-                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                    MemoryUsage::DeviceLocal);
     stageBufferUpload(gpu_.staging, piece.instances.buffer, 0, instances.data(), bytes);
+    // One VkDrawIndirectCommand: six vertices per wall, the instance count from the pass.
+    const uint32_t command[] = {kVerticesPerWall, 0, 0, 0, 0};
+    CullBatchDesc desc;
+    desc.objects = bounds;
+    desc.payload_words = kInstanceWords;
+    desc.mode = gpu::kCullModeInstances;
+    desc.command_templates = command;
+    desc.source = piece.instances.buffer;
+    desc.output_usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    piece.cull = createCullBatch(gpu_, cull_pipeline_, desc);
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
+  }
+
+  void destroyPiece(Piece& piece) {
+    destroyBuffer(gpu_.allocator, piece.instances);
+    destroyCullBatch(gpu_.allocator, gpu_.device.device, piece.cull);
   }
 
  public:
@@ -224,12 +274,20 @@ class FacadeModuleImpl final : public FacadeModule {
     if (color) detail_->bindForColor(pass.command_buffer, layout_);
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
+      if (culled_) {
+        vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
+                               &piece.cull.output.buffer, &offset);
+        vkCmdDrawIndirect(pass.command_buffer, piece.cull.state.buffer, CullBatch::commandOffset(0),
+                          1, 4 * sizeof(uint32_t));
+        continue;
+      }
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
                              &offset);
       vkCmdDraw(pass.command_buffer, kVerticesPerWall, piece.count, 0, 0);
     }
   }
 
+  // Every wall, not the culled list: a proxy stands for detail whose wall may be off screen.
   void drawProxies(PassContext& pass) {
     if (pieces_.empty()) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, proxy_pipeline_);
@@ -248,6 +306,8 @@ class FacadeModuleImpl final : public FacadeModule {
   ProxyParameters proxy_{0, 0};
   bool proxies_this_frame_ = true;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
+  CullPipeline cull_pipeline_;
+  bool culled_ = false;  // this frame draws the cull pass's output
   bool grammar_ = false;  // the colour shader is a grammar's (it writes detail requests)
   PassPipelines pipelines_;
   std::vector<Piece> pieces_;

@@ -1,7 +1,8 @@
 #pragma once
 // Walls: one instanced quad per FacadeFrame, drawn without vertex buffers (facade.vert). The
 // depth prepass draws the plain quads; the colour pass shades each visible pixel once, either
-// flat (facade_flat.frag) or with a facade grammar compiled at run time.
+// flat (facade_flat.frag) or with a facade grammar compiled at run time. With culling, both
+// passes draw the walls the frame's cull pass kept (engine/gpu_cull.hpp), compacted in order.
 #include <cstdint>
 #include <memory>
 #include <span>

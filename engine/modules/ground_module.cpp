@@ -27,7 +27,7 @@ std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec
   const std::array<CityVertex, 4> vertices{corner(x0, y0), corner(x1, y0), corner(x1, y1),
                                            corner(x0, y1)};
   const std::array<uint32_t, 6> indices{0, 1, 2, 0, 2, 3};  // counter-clockwise seen from above
-  return createStaticMeshModule(gpu, "ground", "ground.frag", vertices, indices);
+  return createStaticMeshModule(gpu, "ground", "ground.frag", nullptr, vertices, indices);
 }
 
 }  // namespace polis

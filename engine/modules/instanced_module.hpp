@@ -1,7 +1,10 @@
 #pragma once
-// Instanced opaque models (trees): per model one vertex + index buffer, one instance buffer for
-// all of them, and one instanced vkCmdDrawIndexed per model in the depth prepass and again in
-// the colour pass. shaders/instanced.vert places each instance; mesh.frag shades it.
+// Instanced opaque models (trees, furniture): per model one vertex buffer, an index buffer with
+// its distance levels (engine/mesh_lod.hpp) and an instance buffer. Each frame the cull pass
+// (engine/gpu_cull.hpp) sorts the visible instances into one compacted list per level, and the
+// depth prepass and the colour pass draw each level with one instanced indirect draw.
+// Without culling (FrameOptions::cull false) every instance is drawn at level 0.
+// shaders/instanced.vert places each instance; mesh.frag shades it.
 #include <memory>
 #include <span>
 

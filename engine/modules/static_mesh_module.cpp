@@ -5,44 +5,56 @@
 #include <vector>
 
 #include "engine/device.hpp"
+#include "engine/gpu_cull.hpp"
 #include "engine/modules/mesh_buffers.hpp"
 #include "engine/staging.hpp"
 
 namespace polis {
 namespace {
 
+// Bounds grow by this much before the test: the GPU tests in float, and a building dropped by
+// mistake would leave a hole.
+constexpr float kBoundsMarginM = 0.25f;
+
 struct Piece {
   std::optional<uint64_t> key;  // appended pieces have none
   MeshBuffers mesh;
+  CullBatch cull;             // empty without a cull label
   uint64_t staged_value = 0;  // staging timeline value that completes its copies
 };
 
 class StaticMeshModuleImpl final : public StaticMeshModule {
  public:
-  StaticMeshModuleImpl(GpuContext& gpu, const char* name, const char* fragment_shader)
-      : gpu_(gpu), name_(name), pipelines_(createCityVertexPipelines(gpu, fragment_shader)) {}
+  StaticMeshModuleImpl(GpuContext& gpu, const char* name, const char* fragment_shader,
+                       const char* cull_label)
+      : gpu_(gpu), name_(name), cull_label_(cull_label),
+        pipelines_(createCityVertexPipelines(gpu, fragment_shader)) {
+    if (cull_label_) cull_pipeline_ = createCullPipeline(gpu.device.device);
+  }
 
   ~StaticMeshModuleImpl() override {
     // The frame pipeline waits for every staged copy before destroying modules.
-    for (Piece& piece : pieces_) destroyMeshBuffers(gpu_.allocator, piece.mesh);
-    for (Piece& piece : retired_) destroyMeshBuffers(gpu_.allocator, piece.mesh);
+    for (Piece& piece : pieces_) destroyPiece(piece);
+    for (Piece& piece : retired_) destroyPiece(piece);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    destroyCullPipeline(gpu_.device.device, cull_pipeline_);
   }
 
-  void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices) override {
+  void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+              std::span<const MeshRange> ranges) override {
     if (indices.empty()) return;
-    pieces_.push_back(upload(std::nullopt, vertices, indices));
+    pieces_.push_back(upload(std::nullopt, vertices, indices, ranges));
   }
 
   void setPiece(uint64_t key, std::span<const CityVertex> vertices,
-                std::span<const uint32_t> indices) override {
+                std::span<const uint32_t> indices, std::span<const MeshRange> ranges) override {
     collectRetired();
     auto it = find(key);
     if (indices.empty() || vertices.empty()) {
       if (it != pieces_.end()) retire(it);
       return;
     }
-    Piece piece = upload(key, vertices, indices);
+    Piece piece = upload(key, vertices, indices, ranges);
     if (it == pieces_.end()) {
       pieces_.push_back(std::move(piece));
       return;
@@ -62,17 +74,47 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
 
   const char* name() const override { return name_; }
   // Outside any pass: a frame has waited for every earlier upload, so most retired buffers
-  // can go now.
-  void prepare(FrameContext&) override { collectRetired(); }
+  // can go now. The cull pass runs once, so the prepass and the colour pass draw the same.
+  void prepare(FrameContext& frame) override {
+    collectRetired();
+    culled_ = cull_label_ && frame.options.cull;
+    if (!culled_) return;
+    std::vector<const CullBatch*> batches;
+    for (const Piece& piece : pieces_) batches.push_back(&piece.cull);
+    recordCull(frame.command_buffer, cull_pipeline_, batches,
+               cullView(frame.uniforms.view_proj, frame.camera.position));
+  }
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
 
+  void reportCulling(std::vector<CullCount>& counts) const override {
+    if (!cull_label_) return;
+    CullCount count{cull_label_};
+    for (const Piece& piece : pieces_) {
+      count.total += piece.cull.object_count;
+      count.drawn += culled_ ? readCullCounts(piece.cull).x : piece.cull.object_count;
+    }
+    count.drawn_per_level[0] = count.drawn;
+    counts.push_back(count);
+  }
+
  private:
   Piece upload(std::optional<uint64_t> key, std::span<const CityVertex> vertices,
-               std::span<const uint32_t> indices) {
-    Piece piece{key, uploadMesh(gpu_, vertices, indices), 0};
+               std::span<const uint32_t> indices, std::span<const MeshRange> ranges) {
+    Piece piece{key, uploadMesh(gpu_, vertices, indices), {}, 0};
+    if (cull_label_) {
+      const std::vector<MeshRange> covered =
+          coverIndexRanges(ranges, static_cast<uint32_t>(indices.size()));
+      piece.cull =
+          createRangeCullBatch(gpu_, cull_pipeline_, vertices, indices, covered, kBoundsMarginM);
+    }
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
+  }
+
+  void destroyPiece(Piece& piece) {
+    destroyMeshBuffers(gpu_.allocator, piece.mesh);
+    destroyCullBatch(gpu_.allocator, gpu_.device.device, piece.cull);
   }
 
   std::vector<Piece>::iterator find(uint64_t key) {
@@ -93,7 +135,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     const uint64_t completed = stagingCompleted(gpu_.staging);
     std::erase_if(retired_, [&](Piece& piece) {
       if (piece.staged_value > completed) return false;
-      destroyMeshBuffers(gpu_.allocator, piece.mesh);
+      destroyPiece(piece);
       return true;
     });
   }
@@ -102,12 +144,22 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     if (pieces_.empty()) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
-    for (const Piece& piece : pieces_) drawMesh(pass.command_buffer, piece.mesh);
+    for (const Piece& piece : pieces_) {
+      if (!culled_) {
+        drawMesh(pass.command_buffer, piece.mesh);
+        continue;
+      }
+      bindMesh(pass.command_buffer, piece.mesh);
+      drawCulledRanges(pass.command_buffer, piece.cull);
+    }
   }
 
   GpuContext& gpu_;
   const char* name_;
+  const char* cull_label_;
+  bool culled_ = false;  // this frame draws the cull pass's output
   PassPipelines pipelines_;
+  CullPipeline cull_pipeline_;
   std::vector<Piece> pieces_;
   std::vector<Piece> retired_;
 };
@@ -116,10 +168,11 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
 
 std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
                                                          const char* fragment_shader,
+                                                         const char* cull_label,
                                                          std::span<const CityVertex> vertices,
                                                          std::span<const uint32_t> indices) {
-  auto module = std::make_unique<StaticMeshModuleImpl>(gpu, name, fragment_shader);
-  module->append(vertices, indices);
+  auto module = std::make_unique<StaticMeshModuleImpl>(gpu, name, fragment_shader, cull_label);
+  module->append(vertices, indices, {});
   return module;
 }
 

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "city/city_mesh.hpp"
+#include "engine/modules/culled_ranges.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
@@ -15,14 +16,19 @@ namespace polis {
 // is its own pair of buffers and its own draw, so nothing already uploaded is copied again.
 // Keyed pieces (a city tile) can be replaced or removed later; their old buffers are destroyed
 // once the staging timeline shows the GPU finished copying into them (no host wait).
+// A module with a cull label culls on the GPU (engine/gpu_cull.hpp): each range given with a
+// piece (a building) is one object, drawn through vkCmdDrawIndexedIndirectCount in its order.
 class StaticMeshModule : public RenderModule {
  public:
-  // Uploads through gpu.staging without waiting; `indices` refer to `vertices`.
-  virtual void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices) = 0;
+  // Uploads through gpu.staging without waiting; `indices` refer to `vertices`; `ranges` of
+  // `indices` are culled one by one (indices outside them in ranges of their own; none: the
+  // piece is one object).
+  virtual void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+                      std::span<const MeshRange> ranges) = 0;
   // Uploads the piece called `key`, replacing the one of that key (it keeps its place in the
   // draw order); an empty mesh removes it.
   virtual void setPiece(uint64_t key, std::span<const CityVertex> vertices,
-                        std::span<const uint32_t> indices) = 0;
+                        std::span<const uint32_t> indices, std::span<const MeshRange> ranges) = 0;
   // Removes the piece called `key`; no-op when there is none.
   virtual void removePiece(uint64_t key) = 0;
   virtual std::size_t pieceCount() const = 0;
@@ -30,10 +36,12 @@ class StaticMeshModule : public RenderModule {
   virtual std::size_t retiredCount() const = 0;
 };
 
-// `name` and `fragment_shader` must be string literals (kept by pointer). gpu must outlive the
-// module. An empty mesh draws nothing.
+// `name`, `fragment_shader` and `cull_label` must be string literals (kept by pointer); a null
+// cull_label: no culling (the flat ground quad). gpu must outlive the module. An empty mesh
+// draws nothing.
 std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
                                                          const char* fragment_shader,
+                                                         const char* cull_label,
                                                          std::span<const CityVertex> vertices = {},
                                                          std::span<const uint32_t> indices = {});
 

@@ -3,26 +3,22 @@
 #include <vector>
 
 #include "engine/device.hpp"
-#include "engine/frustum.hpp"
+#include "engine/gpu_cull.hpp"
+#include "engine/modules/culled_ranges.hpp"
 #include "engine/modules/mesh_buffers.hpp"
 
 namespace polis {
 namespace {
 
-// Bounds grow by this much before the test: float view-projection error at city distances is
-// millimetres, and a chunk dropped by mistake would leave a hole in the ground.
+// Bounds grow by this much before the test: the GPU tests in float, and a chunk dropped by
+// mistake would leave a hole in the ground.
 constexpr float kBoundsMarginM = 1.0f;
-
-struct ChunkRange {
-  uint32_t first_index = 0;
-  uint32_t index_count = 0;
-  glm::vec3 lo{0}, hi{0};
-};
 
 class TerrainModule final : public RenderModule {
  public:
   TerrainModule(GpuContext& gpu, const std::vector<TerrainChunk>& chunks)
-      : gpu_(gpu), pipelines_(createCityVertexPipelines(gpu, "mesh.frag")) {
+      : gpu_(gpu), pipelines_(createCityVertexPipelines(gpu, "mesh.frag")),
+        cull_pipeline_(createCullPipeline(gpu.device.device)) {
     std::size_t vertex_count = 0, index_count = 0;
     for (const TerrainChunk& chunk : chunks) {
       vertex_count += chunk.vertices.size();
@@ -30,72 +26,68 @@ class TerrainModule final : public RenderModule {
     }
     std::vector<CityVertex> vertices;
     std::vector<uint32_t> indices;
+    std::vector<MeshRange> ranges;
     vertices.reserve(vertex_count);
     indices.reserve(index_count);
     for (const TerrainChunk& chunk : chunks) {
       if (chunk.indices.empty()) continue;
       const auto base = static_cast<uint32_t>(vertices.size());
-      ChunkRange range;
-      range.first_index = static_cast<uint32_t>(indices.size());
-      range.index_count = static_cast<uint32_t>(chunk.indices.size());
-      range.lo = chunk.bounds_min - glm::vec3(kBoundsMarginM);
-      range.hi = chunk.bounds_max + glm::vec3(kBoundsMarginM);
-      chunks_.push_back(range);
+      ranges.push_back({static_cast<uint32_t>(indices.size()),
+                        static_cast<uint32_t>(chunk.indices.size())});
       vertices.insert(vertices.end(), chunk.vertices.begin(), chunk.vertices.end());
       for (uint32_t i : chunk.indices) indices.push_back(base + i);
     }
     mesh_ = uploadMesh(gpu, vertices, indices);
+    if (mesh_.index_count > 0)
+      cull_ = createRangeCullBatch(gpu, cull_pipeline_, vertices, indices, ranges, kBoundsMarginM);
   }
 
   ~TerrainModule() override {
     destroyMeshBuffers(gpu_.allocator, mesh_);
+    destroyCullBatch(gpu_.allocator, gpu_.device.device, cull_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    destroyCullPipeline(gpu_.device.device, cull_pipeline_);
   }
 
   const char* name() const override { return "terrain"; }
 
-  // Culls once per frame, so the prepass and the colour pass draw the same ranges: EQUAL
-  // depends on it. Neighbouring visible chunks are adjacent in the index buffer and merge
-  // into one draw.
+  // Culls once per frame, so the prepass and the colour pass draw the same chunks: EQUAL
+  // depends on it.
   void prepare(FrameContext& frame) override {
-    draws_.clear();
-    const Frustum frustum = frustumFromViewProjection(frame.uniforms.view_proj);
-    uint32_t drawn = 0;
-    for (const ChunkRange& c : chunks_) {
-      if (!mayBeVisible(frustum, c.lo, c.hi)) continue;
-      ++drawn;
-      if (!draws_.empty() && draws_.back().first + draws_.back().count == c.first_index) {
-        draws_.back().count += c.index_count;
-      } else {
-        draws_.push_back({c.first_index, c.index_count});
-      }
-    }
-    if (frame.culling) {
-      frame.culling->push_back({"terrain chunks", drawn, static_cast<uint32_t>(chunks_.size())});
-    }
+    culled_ = frame.options.cull;
+    if (!culled_) return;
+    const CullBatch* batches[] = {&cull_};
+    recordCull(frame.command_buffer, cull_pipeline_, batches,
+               cullView(frame.uniforms.view_proj, frame.camera.position));
   }
 
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
 
- private:
-  struct Draw {
-    uint32_t first, count;
-  };
+  void reportCulling(std::vector<CullCount>& counts) const override {
+    const uint32_t drawn = culled_ ? readCullCounts(cull_).x : cull_.object_count;
+    counts.push_back({"terrain chunks", drawn, cull_.object_count, {drawn, 0, 0}});
+  }
 
+ private:
   void draw(PassContext& pass) {
-    if (mesh_.index_count == 0 || draws_.empty()) return;
+    if (mesh_.index_count == 0) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
+    if (!culled_) {
+      drawMesh(pass.command_buffer, mesh_);
+      return;
+    }
     bindMesh(pass.command_buffer, mesh_);
-    for (const Draw& d : draws_) drawIndexRange(pass.command_buffer, d.first, d.count);
+    drawCulledRanges(pass.command_buffer, cull_);
   }
 
   GpuContext& gpu_;
   PassPipelines pipelines_;
+  CullPipeline cull_pipeline_;
   MeshBuffers mesh_;
-  std::vector<ChunkRange> chunks_;
-  std::vector<Draw> draws_;
+  CullBatch cull_;
+  bool culled_ = false;
 };
 
 }  // namespace

@@ -1,9 +1,9 @@
 #pragma once
 // Terrain: the DEM relief as TerrainChunks (city/terrain.hpp), in place of the flat ground quad.
-// All chunks share one vertex and one index buffer; each frame, prepare() tests every chunk's
-// bounds against the view frustum on the CPU (a few hundred boxes) and the passes draw the
-// visible index ranges, adjacent ones merged. FrameResult::culling reports "terrain chunks"
-// drawn of all. Shaded with per-vertex albedo (grass to bare soil by slope, sea painted by the
+// All chunks share one vertex and one index buffer; each frame, prepare() culls every chunk's
+// bounds against the view frustum on the GPU (engine/gpu_cull.hpp) and both passes draw the
+// visible chunks through one vkCmdDrawIndexedIndirectCount. FrameResult::culling reports
+// "terrain chunks" drawn of all. Shaded with per-vertex albedo (grass to bare soil by slope, sea painted by the
 // loader).
 #include <memory>
 #include <vector>

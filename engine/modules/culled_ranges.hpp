@@ -1,0 +1,33 @@
+#pragma once
+// Index ranges of one mesh drawn through GPU culling (engine/gpu_cull.hpp): each range (a
+// building, a terrain chunk) is one object whose payload is its VkDrawIndexedIndirectCommand;
+// the visible ones are drawn with one vkCmdDrawIndexedIndirectCount, in their original order.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "city/city_mesh.hpp"
+#include "engine/gpu_cull.hpp"
+
+namespace polis {
+
+struct MeshRange {
+  uint32_t first_index = 0;
+  uint32_t index_count = 0;
+};
+
+// `ranges` clipped to [0, index_count) and sorted, with every index no range covers put into
+// ranges of its own, so drawing them all draws every index exactly as one draw would. An empty
+// `ranges` gives one range over everything.
+std::vector<MeshRange> coverIndexRanges(std::span<const MeshRange> ranges, uint32_t index_count);
+
+// One object per range, bounded by the vertices its indices use, grown by margin_m.
+CullBatch createRangeCullBatch(GpuContext& gpu, const CullPipeline& pipeline,
+                               std::span<const CityVertex> vertices,
+                               std::span<const uint32_t> indices, std::span<const MeshRange> ranges,
+                               float margin_m);
+
+// The culled draws of `batch` over the bound mesh (bindMesh) and pipeline.
+void drawCulledRanges(VkCommandBuffer command_buffer, const CullBatch& batch);
+
+}  // namespace polis

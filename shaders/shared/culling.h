@@ -1,0 +1,53 @@
+// GPU-driven culling (engine/gpu_cull, shaders/cull.comp): object bounds in, compacted payloads
+// (draw commands or instances) and counts out. Shared by C++ and GLSL.
+#ifndef POLIS_SHARED_CULLING_H
+#define POLIS_SHARED_CULLING_H
+
+#include "types.h"
+
+POLIS_GPU_BEGIN
+
+POLIS_CONSTANT(uint, kCullGroupSize, 256)
+// Distance levels: level l holds objects nearer than lod.l (level kCullMaxLods - 1: the rest).
+POLIS_CONSTANT(uint, kCullMaxLods, 3)
+// Payloads are copied word by word; the largest is a FacadeInstance.
+POLIS_CONSTANT(uint, kCullMaxPayloadWords, 20)
+// CullParams::mode: each object's payload is a VkDrawIndexedIndirectCommand drawn through the
+// count (buildings, terrain), or an instance whose level's template command gets the count as
+// its instanceCount (walls, trees).
+POLIS_CONSTANT(uint, kCullModeCommands, 0)
+POLIS_CONSTANT(uint, kCullModeInstances, 1)
+POLIS_CONSTANT(uint, kCullPhaseCount, 0)
+POLIS_CONSTANT(uint, kCullPhaseScan, 1)
+POLIS_CONSTANT(uint, kCullPhaseScatter, 2)
+
+// Bindings of the cull set (std430 storage buffers).
+POLIS_CONSTANT(uint, kCullObjectsBinding, 0)   // CullObject[object_count]
+POLIS_CONSTANT(uint, kCullSourceBinding, 1)    // payload words, object i at i * stride
+POLIS_CONSTANT(uint, kCullOutputBinding, 2)    // level l at l * object_count * stride
+POLIS_CONSTANT(uint, kCullStateBinding, 3)     // CullState
+POLIS_CONSTANT(uint, kCullGroupsBinding, 4)    // uvec4 per workgroup: count, then offset per level
+
+// Axis-aligned bounds, local metres; an object with lo.x > hi.x is never drawn.
+struct CullObject {
+  vec4 lo;
+  vec4 hi;
+};
+
+struct CullState {
+  uvec4 counts;        // objects drawn per level (the draw count of kCullModeCommands)
+  uint commands[20];   // kCullModeInstances: per level a 5-word command template; word 1 is
+                       // the instance count the scan writes
+};
+
+// Push constants (128 bytes, the guaranteed minimum).
+struct CullParams {
+  vec4 planes[5];  // left, right, bottom, top, near: inside where dot(xyz, p) + w >= 0
+  vec4 eye;        // xyz: camera position; w: 1 to test the frustum, 0 to keep everything
+  vec4 lod;        // x, y: level switch distances (m); z, w unused
+  uvec4 params;    // x: object count; y: payload stride (words); z: level count; w: phase
+};
+
+POLIS_GPU_END
+
+#endif

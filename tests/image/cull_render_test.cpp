@@ -1,0 +1,186 @@
+// GPU-driven culling on test scenes, Vulkan validation on: for several cameras the counts the
+// cull pass read back lie between the CPU reference's (engine/frustum) for the same bounds,
+// and culled frames equal --no-cull frames pixel for pixel (culling only drops what cannot be
+// seen and keeps the draw order). Terrain chunks on a synthetic relief, trees' distance levels.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+
+#include "apps/session.hpp"
+#include "city/terrain.hpp"
+#include "engine/frame_pipeline.hpp"
+#include "engine/frustum.hpp"
+
+namespace polis {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Bounds margin the modules add (0.25 m) plus float error, and a tolerance inside.
+constexpr float kGrowM = 0.3f;
+constexpr float kShrinkM = 0.01f;
+
+std::string scenePath(const std::string& name) {
+  return (fs::path(POLIS_TEST_DATA_DIR) / "scenes" / (name + ".toml")).string();
+}
+
+const CullCount* find(const FrameResult& frame, const std::string& name) {
+  for (const CullCount& c : frame.culling)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+struct Reference {
+  uint32_t surely = 0, maybe = 0;  // inside with bounds shrunk / grown
+};
+
+void count(Reference& r, const Frustum& f, glm::vec3 lo, glm::vec3 hi, float grow_m = kGrowM) {
+  r.surely += mayBeVisible(f, lo + glm::vec3(kShrinkM), hi - glm::vec3(kShrinkM));
+  r.maybe += mayBeVisible(f, lo - glm::vec3(grow_m), hi + glm::vec3(grow_m));
+}
+
+// The scene's view turned around and tilted: some cameras see most of it, some little.
+std::vector<Camera> aroundView(const Camera& view) {
+  std::vector<Camera> cameras;
+  for (int i = 0; i < 5; ++i) {
+    Camera c = view;
+    c.heading_deg = view.heading_deg + 72.0 * i;
+    c.pitch_deg = i == 3 ? -80 : view.pitch_deg;
+    c.fov_deg = i == 4 ? 25 : view.fov_deg;
+    cameras.push_back(c);
+  }
+  return cameras;
+}
+
+std::size_t differingPixels(const FrameResult& a, const FrameResult& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
+    n += !std::equal(&a.rgba[i], &a.rgba[i] + 4, &b.rgba[i]);
+  return n + (a.rgba.size() != b.rgba.size());
+}
+
+TEST(CullRender, BuildingsAndWallsMatchCpuReferenceAndNoCullImages) {
+  const SourceArgs source{.scene = scenePath("streets")};
+  int exit_code = 0;
+  auto session = openSession(source, exit_code);
+  ASSERT_TRUE(session) << "exit code " << exit_code;
+  const auto view = resolveCamera(source, *session);
+  ASSERT_TRUE(view);
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*renderer, session->city);
+  const CityMesh& mesh = session->city.mesh;
+  ASSERT_GT(mesh.buildings.size(), 10u);
+
+  FrameOptions options;
+  options.width = 192;
+  options.height = 128;
+  options.lod = false;  // culling alone: levels change pixels by design
+  bool some_culled = false;
+  for (const Camera& camera : aroundView(*view)) {
+    options.cull = true;
+    const FrameResult culled = renderer->render(camera, options);
+    options.cull = false;
+    const FrameResult all = renderer->render(camera, options);
+    EXPECT_EQ(differingPixels(culled, all), 0u) << "heading " << camera.heading_deg;
+
+    const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
+    Reference buildings, walls;
+    for (const BuildingDraw& b : mesh.buildings)
+      if (b.index_count > 0) count(buildings, frustum, b.bounds_min, b.bounds_max);
+    for (const FacadeFrame& f : mesh.facades)
+      count(walls, frustum, glm::min(f.start_base, f.end_top), glm::max(f.start_base, f.end_top));
+    const CullCount* b = find(culled, "buildings");
+    const CullCount* w = find(culled, "walls");
+    ASSERT_TRUE(b && w);
+    EXPECT_EQ(w->total, mesh.facades.size());
+    // One object per building, plus one per stretch of indices outside every building.
+    ASSERT_GE(b->total, mesh.buildings.size());
+    EXPECT_GE(b->drawn, buildings.surely) << "heading " << camera.heading_deg;
+    EXPECT_LE(b->drawn, buildings.maybe + (b->total - mesh.buildings.size()));
+    EXPECT_GE(w->drawn, walls.surely);
+    EXPECT_LE(w->drawn, walls.maybe);
+    some_culled = some_culled || (b->drawn < b->total && w->drawn < w->total);
+    // --no-cull reports everything drawn.
+    EXPECT_EQ(find(all, "walls")->drawn, find(all, "walls")->total);
+  }
+  EXPECT_TRUE(some_culled) << "no camera culled anything: the test would prove nothing";
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
+}
+
+TEST(CullRender, TerrainChunksOnRelief) {
+  const auto height = [](double x, double y) { return 8 * std::sin(x / 90) + 0.03 * y; };
+  TerrainOptions terrain_options;
+  terrain_options.spacing_m = 16;
+  const Terrain terrain(height, 16.0, LocalBounds{{-600, -600}, {600, 600}}, terrain_options);
+  const std::vector<TerrainChunk> chunks = terrain.buildChunks();
+  ASSERT_GT(chunks.size(), 8u);
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  renderer->setGround({&chunks, nullptr});
+  Camera view;
+  view.position = {-20, -40, height(-20, -40) + 30};
+  view.pitch_deg = -20;
+  FrameOptions options;
+  options.width = 160;
+  options.height = 120;
+  for (const Camera& camera : aroundView(view)) {
+    options.cull = true;
+    const FrameResult culled = renderer->render(camera, options);
+    options.cull = false;
+    const FrameResult all = renderer->render(camera, options);
+    EXPECT_EQ(differingPixels(culled, all), 0u) << "heading " << camera.heading_deg;
+    const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
+    Reference reference;
+    for (const TerrainChunk& c : chunks)
+      if (!c.indices.empty()) count(reference, frustum, c.bounds_min, c.bounds_max, 1.05f);
+    const CullCount* t = find(culled, "terrain chunks");
+    ASSERT_TRUE(t);
+    EXPECT_GE(t->drawn, reference.surely);
+    EXPECT_LE(t->drawn, reference.maybe);  // the module grows chunk bounds by 1 m
+    EXPECT_LT(t->drawn, t->total) << "heading " << camera.heading_deg;
+  }
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
+}
+
+TEST(CullRender, TreesCulledAndDistantOnesSimplified) {
+  const SourceArgs source{.scene = scenePath("trees")};
+  int exit_code = 0;
+  auto session = openSession(source, exit_code);
+  ASSERT_TRUE(session) << "exit code " << exit_code;
+  auto view = resolveCamera(source, *session);
+  ASSERT_TRUE(view);
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*renderer, session->city);
+  FrameOptions options;
+  options.width = 160;
+  options.height = 120;
+  options.lod = false;
+  for (const Camera& camera : aroundView(*view)) {
+    options.cull = true;
+    const FrameResult culled = renderer->render(camera, options);
+    options.cull = false;
+    EXPECT_EQ(differingPixels(culled, renderer->render(camera, options)), 0u);
+    const CullCount* t = find(culled, "trees");
+    ASSERT_TRUE(t);
+    EXPECT_GT(t->total, 10u);
+    EXPECT_LE(t->total, session->city.trees.size() + session->city.furniture.size());
+    EXPECT_EQ(t->drawn_per_level[1] + t->drawn_per_level[2], 0u) << "levels off";
+  }
+  // From 1.5 km away every tree is beyond both switch distances and drawn simplified.
+  Camera far = *view;
+  far.position.y -= 1500;
+  far.position.z += 400;
+  far.pitch_deg = -15;
+  options.cull = true;
+  options.lod = true;
+  const FrameResult frame = renderer->render(far, options);
+  const CullCount* t = find(frame, "trees");
+  ASSERT_TRUE(t);
+  EXPECT_GT(t->drawn, 0u);
+  EXPECT_EQ(t->drawn_per_level[2], t->drawn);
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
+}
+
+}  // namespace
+}  // namespace polis
