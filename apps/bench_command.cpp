@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "apps/commands.hpp"
+#include "apps/environment_args.hpp"
 #include "apps/facade_budget.hpp"
 #include "apps/facade_shader.hpp"
 #include "apps/light_bench.hpp"
@@ -31,7 +32,6 @@ struct ModeResult {
   uint32_t detail_instances = 0;    // facade detail meshes drawn
   uint64_t proxy_fragments = 0;     // detail proxy volumes: fragments and grammar evaluations
   uint64_t proxy_evaluations = 0;
-  std::vector<CullCount> culling;  // drawn of total per module (GPU culling)
 };
 
 ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
@@ -52,7 +52,6 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.detail_instances = stats.facade_detail_instances;
   result.proxy_fragments = stats.facade_proxy_fragments;
   result.proxy_evaluations = stats.facade_proxy_evaluations;
-  result.culling = stats.culling;
   return result;
 }
 
@@ -66,40 +65,28 @@ nlohmann::json toJson(const ModeResult& r) {
   j["facade_detail_instances"] = r.detail_instances;
   j["facade_proxy_fragments"] = r.proxy_fragments;
   j["facade_proxy_evaluations"] = r.proxy_evaluations;
-  for (const CullCount& c : r.culling)
-    j["culling"][c.name] = {{"drawn", c.drawn},
-                            {"total", c.total},
-                            {"by_level", {c.drawn_per_level[0], c.drawn_per_level[1],
-                                          c.drawn_per_level[2]}}};
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
 }
 
-// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
-// GPU culling against --no-cull on one view, prepass on in both: depth and colour pass times,
-// the cull pass's cost (inside "total"), and what each module drew of how many.
-void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
-                    const std::string& name, nlohmann::json& report) {
-  options.prepass = true;
-  options.cull = true;
-  ModeResult culled = measure(renderer, camera, options, frames);
-  options.cull = false;
-  ModeResult all = measure(renderer, camera, options, frames);
-  report["views"][name]["culling"] = {{"cull", toJson(culled)}, {"no_cull", toJson(all)}};
-  std::string drawn;
-  for (const CullCount& c : culled.culling)
-    drawn += " " + c.name + " " + std::to_string(c.drawn) + "/" + std::to_string(c.total);
-  std::fprintf(stderr,
-               "view %-9s culling: depth %.2f vs %.2f ms, color %.2f vs %.2f ms, total %.2f vs "
-               "%.2f ms (culled vs --no-cull); drawn%s\n",
-               name.c_str(), culled.pass_ms["depth"], all.pass_ms["depth"], culled.pass_ms["color"],
-               all.pass_ms["color"], culled.pass_ms["total"], all.pass_ms["total"], drawn.c_str());
+// --time/--tz/--weather as polis render applies them (sun, sky, weather, night lighting);
+// the summary goes into the report. Live weather's warnings are printed, not counted.
+void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& session,
+                           FrameOptions& options, nlohmann::json& report) {
+  Diagnostics diagnostics;
+  const std::string summary = applyEnvironment(environment, session.frame->origin(), options,
+                                               diagnostics, &options.weekday);
+  diagnostics.print(stderr);
+  if (summary.empty()) return;
+  std::fprintf(stderr, "%s\n", summary.c_str());
+  report["environment"] = summary;
 }
 
 // Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
 int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& session,
-                  nlohmann::json report, std::pair<uint32_t, uint32_t> size) {
+                  const EnvironmentChoice& environment, nlohmann::json report,
+                  std::pair<uint32_t, uint32_t> size) {
   SourceArgs source = args.source;
   if (source.view.empty() && source.camera.empty()) source.view = "markt";
   std::string name;
@@ -113,6 +100,7 @@ int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& sess
   options.frame.height = size.second;
   options.frame.night = 1;
   options.frame.local_hour = 21.5f;
+  applyBenchEnvironment(environment, session, options.frame, report);
   options.frames = args.frames;
   options.brute_max_lights = args.brute_max_lights;
   report["view"] = name;
@@ -132,6 +120,12 @@ int runBench(const BenchArgs& args) {
   const auto size = parseSize(args.size);
   if (!size || args.frames < 1) {
     std::fprintf(stderr, "error: need --size WxH and --frames >= 1\n");
+    return kExitUnusable;
+  }
+  std::string environment_error;
+  const auto environment = parseEnvironmentArgs(args.environment, environment_error);
+  if (!environment) {
+    std::fprintf(stderr, "error: %s\n", environment_error.c_str());
     return kExitUnusable;
   }
   int exit_code = kExitOk;
@@ -180,7 +174,7 @@ int runBench(const BenchArgs& args) {
                session->city.mesh.buildings.size(), session->city.mesh.indices.size() / 3,
                session->city.terrain_seconds, session->city.ground_seconds, upload_ground_s);
 
-  if (args.light_sweep) return runLightBench(args, *renderer, *session, report, *size);
+  if (args.light_sweep) return runLightBench(args, *renderer, *session, *environment, report, *size);
 
   std::vector<std::string> views;
   if (!args.source.view.empty()) views.push_back(args.source.view);
@@ -190,13 +184,13 @@ int runBench(const BenchArgs& args) {
   FrameOptions options;
   options.width = size->first;
   options.height = size->second;
+  applyBenchEnvironment(*environment, *session, options, report);
   for (const auto& view : views) {
     SourceArgs source = args.source;
     source.view = view;
     std::string name;
     const auto camera = resolveCamera(source, *session, &name);
     if (!camera) return kExitUnusable;
-    options.cull = !args.no_cull;
     options.prepass = true;
     ModeResult with = measure(*renderer, *camera, options, args.frames);
     options.prepass = false;
@@ -214,7 +208,6 @@ int runBench(const BenchArgs& args) {
                  color_without, without.pass_ms["total"], ratio,
                  toJson(with)["shading_per_covered_pixel"].get<double>(),
                  toJson(without)["shading_per_covered_pixel"].get<double>());
-    if (!args.no_cull) measureCulling(*renderer, *camera, options, args.frames, name, report);
   }
   // Facades: grammar against flat walls, same views, same run, prepass on in both.
   Diagnostics grammar_diagnostics;
