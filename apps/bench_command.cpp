@@ -32,6 +32,7 @@ struct ModeResult {
   uint32_t detail_instances = 0;    // facade detail meshes drawn
   uint64_t proxy_fragments = 0;     // detail proxy volumes: fragments and grammar evaluations
   uint64_t proxy_evaluations = 0;
+  std::vector<CullCount> culling;  // drawn of total per module (GPU culling)
 };
 
 ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
@@ -52,6 +53,7 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.detail_instances = stats.facade_detail_instances;
   result.proxy_fragments = stats.facade_proxy_fragments;
   result.proxy_evaluations = stats.facade_proxy_evaluations;
+  result.culling = stats.culling;
   return result;
 }
 
@@ -65,11 +67,38 @@ nlohmann::json toJson(const ModeResult& r) {
   j["facade_detail_instances"] = r.detail_instances;
   j["facade_proxy_fragments"] = r.proxy_fragments;
   j["facade_proxy_evaluations"] = r.proxy_evaluations;
+  for (const CullCount& c : r.culling)
+    j["culling"][c.name] = {{"drawn", c.drawn},
+                            {"total", c.total},
+                            {"by_level", {c.drawn_per_level[0], c.drawn_per_level[1],
+                                          c.drawn_per_level[2]}}};
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;
 }
 
+// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
+// GPU culling against --no-cull on one view, prepass on in both: depth and colour pass times,
+// the cull pass's cost (inside "total"), and what each module drew of how many.
+void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
+                    const std::string& name, nlohmann::json& report) {
+  options.prepass = true;
+  options.cull = true;
+  ModeResult culled = measure(renderer, camera, options, frames);
+  options.cull = false;
+  ModeResult all = measure(renderer, camera, options, frames);
+  report["views"][name]["culling"] = {{"cull", toJson(culled)}, {"no_cull", toJson(all)}};
+  std::string drawn;
+  for (const CullCount& c : culled.culling)
+    drawn += " " + c.name + " " + std::to_string(c.drawn) + "/" + std::to_string(c.total);
+  std::fprintf(stderr,
+               "view %-9s culling: depth %.2f vs %.2f ms, color %.2f vs %.2f ms, total %.2f vs "
+               "%.2f ms (culled vs --no-cull); drawn%s\n",
+               name.c_str(), culled.pass_ms["depth"], all.pass_ms["depth"], culled.pass_ms["color"],
+               all.pass_ms["color"], culled.pass_ms["total"], all.pass_ms["total"], drawn.c_str());
+}
+
+// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
 // --time/--tz/--weather as polis render applies them (sun, sky, weather, night lighting);
 // the summary goes into the report. Live weather's warnings are printed, not counted.
 void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& session,
@@ -83,7 +112,6 @@ void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& 
   report["environment"] = summary;
 }
 
-// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
 int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& session,
                   const EnvironmentChoice& environment, nlohmann::json report,
                   std::pair<uint32_t, uint32_t> size) {
@@ -191,6 +219,7 @@ int runBench(const BenchArgs& args) {
     std::string name;
     const auto camera = resolveCamera(source, *session, &name);
     if (!camera) return kExitUnusable;
+    options.cull = !args.no_cull;
     options.prepass = true;
     ModeResult with = measure(*renderer, *camera, options, args.frames);
     options.prepass = false;
@@ -208,6 +237,7 @@ int runBench(const BenchArgs& args) {
                  color_without, without.pass_ms["total"], ratio,
                  toJson(with)["shading_per_covered_pixel"].get<double>(),
                  toJson(without)["shading_per_covered_pixel"].get<double>());
+    if (!args.no_cull) measureCulling(*renderer, *camera, options, args.frames, name, report);
   }
   // Facades: grammar against flat walls, same views, same run, prepass on in both.
   Diagnostics grammar_diagnostics;

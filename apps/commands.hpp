@@ -38,6 +38,8 @@ struct RenderArgs {
   bool timings = false;
   std::string timings_json;
   bool no_prepass = false;
+  bool no_cull = false;  // draw everything, no GPU culling or LOD (FrameOptions::cull)
+  bool no_lod = false;   // culling on, every instance at full detail (FrameOptions::lod)
   bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
   bool night = false;         // after dark: no sun, lit windows and shop fronts
   double hour = 21.5;         // local time of day for the lit-window share (with night)
@@ -55,6 +57,7 @@ struct BenchArgs {
   int frames = 10;
   std::string out = "out/bench.json";
   bool light_sweep = false;          // the lights benchmark only (apps/light_bench.hpp)
+  bool no_cull = false;  // only the culling-off frames (else culled and unculled are compared)
   uint32_t brute_max_lights = 10000;  // brute-force frames only up to this many lights
   EnvironmentArgs environment;        // --time, --tz, --weather: as polis render
 };
