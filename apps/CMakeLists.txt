@@ -31,6 +31,10 @@ add_library(polis_app STATIC
   assets_command.cpp
   asset_preview.cpp
   gpu_city.cpp
+  bake_command.cpp
+  baked_city.cpp
+  tile_loader.cpp
+  tile_manifest.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

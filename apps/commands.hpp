@@ -23,6 +23,13 @@ struct SourceArgs {
   // Tile streaming (apps/tile_streamer.hpp) where the command gives a renderer; 0: parse the
   // whole file first, then stream 4,096-building pieces.
   double tile_size_m = 250;
+  // Baked tiles (`polis bake`) instead of generating: loaded by distance from the camera
+  // (apps/baked_city.hpp) within budget_mb of GPU memory, upload_mb_per_frame per frame;
+  // repeat > 1 lays copies of the city side by side (scale tests).
+  std::string tiles;
+  double budget_mb = 1024;
+  double upload_mb_per_frame = 16;
+  uint32_t repeat = 1;
 };
 
 struct DeviceArgs {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "apps/assets_command.hpp"
+#include "apps/bake_command.hpp"
 #include "apps/commands.hpp"
 #include "apps/fly/fly_command.hpp"
 #include "apps/grammar_command.hpp"
@@ -27,6 +28,20 @@ void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
       ->check(CLI::Range(0.0, 100000.0));
 }
 
+// Baked tiles instead of the OSM file, for the commands that draw frames.
+void addTileOptions(CLI::App& cmd, polis::SourceArgs& s) {
+  cmd.add_option("--tiles", s.tiles, "Load the city baked by polis bake into DIR, nearest tiles first");
+  cmd.add_option("--budget-mb", s.budget_mb, "With --tiles: GPU memory for resident tiles (MiB)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--upload-mb", s.upload_mb_per_frame, "With --tiles: tile uploads per frame (MiB)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cmd.add_option("--repeat", s.repeat, "With --tiles: N copies of the baked city side by side")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+}
+
 void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {
   cmd.add_flag("--validate", d.validate, "Enable Vulkan validation layers (also POLIS_VALIDATE=1)");
   cmd.add_option("--gpu", d.gpu, "Use the Vulkan device whose name contains NAME");
@@ -43,6 +58,7 @@ int main(int argc, char** argv) {
   polis::RenderArgs render;
   auto* render_cmd = app.add_subcommand("render", "Render a scene offscreen to a PNG");
   addSourceOptions(*render_cmd, render.source);
+  addTileOptions(*render_cmd, render.source);
   addDeviceOptions(*render_cmd, render.device);
   render_cmd->add_option("--size", render.size, "Image size WxH")->capture_default_str();
   render_cmd->add_option("--out", render.out, "Output PNG")->capture_default_str();
@@ -108,6 +124,7 @@ int main(int argc, char** argv) {
   auto* fly_cmd = app.add_subcommand(
       "fly", "Fly through a scene in a window (WASD/QE, mouse, wheel; docs/fly.md)");
   addSourceOptions(*fly_cmd, fly.source);
+  addTileOptions(*fly_cmd, fly.source);
   addDeviceOptions(*fly_cmd, fly.device);
   fly_cmd->add_option("--size", fly.size, "Window size WxH")->capture_default_str();
   fly_cmd->add_option("--resize-to", fly.resize_to, "With --frames: resize the window to WxH halfway");
@@ -143,6 +160,9 @@ int main(int argc, char** argv) {
   polis::GrammarCommand grammar;
   polis::addGrammarCommand(app, grammar);
 
+  polis::BakeCommand bake;
+  polis::addBakeCommand(app, bake);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -155,5 +175,6 @@ int main(int argc, char** argv) {
   if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
   if (assets.parsed()) return assets.run();
   if (grammar.parsed()) return grammar.run();
+  if (bake.parsed()) return bake.run();
   return polis::kExitUnusable;
 }

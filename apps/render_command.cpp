@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "apps/baked_city.hpp"
 #include "apps/commands.hpp"
 #include "apps/gpu_city.hpp"
 #include "apps/image_output.hpp"
@@ -68,13 +69,28 @@ int runRender(const RenderArgs& args) {
   int exit_code = kExitOk;
   UploadTimes upload;
   const bool time_uploads = args.timings || !args.timings_json.empty();
-  auto session = loadCityOnGpu(*renderer, args.source,
-                               {args.flat_facades, args.quiet, time_uploads}, exit_code, &upload);
+  // --tiles: a baked city, whose building tiles load nearest first once the camera is known.
+  std::unique_ptr<BakedCity> baked;
+  std::unique_ptr<Session> session;
+  if (args.source.tiles.empty()) {
+    session = loadCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet, time_uploads},
+                            exit_code, &upload);
+  } else if ((baked = loadBakedCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet},
+                                         exit_code))) {
+    session = std::move(baked->session);
+  }
   if (!session) return exit_code;
 
   std::string view_name;
-  const auto camera = resolveCamera(args.source, *session, &view_name);
+  const auto camera = baked ? resolveBakedCamera(args.source, *session, baked->manifest, &view_name)
+                            : resolveCamera(args.source, *session, &view_name);
   if (!camera) return kExitUnusable;
+  if (baked) {
+    baked->loader->settle(camera->position);
+    if (!args.quiet)
+      std::fprintf(stderr, "%s\n",
+                   tileLoaderSummary(baked->loader->stats(), tileLoaderOptions(args.source)).c_str());
+  }
 
   FrameOptions options;
   options.width = size->first;

@@ -9,6 +9,7 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
+#include "apps/baked_city.hpp"
 #include "apps/facade_shader.hpp"
 #include "apps/fly/camera_path.hpp"
 #include "apps/fly/fly_controls.hpp"
@@ -203,11 +204,17 @@ int runFly(const FlyArgs& args) {
   // The device first, so the city streams into it while it is generated (as polis render).
   auto renderer = Renderer::create(device);
   int exit_code = kExitOk;
-  auto session =
-      loadCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet, false}, exit_code);
+  // --tiles: a baked city; its building tiles load by distance from the camera each frame.
+  std::unique_ptr<BakedCity> baked;
+  std::unique_ptr<Session> session;
+  if (args.source.tiles.empty())
+    session = loadCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet, false}, exit_code);
+  else if ((baked = loadBakedCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet}, exit_code)))
+    session = std::move(baked->session);
   if (!session) return exit_code;
   std::string view_name;
-  const auto start_camera = resolveCamera(args.source, *session, &view_name);
+  const auto start_camera = baked ? resolveBakedCamera(args.source, *session, baked->manifest, &view_name)
+                                  : resolveCamera(args.source, *session, &view_name);
   if (!start_camera) return kExitUnusable;
   Camera camera = path ? path->cameraAt(0) : *start_camera;
 
@@ -216,9 +223,13 @@ int runFly(const FlyArgs& args) {
   for (const auto& [name, geo] : session->scene.views) {
     view_names.push_back(name);
     view_cameras.push_back(toLocalCamera(geo, *session->frame, session->city.terrain.get()));
+    const glm::dvec3 p = view_cameras.back().position;
+    if (baked) view_cameras.back().position.z += bakedGroundHeight(session->city.terrain_chunks, p.x, p.y);
   }
   const Terrain* terrain = session->city.terrain.get();
-  const GroundHeight ground = [terrain](double x, double y) {
+  const std::vector<TerrainChunk>* baked_terrain = baked ? &session->city.terrain_chunks : nullptr;
+  const GroundHeight ground = [terrain, baked_terrain](double x, double y) {
+    if (baked_terrain) return bakedGroundHeight(*baked_terrain, x, y);
     return terrain ? terrain->surfaceHeightAt(x, y) : 0.0;
   };
 
@@ -362,6 +373,7 @@ int runFly(const FlyArgs& args) {
       sink.waitIdle();
     options.width = uint32_t(fb_width);
     options.height = uint32_t(fb_height);
+    if (baked) baked->loader->update(camera.position);
     frame_result = renderer->render(camera, options);
 
     const bool last_frame = args.frames > 0 && frame + 1 == std::size_t(args.frames);

@@ -69,3 +69,11 @@ target_compile_definitions(test_image_weather_cli PRIVATE
   POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
 add_dependencies(test_image_weather_cli polis)
 gtest_discover_tests(test_image_weather_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Baked tiles: bake -> load is lossless, the image from tiles equals the direct render, damaged
+# tile files are named and left out.
+add_executable(test_image_tile_bake tile_bake_test.cpp)
+target_link_libraries(test_image_tile_bake PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_tile_bake PRIVATE
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(test_image_tile_bake PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
