@@ -12,6 +12,8 @@ add_library(polis_app STATIC
   city_lights.cpp
   city_loader.cpp
   light_bench.cpp
+  flight_bench.cpp
+  bench_plot.cpp
   data_paths.cpp
   eval_command.cpp
   image_output.cpp

@@ -9,6 +9,7 @@
 #include "apps/commands.hpp"
 #include "apps/environment_args.hpp"
 #include "apps/facade_budget.hpp"
+#include "apps/flight_bench.hpp"
 #include "apps/facade_shader.hpp"
 #include "apps/light_bench.hpp"
 #include "apps/session.hpp"
@@ -77,7 +78,19 @@ nlohmann::json toJson(const ModeResult& r) {
   return j;
 }
 
-// Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
+// --time/--tz/--weather as polis render applies them (sun, sky, weather, night lighting);
+// the summary goes into the report. Live weather's warnings are printed, not counted.
+void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& session,
+                           FrameOptions& options, nlohmann::json& report) {
+  Diagnostics diagnostics;
+  const std::string summary = applyEnvironment(environment, session.frame->origin(), options,
+                                               diagnostics, &options.weekday);
+  diagnostics.print(stderr);
+  if (summary.empty()) return;
+  std::fprintf(stderr, "%s\n", summary.c_str());
+  report["environment"] = summary;
+}
+
 // GPU culling against --no-cull on one view, prepass on in both: depth and colour pass times,
 // the cull pass's cost (inside "total"), and what each module drew of how many.
 void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
@@ -99,19 +112,6 @@ void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions optio
 }
 
 // Lights at night on the scene's markt view (or --view), grammar facades on, as rendered.
-// --time/--tz/--weather as polis render applies them (sun, sky, weather, night lighting);
-// the summary goes into the report. Live weather's warnings are printed, not counted.
-void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& session,
-                           FrameOptions& options, nlohmann::json& report) {
-  Diagnostics diagnostics;
-  const std::string summary = applyEnvironment(environment, session.frame->origin(), options,
-                                               diagnostics, &options.weekday);
-  diagnostics.print(stderr);
-  if (summary.empty()) return;
-  std::fprintf(stderr, "%s\n", summary.c_str());
-  report["environment"] = summary;
-}
-
 int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& session,
                   const EnvironmentChoice& environment, nlohmann::json report,
                   std::pair<uint32_t, uint32_t> size) {
@@ -203,6 +203,17 @@ int runBench(const BenchArgs& args) {
                session->city.terrain_seconds, session->city.ground_seconds, upload_ground_s);
 
   if (args.light_sweep) return runLightBench(args, *renderer, *session, *environment, report, *size);
+  if (!args.make_path.empty()) {
+    const CameraPath path = pathThroughViews(*session, args.source.scene, args.path_frames);
+    if (path.poses.empty()) {
+      std::fprintf(stderr, "error: %s has no named views to fly through\n", args.source.scene.c_str());
+      return kExitUnusable;
+    }
+    saveCameraPath(args.make_path, path);
+    std::fprintf(stderr, "wrote %s (%zu poses)\n", args.make_path.c_str(), path.poses.size());
+    return kExitOk;
+  }
+  if (!args.path.empty()) return runFlightBench(args, *renderer, *session, report, *size);
 
   std::vector<std::string> views;
   if (!args.source.view.empty()) views.push_back(args.source.view);

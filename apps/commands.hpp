@@ -66,6 +66,14 @@ struct BenchArgs {
   bool light_sweep = false;          // the lights benchmark only (apps/light_bench.hpp)
   bool no_cull = false;  // only the culling-off frames (else culled and unculled are compared)
   uint32_t brute_max_lights = 10000;  // brute-force frames only up to this many lights
+  // The benchmark flight (apps/flight_bench.hpp): a camera path, a PNG plot, and the modes.
+  std::string path;             // fly this path (bench/paths/*.json) instead of the views
+  std::string plot;             // PNG of frame time along the path, stacked per pass
+  std::string make_path;        // write a path through the scene's views and exit
+  int path_frames = 120;        // poses in a made path
+  bool night = false;           // the flight at night (lights on), at `hour`
+  double hour = 21.5;
+  bool with_brute = false;      // also fly with brute-force lights (slow on CPU devices)
   EnvironmentArgs environment;        // --time, --tz, --weather: as polis render
 };
 

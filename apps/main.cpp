@@ -119,6 +119,18 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--weather", bench.environment.weather,
                         "live, sunny, cloudy, overcast, rain, fog, snow (as render)");
   bench_cmd->add_option("--weather-url", bench.environment.weather_url, "Weather service for --weather live");
+  bench_cmd->add_option("--path", bench.path,
+                        "Fly this camera path (bench/paths/*.json): per-frame pass times for every "
+                        "mode and the fill-limit reference; --frames frames spread along it");
+  bench_cmd->add_option("--plot", bench.plot, "With --path: PNG of frame time along the path");
+  bench_cmd->add_option("--make-path", bench.make_path,
+                        "Write a camera path through the scene's named views and exit");
+  bench_cmd->add_option("--path-frames", bench.path_frames, "Poses in a path made by --make-path")
+      ->capture_default_str();
+  bench_cmd->add_flag("--night", bench.night, "With --path: fly at night (lights on)");
+  bench_cmd->add_option("--hour", bench.hour, "Local hour of a --night flight")->capture_default_str();
+  bench_cmd->add_flag("--with-brute", bench.with_brute,
+                      "With --path: also fly with brute-force lights (very slow on CPU devices)");
 
   polis::FlyArgs fly;
   auto* fly_cmd = app.add_subcommand(

@@ -153,6 +153,19 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   anchor.depth_format = kDepthFormat;
   query_anchor_pipeline_ = createGraphicsPipeline(vk, anchor);
   vkDestroyShaderModule(vk, anchor.vertex, nullptr);
+
+  GraphicsPipelineDesc fill;
+  fill.vertex = createShaderModule(vk, "fill_reference.vert");
+  fill.fragment = createShaderModule(vk, "fill_reference.frag");
+  fill.layout = frame_layout_;
+  fill.cull_mode = VK_CULL_MODE_NONE;
+  fill.color_format = kColorFormat;
+  fill.depth_format = kDepthFormat;
+  fill.depth_compare = VK_COMPARE_OP_ALWAYS;
+  fill.depth_write = false;
+  fill_reference_pipeline_ = createGraphicsPipeline(vk, fill);
+  vkDestroyShaderModule(vk, fill.vertex, nullptr);
+  vkDestroyShaderModule(vk, fill.fragment, nullptr);
 }
 
 FramePipeline::~FramePipeline() {
@@ -165,6 +178,7 @@ FramePipeline::~FramePipeline() {
   destroyTimestampQueries(vk, timestamps_);
   destroyStatisticsQueries(vk, statistics_);
   vkDestroyPipeline(vk, query_anchor_pipeline_, nullptr);
+  vkDestroyPipeline(vk, fill_reference_pipeline_, nullptr);
   vkDestroyFence(vk, fence_, nullptr);
   vkDestroyCommandPool(vk, command_pool_, nullptr);
   destroyBuffer(allocator_, uniforms_);
@@ -242,6 +256,9 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
     for (auto& module : modules_) module->depth(pass);
   } else if (kind == PassKind::Detail) {
     for (auto& module : modules_) module->detail(pass);
+  } else if (fill_reference_frame_) {
+    vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, fill_reference_pipeline_);
+    vkCmdDraw(command_buffer, 3, 1, 0, 0);
   } else {
     for (auto& module : modules_) module->color(pass);
     for (auto& module : modules_) module->transparent(pass);
@@ -252,6 +269,7 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
 void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& camera,
                                 const FrameOptions& options, const gpu::FrameUniforms& uniforms) {
   resetTimestamps(command_buffer, timestamps_);
+  fill_reference_frame_ = options.fill_reference && options.prepass;
   if (options.pipeline_statistics) resetStatistics(command_buffer, statistics_);
   const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
 
@@ -305,7 +323,8 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kColorStatistics);
   endTimestamp(command_buffer, timestamps_, slot);
 
-  const bool detail = std::any_of(modules_.begin(), modules_.end(),
+  const bool detail = !fill_reference_frame_ &&
+                      std::any_of(modules_.begin(), modules_.end(),
                                   [](const auto& m) { return m->drawsDetail(); });
   if (detail) {
     const uint32_t detail_slot = beginTimestamp(command_buffer, timestamps_, "detail");

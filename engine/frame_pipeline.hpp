@@ -70,6 +70,9 @@ class FramePipeline {
   glm::vec4 sky_{0};  // this frame's clear colour (the haze colour, darker at night)
   StatisticsQueries statistics_;
   VkPipeline query_anchor_pipeline_ = VK_NULL_HANDLE;  // bound before statistics queries begin
+  // polis bench's fill-limit reference: one trivial full-screen shade in place of the modules'.
+  VkPipeline fill_reference_pipeline_ = VK_NULL_HANDLE;
+  bool fill_reference_frame_ = false;
 
   std::vector<std::unique_ptr<RenderModule>> modules_;
   std::unique_ptr<LightClusters> lights_;

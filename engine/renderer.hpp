@@ -59,6 +59,9 @@ struct FrameOptions {
   // Grammar facades with detail meshes: proxy volumes also ask for protruding detail whose wall
   // is not on screen (silhouettes, the image's edge). false: only visible wall pixels ask.
   bool facade_detail_proxies = true;
+  // The fill-limit reference of polis bench: the depth prepass of every module, then one
+  // trivial full-screen shade instead of the colour pass (needs prepass); the image is grey.
+  bool fill_reference = false;
   // 0 day .. 1 night: dims the sun, the sky and the ambient light and lights windows (the
   // share lit follows local_hour: rising through the evening, thinning after midnight).
   float night = 0;
@@ -88,6 +91,7 @@ struct CullCount {
   uint32_t total = 0;
   // Drawn per distance level (instanced meshes; others draw everything at level 0).
   uint32_t drawn_per_level[3] = {0, 0, 0};
+};
 
 struct FrameResult {
   uint32_t width = 0, height = 0;
@@ -139,6 +143,7 @@ struct InstancedMesh {
   // Beyond these distances (m, eye to the instance's bounds) the renderer draws the mesh's
   // simplified levels 1 and 2 (engine/mesh_lod.hpp, built at setInstances).
   float lod_distances_m[2] = {120, 300};
+};
 
 // Device memory by what it holds (engine/memory.hpp MemoryKind), in bytes requested.
 struct GpuMemoryReport {
