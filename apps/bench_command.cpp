@@ -91,7 +91,7 @@ void applyBenchEnvironment(const EnvironmentChoice& environment, const Session& 
   report["environment"] = summary;
 }
 
-// GPU culling against --no-cull on one view, prepass on in both: depth and colour pass times,
+// GPU culling against none on one view, prepass on in both: depth and colour pass times,
 // the cull pass's cost (inside "total"), and what each module drew of how many.
 void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
                     const std::string& name, nlohmann::json& report) {
@@ -106,7 +106,7 @@ void measureCulling(Renderer& renderer, const Camera& camera, FrameOptions optio
     drawn += " " + c.name + " " + std::to_string(c.drawn) + "/" + std::to_string(c.total);
   std::fprintf(stderr,
                "view %-9s culling: depth %.2f vs %.2f ms, color %.2f vs %.2f ms, total %.2f vs "
-               "%.2f ms (culled vs --no-cull); drawn%s\n",
+               "%.2f ms (culled vs not); drawn%s\n",
                name.c_str(), culled.pass_ms["depth"], all.pass_ms["depth"], culled.pass_ms["color"],
                all.pass_ms["color"], culled.pass_ms["total"], all.pass_ms["total"], drawn.c_str());
 }
@@ -230,7 +230,7 @@ int runBench(const BenchArgs& args) {
     std::string name;
     const auto camera = resolveCamera(source, *session, &name);
     if (!camera) return kExitUnusable;
-    options.cull = !args.no_cull;
+    options.cull = false;
     options.prepass = true;
     ModeResult with = measure(*renderer, *camera, options, args.frames);
     options.prepass = false;
@@ -248,7 +248,7 @@ int runBench(const BenchArgs& args) {
                  color_without, without.pass_ms["total"], ratio,
                  toJson(with)["shading_per_covered_pixel"].get<double>(),
                  toJson(without)["shading_per_covered_pixel"].get<double>());
-    if (!args.no_cull) measureCulling(*renderer, *camera, options, args.frames, name, report);
+    if (args.cull) measureCulling(*renderer, *camera, options, args.frames, name, report);
   }
   // Facades: grammar against flat walls, same views, same run, prepass on in both.
   Diagnostics grammar_diagnostics;

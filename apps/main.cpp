@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--timings-json", render.timings_json, "Write GPU pass timings as JSON");
   render_cmd->add_flag("--no-prepass", render.no_prepass,
                        "Shade without the depth prepass (depth LESS + writes), for comparison");
-  render_cmd->add_flag("--no-cull", render.no_cull,
-                       "Draw everything: no GPU frustum culling or LOD, for comparison");
+  render_cmd->add_flag("--cull", render.cull,
+                       "GPU frustum culling and LOD (experimental, see FrameOptions::cull)");
   render_cmd->add_flag("--no-lod", render.no_lod, "Cull, but draw trees and furniture at full detail");
   render_cmd->add_flag("--night", render.night,
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
@@ -105,8 +105,8 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--size", bench.size, "Frame size WxH")->capture_default_str();
   bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
-  bench_cmd->add_flag("--no-cull", bench.no_cull,
-                      "Culling off in every frame (by default views are measured culled and not)");
+  bench_cmd->add_flag("--cull", bench.cull,
+                      "Also measure every view with GPU culling (experimental) against without");
   bench_cmd->add_flag("--light-sweep", bench.light_sweep,
                       "Only the lights benchmark: frame time vs 0/1k/10k/50k lights at night, "
                       "clustered and brute force (bench/README.md)");

@@ -27,7 +27,6 @@ add_library(polis_city STATIC
   street_lamps.cpp
   shop_lights.cpp
   tile_file.cpp
-  tile_file.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)

@@ -45,13 +45,6 @@ target_compile_definitions(test_image_lights PRIVATE
   POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
 gtest_discover_tests(test_image_lights PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
 
-# GPU culling: counts against the CPU frustum reference, culled frames equal --no-cull frames.
-add_executable(test_image_cull cull_render_test.cpp)
-target_link_libraries(test_image_cull PRIVATE polis_app GTest::gtest GTest::gtest_main)
-target_compile_definitions(test_image_cull PRIVATE
-  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-gtest_discover_tests(test_image_cull PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
-
 # Sun, sky and weather: day/dusk/night ordering, the sun's disc, each weather state its own.
 add_executable(test_image_environment environment_render_test.cpp)
 target_link_libraries(test_image_environment PRIVATE polis_app GTest::gtest GTest::gtest_main)
@@ -69,6 +62,13 @@ target_compile_definitions(test_image_weather_cli PRIVATE
   POLIS_ACTUAL_DIR="${CMAKE_CURRENT_BINARY_DIR}/actual")
 add_dependencies(test_image_weather_cli polis)
 gtest_discover_tests(test_image_weather_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# GPU culling: counts against the CPU frustum reference, culled frames equal --no-cull frames.
+add_executable(test_image_cull cull_render_test.cpp)
+target_link_libraries(test_image_cull PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_cull PRIVATE
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(test_image_cull PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
 
 # Baked tiles: bake -> load is lossless, the image from tiles equals the direct render, damaged
 # tile files are named and left out.
