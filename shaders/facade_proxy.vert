@@ -34,27 +34,34 @@ const vec3 kCorners[30] = vec3[](
     vec3(0, 0, 0), vec3(1, 0, 0), vec3(1, 0, 1), vec3(0, 0, 0), vec3(1, 0, 1), vec3(0, 0, 1));
 
 void main() {
-  vec3 c = kCorners[gl_VertexIndex % 30];
+  // Most walls of a city are beyond the assets' reach: they leave at once, before any corner
+  // is transformed (every wall runs this for all 30 vertices).
   vec2 along = normalize(in_end.xy - in_start.xy);
-  vec3 n = vec3(along.y, -along.x, 0.0);
-  vec3 base = vec3(c.x == 0.0 ? in_start.xy : in_end.xy, c.y == 0.0 ? in_start.z : in_start.w);
-  vec3 world = base + n * (c.z * kProxyDepthM);
-
-  // The wall's nearest point to the eye decides whether any of its detail is within reach.
   vec3 eye = frame.camera_position.xyz;
   float u = clamp(dot(eye.xy - in_start.xy, along), 0.0, in_end.z);
   vec3 nearest = vec3(in_start.xy + along * u, clamp(eye.z, in_start.z, in_start.w));
-  bool in_reach = distance(eye, nearest) <= kProxyLodM + kProxyDepthM;
+  if (distance(eye, nearest) > kProxyLodM + kProxyDepthM) {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
+  vec3 n = vec3(along.y, -along.x, 0.0);
   // A slab wholly inside the image adds nothing: every wall point under it is on screen, and
   // its pixels ask for their cells themselves.
   bool inside = true;
-  for (int k = 0; k < 8; ++k) {
+  for (int k = 0; k < 8 && inside; ++k) {
     vec3 corner = vec3(bool(k & 1) ? in_end.xy : in_start.xy,
                        bool(k & 2) ? in_start.w : in_start.z) + n * (bool(k & 4) ? kProxyDepthM : 0.0);
     vec4 clip = frame.view_proj * vec4(corner, 1.0);
-    inside = inside && clip.w > 0.0 && all(lessThan(abs(clip.xy), vec2(clip.w)));
+    inside = clip.w > 0.0 && all(lessThan(abs(clip.xy), vec2(clip.w)));
   }
-  gl_Position = in_reach && !inside ? frame.view_proj * vec4(world, 1.0) : vec4(0.0, 0.0, 0.0, 1.0);
+  if (inside) {
+    gl_Position = vec4(0.0, 0.0, 0.0, 1.0);
+    return;
+  }
+  vec3 c = kCorners[gl_VertexIndex % 30];
+  vec3 base = vec3(c.x == 0.0 ? in_start.xy : in_end.xy, c.y == 0.0 ? in_start.z : in_start.w);
+  vec3 world = base + n * (c.z * kProxyDepthM);
+  gl_Position = frame.view_proj * vec4(world, 1.0);
 
   io_world_position = world;
   io_facade_uv = c.xy * in_end.zw;

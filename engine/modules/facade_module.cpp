@@ -1,9 +1,13 @@
 #include "engine/modules/facade_module.hpp"
 
 #include <algorithm>
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <optional>
 
 #include "engine/device.hpp"
+#include "engine/frustum.hpp"
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/facade_detail.hpp"
 #include "shaders/shared/facade_detail.h"
@@ -44,8 +48,27 @@ VertexInput facadeVertexInput() {
   return input;
 }
 
+// Consecutive walls (a few buildings, in file order) and their bounds: the proxy volumes skip
+// runs beyond the protruding assets' reach without sending their vertices down the pipeline.
+struct WallRun {
+  uint32_t first = 0, count = 0;
+  glm::vec3 lo{0}, hi{0};
+};
+constexpr uint32_t kWallsPerRun = 8;
+
+// Every corner of the box inside every plane: nothing of it leaves the image.
+bool whollyInside(const Frustum& frustum, glm::vec3 lo, glm::vec3 hi) {
+  for (const glm::dvec4& plane : frustum.planes)
+    for (int k = 0; k < 8; ++k) {
+      const glm::dvec3 corner(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+      if (glm::dot(glm::dvec3(plane), corner) + plane.w < 0) return false;
+    }
+  return true;
+}
+
 struct Piece {
   Buffer instances;
+  std::vector<WallRun> runs;
   CullBatch cull;  // one object per wall; its output: the visible walls' instances, in order
   uint32_t count = 0;
   std::optional<uint64_t> key;  // keyed pieces only (setPiece)
@@ -108,6 +131,8 @@ class FacadeModuleImpl final : public FacadeModule {
   void prepare(FrameContext& frame) override {
     collectRetired();
     proxies_this_frame_ = frame.options.facade_detail_proxies;
+    eye_ = glm::vec3(frame.camera.position);
+    frustum_ = frustumFromViewProjection(frame.uniforms.view_proj);
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
     culled_ = frame.options.cull;
     if (!culled_) return;
@@ -168,6 +193,15 @@ class FacadeModuleImpl final : public FacadeModule {
     }
     Piece piece;
     piece.count = static_cast<uint32_t>(instances.size());
+    for (uint32_t first = 0; first < piece.count; first += kWallsPerRun) {
+      WallRun run{first, std::min(kWallsPerRun, piece.count - first), glm::vec3(bounds[first].lo),
+                  glm::vec3(bounds[first].hi)};
+      for (uint32_t i = first; i < first + run.count; ++i) {
+        run.lo = glm::min(run.lo, glm::vec3(bounds[i].lo));
+        run.hi = glm::max(run.hi, glm::vec3(bounds[i].hi));
+      }
+      piece.runs.push_back(run);
+    }
     const VkDeviceSize bytes = instances.size() * sizeof(gpu::FacadeInstance);
     // Storage too: the cull pass copies the visible walls' instances out of it.
     piece.instances = createBuffer(gpu_.allocator, bytes,
@@ -287,16 +321,33 @@ class FacadeModuleImpl final : public FacadeModule {
     }
   }
 
-  // Every wall, not the culled list: a proxy stands for detail whose wall may be off screen.
+  // Every wall in reach, not the culled list: a proxy stands for detail whose wall may be off
+  // screen. Runs of walls beyond reach are skipped here, the rest per wall in the shader.
   void drawProxies(PassContext& pass) {
     if (pieces_.empty()) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, proxy_pipeline_);
     detail_->bindForColor(pass.command_buffer, layout_);
+    const float reach = proxy_.lod_m + proxy_.depth_m;
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
                              &offset);
-      vkCmdDraw(pass.command_buffer, kVerticesPerProxy, piece.count, 0, 0);
+      uint32_t first = 0, count = 0;  // consecutive runs in reach, drawn as one
+      for (const WallRun& run : piece.runs) {
+        const glm::vec3 nearest = glm::clamp(eye_, run.lo, run.hi);
+        const glm::vec3 slab(proxy_.depth_m);  // the slabs reach this far out of the walls
+        // Runs wholly inside the image need no proxy either: their walls' pixels ask themselves.
+        if (glm::distance(nearest, eye_) <= reach &&
+            mayBeVisible(frustum_, run.lo - slab, run.hi + slab) &&
+            !whollyInside(frustum_, run.lo - slab, run.hi + slab)) {
+          if (count == 0) first = run.first;
+          count += run.count;
+          continue;
+        }
+        if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
+        count = 0;
+      }
+      if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
     }
   }
 
@@ -305,6 +356,8 @@ class FacadeModuleImpl final : public FacadeModule {
   VkPipeline proxy_pipeline_ = VK_NULL_HANDLE;
   ProxyParameters proxy_{0, 0};
   bool proxies_this_frame_ = true;
+  glm::vec3 eye_{0};  // this frame's camera, for the proxies' reach
+  Frustum frustum_{};
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   CullPipeline cull_pipeline_;
   bool culled_ = false;  // this frame draws the cull pass's output
