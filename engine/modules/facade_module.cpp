@@ -55,6 +55,7 @@ struct WallRun {
   glm::vec3 lo{0}, hi{0};
 };
 constexpr uint32_t kWallsPerRun = 8;
+constexpr uint32_t kMaxProxyGapWalls = 256;  // skipped walls a proxy draw may still span
 
 // Every corner of the box inside every plane: nothing of it leaves the image.
 bool whollyInside(const Frustum& frustum, glm::vec3 lo, glm::vec3 hi) {
@@ -332,20 +333,24 @@ class FacadeModuleImpl final : public FacadeModule {
       const VkDeviceSize offset = 0;
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
                              &offset);
-      uint32_t first = 0, count = 0;  // consecutive runs in reach, drawn as one
+      // Selected runs close together are drawn as one: a draw costs more than the few walls
+      // between them, which leave the vertex shader at once.
+      uint32_t first = 0, count = 0;
       for (const WallRun& run : piece.runs) {
         const glm::vec3 nearest = glm::clamp(eye_, run.lo, run.hi);
         const glm::vec3 slab(proxy_.depth_m);  // the slabs reach this far out of the walls
         // Runs wholly inside the image need no proxy either: their walls' pixels ask themselves.
-        if (glm::distance(nearest, eye_) <= reach &&
-            mayBeVisible(frustum_, run.lo - slab, run.hi + slab) &&
-            !whollyInside(frustum_, run.lo - slab, run.hi + slab)) {
-          if (count == 0) first = run.first;
-          count += run.count;
+        const bool wanted = glm::distance(nearest, eye_) <= reach &&
+                            mayBeVisible(frustum_, run.lo - slab, run.hi + slab) &&
+                            !whollyInside(frustum_, run.lo - slab, run.hi + slab);
+        if (!wanted) continue;
+        if (count && run.first - (first + count) <= kMaxProxyGapWalls) {
+          count = run.first + run.count - first;
           continue;
         }
         if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
-        count = 0;
+        first = run.first;
+        count = run.count;
       }
       if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
     }
