@@ -36,6 +36,7 @@ add_library(polis_engine STATIC
   modules/facade_module.cpp
   modules/facade_detail.cpp
   modules/facade_textures.cpp
+  one_shot.cpp
   atmosphere_uniforms.cpp
   modules/uniform_block.cpp
   modules/sky_module.cpp

@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "engine/barriers.hpp"
+#include "engine/one_shot.hpp"
 #include "engine/render_targets.hpp"
 #include "engine/vk_check.hpp"
 #include "engine/vulkan_context.hpp"
@@ -173,17 +174,7 @@ void WindowSurface::recreate(VkExtent2D extent) {
 void WindowSurface::submitOnce(const std::function<void(VkCommandBuffer)>& record) {
   waitIdle();
   VK_CHECK(vkResetCommandBuffer(command_buffer_, 0));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(command_buffer_, &begin));
-  record(command_buffer_);
-  VK_CHECK(vkEndCommandBuffer(command_buffer_));
-  VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  command.commandBuffer = command_buffer_;
-  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  submit.commandBufferInfoCount = 1;
-  submit.pCommandBufferInfos = &command;
-  VK_CHECK(vkQueueSubmit2(context_.device.queue, 1, &submit, fence_));
+  recordAndSubmit(context_.device.queue, command_buffer_, fence_, record);
   in_flight_ = true;
   waitIdle();
 }

@@ -4,6 +4,7 @@
 
 #include "city/shop_icon_atlas.hpp"
 #include "engine/device.hpp"
+#include "engine/one_shot.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/vk_check.hpp"
 #include "importers/facade_assets.hpp"
@@ -51,18 +52,8 @@ void FacadeTextures::submitAndWait(Record&& record) {
   allocate.commandBufferCount = 1;
   VkCommandBuffer cb = VK_NULL_HANDLE;
   VK_CHECK(vkAllocateCommandBuffers(device, &allocate, &cb));
-  VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-  begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
-  VK_CHECK(vkBeginCommandBuffer(cb, &begin));
-  record(cb);
-  VK_CHECK(vkEndCommandBuffer(cb));
-  VkCommandBufferSubmitInfo command{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
-  command.commandBuffer = cb;
-  VkSubmitInfo2 submit{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
-  submit.commandBufferInfoCount = 1;
-  submit.pCommandBufferInfos = &command;
   VK_CHECK(vkResetFences(device, 1, &fence_));
-  VK_CHECK(vkQueueSubmit2(gpu_.device.queue, 1, &submit, fence_));
+  recordAndSubmit(gpu_.device.queue, cb, fence_, record);
   VK_CHECK(vkWaitForFences(device, 1, &fence_, VK_TRUE, UINT64_MAX));
   vkFreeCommandBuffers(device, pool_, 1, &cb);
 }
