@@ -5,24 +5,6 @@
 namespace polis {
 namespace {
 
-VkImageMemoryBarrier2 imageBarrier(VkImage image, VkImageAspectFlags aspect,
-                                   VkImageLayout old_layout, VkImageLayout new_layout,
-                                   VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
-                                   VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = src_stage;
-  barrier.srcAccessMask = src_access;
-  barrier.dstStageMask = dst_stage;
-  barrier.dstAccessMask = dst_access;
-  barrier.oldLayout = old_layout;
-  barrier.newLayout = new_layout;
-  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = wholeImage(aspect);
-  return barrier;
-}
-
 constexpr VkPipelineStageFlags2 kDepthStages =
     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
 constexpr VkAccessFlags2 kDepthAccess =
@@ -60,11 +42,11 @@ void destroyRenderTargets(MemoryAllocator& allocator, RenderTargets& targets) {
 void recordTargetsForRendering(VkCommandBuffer command_buffer, const RenderTargets& targets) {
   // Write-after-read on the previous frame's copies needs only an execution dependency.
   const VkImageMemoryBarrier2 barriers[] = {
-      imageBarrier(targets.color.image, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+      imageBarrier(targets.color.image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT), VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT),
-      imageBarrier(targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+      imageBarrier(targets.depth.image, wholeImage(VK_IMAGE_ASPECT_DEPTH_BIT), VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                    kDepthStages, kDepthAccess),
   };
@@ -76,12 +58,12 @@ void recordTargetsForRendering(VkCommandBuffer command_buffer, const RenderTarge
 
 void recordReadback(VkCommandBuffer command_buffer, const RenderTargets& targets) {
   const VkImageMemoryBarrier2 to_copy[] = {
-      imageBarrier(targets.color.image, VK_IMAGE_ASPECT_COLOR_BIT,
+      imageBarrier(targets.color.image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT),
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                    VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                    VK_ACCESS_2_TRANSFER_READ_BIT),
-      imageBarrier(targets.depth.image, VK_IMAGE_ASPECT_DEPTH_BIT,
+      imageBarrier(targets.depth.image, wholeImage(VK_IMAGE_ASPECT_DEPTH_BIT),
                    VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
                    kDepthStages, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT),

@@ -16,18 +16,8 @@ VkImageMemoryBarrier2 colorBarrier(VkImage image, VkImageLayout old_layout,
                                    VkImageLayout new_layout, VkPipelineStageFlags2 src_stage,
                                    VkAccessFlags2 src_access, VkPipelineStageFlags2 dst_stage,
                                    VkAccessFlags2 dst_access) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = src_stage;
-  barrier.srcAccessMask = src_access;
-  barrier.dstStageMask = dst_stage;
-  barrier.dstAccessMask = dst_access;
-  barrier.oldLayout = old_layout;
-  barrier.newLayout = new_layout;
-  barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = wholeImage(VK_IMAGE_ASPECT_COLOR_BIT);
-  return barrier;
+  return imageBarrier(image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT), old_layout, new_layout,
+                      src_stage, src_access, dst_stage, dst_access);
 }
 
 void recordBarriers(VkCommandBuffer command_buffer, const VkImageMemoryBarrier2* barriers,

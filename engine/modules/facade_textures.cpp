@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "city/shop_icon_atlas.hpp"
+#include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/one_shot.hpp"
 #include "engine/pipeline.hpp"
@@ -25,20 +26,9 @@ struct ImageRange {
 void transition(VkCommandBuffer cb, VkImage image, ImageRange range, VkImageLayout from,
                 VkImageLayout to, VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
                 VkPipelineStageFlags2 dst_stage, VkAccessFlags2 dst_access) {
-  VkImageMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = src_stage;
-  barrier.srcAccessMask = src_access;
-  barrier.dstStageMask = dst_stage;
-  barrier.dstAccessMask = dst_access;
-  barrier.oldLayout = from;
-  barrier.newLayout = to;
-  barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-  barrier.image = image;
-  barrier.subresourceRange = {range.aspect, range.mip, range.mips, range.layer, range.layers};
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.imageMemoryBarrierCount = 1;
-  dependency.pImageMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(cb, &dependency);
+  recordImageBarrier(cb, imageBarrier(image, {range.aspect, range.mip, range.mips, range.layer,
+                                              range.layers},
+                                       from, to, src_stage, src_access, dst_stage, dst_access));
 }
 
 }  // namespace
