@@ -2,8 +2,8 @@
 // the #version line, the material and flag constants of grammar/terminal_info.hpp, the shop
 // sign colours and the generated grammar code (evalFacade) before this file.
 //
-// Runs after the depth prepass with depth EQUAL, so the grammar is evaluated once per visible
-// wall pixel and never for hidden ones. Recessed terminals (windows, doors) are shown with real
+// Runs after the depth prepass with depth EQUAL, so the grammar is evaluated exactly once per
+// visible wall pixel and never for hidden ones. Recessed terminals (windows, doors) are shown with real
 // depth by intersecting the view ray with the recess box of their cell: the back plane, or the
 // reveal the ray meets first, lit with that face's normal and shadowed by the recess edge.
 #extension GL_GOOGLE_include_directive : require
@@ -63,12 +63,11 @@ void main() {
   requestDetail(hit);
   SurfacePoint s = facadeSurface(hit, io_facade_uv, eye_f, sun_f);
   FacadeHit front = hit;  // the cell the wall point is in: its asset, if any
-  if (s.rescan) {
-    // The ray reached the back of the recess: the terminal there may differ (glass inside a
-    // frame), so the grammar runs once more at that point.
-    FacadeHit back = evalFacade(grammar, facadeQuery(s.uv));
-    countFacadeEvaluation();
-    if (back.terminal == hit.terminal || back.depth >= hit.depth - 1e-3) hit = back;
+  if (s.back_plane) {
+    // The back-plane point lies inside the same leaf cell (facadeSurface checks), and every
+    // point of a leaf's rectangle takes the same path through the splits: the grammar would
+    // answer the same terminal there, so only the cell-local coordinates move.
+    hit.local = clamp((s.uv - hit.cell_min) / max(hit.cell_size, vec2(1e-6)), 0.0, 1.0);
   }
   vec3 world_normal = s.normal_f.x * t + s.normal_f.y * vec3(0, 0, 1) + s.normal_f.z * n;
   // Local lights see the terminal's surface; glass is shaded apart from the lights, so lamps

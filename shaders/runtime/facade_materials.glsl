@@ -14,7 +14,7 @@ struct SurfacePoint {
   float sun;        // direct sun reaching it: the recess edge casts shadows
   float ao;         // ambient light reaching it: recesses see less sky
   bool reveal;      // on a side face of the recess: shaded as the wall, not the terminal
-  bool rescan;      // on the recess's back plane: the grammar should run there again
+  bool back_plane;  // on the recess's back plane, inside the same cell
 };
 
 bool insideCell(vec2 uv, vec2 lo, vec2 hi) {
@@ -35,7 +35,7 @@ SurfacePoint facadeSurface(FacadeHit hit, vec2 uv, vec3 eye_f, vec3 sun_f) {
   s.sun = 1.0;
   s.ao = 1.0;
   s.reveal = false;
-  s.rescan = false;
+  s.back_plane = false;
   float depth = hit.depth;
   // Flush or protruding terminals stay flat here; detail meshes give those their relief.
   if (depth <= 1e-3 || eye_f.z <= 1e-4) return s;
@@ -45,7 +45,7 @@ SurfacePoint facadeSurface(FacadeHit hit, vec2 uv, vec3 eye_f, vec3 sun_f) {
   vec2 back = uv + slope * depth;
   if (insideCell(back, lo, hi)) {
     s.uv = back;
-    s.rescan = true;
+    s.back_plane = true;
     s.sun = recessSun(back, depth, lo, hi, sun_f);
     s.ao = 0.7;
     return s;

@@ -45,8 +45,13 @@ struct FacadeRender {
   uint32_t validation_messages = 0;
 };
 
+struct Walls {
+  bool grammars = true;    // false: flat walls, the baseline the grammar pass is measured against
+  bool statistics = false;  // count shaded fragments and grammar evaluations
+};
+
 FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
-                    float hour = 12, bool proxies = true) {
+                    float hour = 12, bool proxies = true, Walls walls = {}) {
   FacadeRender r;
   int exit_code = 0;
   const SourceArgs source{.scene = facadeScene(), .view = view};
@@ -59,9 +64,12 @@ FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
   r.camera = *camera;
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
   uploadCity(*renderer, r.session->city);
-  EXPECT_TRUE(useFacadeGrammars(*renderer, {fs::path(POLIS_SOURCE_DIR) / "grammar" / "library"},
-                                {}, r.session->diagnostics, true));
+  if (walls.grammars) {
+    EXPECT_TRUE(useFacadeGrammars(*renderer, {fs::path(POLIS_SOURCE_DIR) / "grammar" / "library"},
+                                  {}, r.session->diagnostics, true));
+  }
   FrameOptions options;
+  options.pipeline_statistics = walls.statistics;
   options.width = kWidth;
   options.height = kHeight;
   options.facade_terminal_ids = terminal_ids;
@@ -150,6 +158,21 @@ TEST(FacadeImage, TerminalIdsMatchCpuEvaluatorPerPixel) {
     std::printf("%s: %zu wall pixels compared, %zu differ\n", view.c_str(), compared, mismatched);
     EXPECT_GT(compared, 20000u) << view;
     EXPECT_EQ(mismatched, 0u) << view;
+  }
+}
+
+// Recesses are shown by intersecting the view ray with the cell's box, not by evaluating the
+// grammar again at the recess's back: one evaluation per visible wall pixel, the same count the
+// flat walls' shader gives for the same pixels, and none for hidden ones (depth EQUAL).
+TEST(FacadeImage, GrammarRunsOncePerVisibleWallPixel) {
+  for (const char* view : {"near", "shop"}) {
+    SCOPED_TRACE(view);
+    const FacadeRender grammar = render(view, false, 0, 12, false, {.grammars = true, .statistics = true});
+    const FacadeRender flat = render(view, false, 0, 12, false, {.grammars = false, .statistics = true});
+    EXPECT_GT(flat.frame.facade_evaluations, 10000u);
+    EXPECT_EQ(grammar.frame.facade_evaluations, flat.frame.facade_evaluations);
+    EXPECT_LT(grammar.frame.facade_evaluations, grammar.frame.color_shaded_fragments);
+    EXPECT_EQ(grammar.validation_messages, 0u);
   }
 }
 
