@@ -3,9 +3,9 @@
 // extruded by the deepest protruding asset, five faces (front, sides, top, bottom; the wall
 // itself is the sixth). Drawn in the colour pass with the prepass depth, writes off: a proxy
 // fragment that survives is a view ray entering the slab in front of the wall where nothing
-// hides it, and runtime/facade_proxy.frag asks for the cells that ray passes through. Walls
-// beyond the assets' LOD distance, and walls wholly inside the image, collapse to a point, so
-// their proxies cost nothing.
+// hides it, and runtime/facade_proxy.frag asks for the cells that ray passes through. The CPU
+// sends only walls near enough whose slab crosses the image edge (FacadeModule::gatherProxies);
+// the exact tests here drop the rest of its conservative boxes' selection.
 #extension GL_GOOGLE_include_directive : require
 
 #include "shared/frame_bindings.glsl"
@@ -34,8 +34,7 @@ const vec3 kCorners[30] = vec3[](
     vec3(0, 0, 0), vec3(1, 0, 0), vec3(1, 0, 1), vec3(0, 0, 0), vec3(1, 0, 1), vec3(0, 0, 1));
 
 void main() {
-  // Most walls of a city are beyond the assets' reach: they leave at once, before any corner
-  // is transformed (every wall runs this for all 30 vertices).
+  // The CPU tested axis-aligned boxes; the slab itself may still be beyond reach.
   vec2 along = normalize(in_end.xy - in_start.xy);
   vec3 eye = frame.camera_position.xyz;
   float u = clamp(dot(eye.xy - in_start.xy, along), 0.0, in_end.z);

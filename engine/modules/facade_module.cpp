@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <optional>
 
+#include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/frustum.hpp"
 #include "engine/gpu_cull.hpp"
@@ -48,14 +49,17 @@ VertexInput facadeVertexInput() {
   return input;
 }
 
-// Consecutive walls (a few buildings, in file order) and their bounds: the proxy volumes skip
-// runs beyond the protruding assets' reach without sending their vertices down the pipeline.
-struct WallRun {
-  uint32_t first = 0, count = 0;
+struct WallBox {
   glm::vec3 lo{0}, hi{0};
 };
+
+// Consecutive walls (a few buildings, in file order) and their bounds: the proxy selection
+// rejects whole runs beyond the protruding assets' reach before looking at their walls.
+struct WallRun {
+  uint32_t first = 0, count = 0;
+  WallBox box;
+};
 constexpr uint32_t kWallsPerRun = 8;
-constexpr uint32_t kMaxProxyGapWalls = 256;  // skipped walls a proxy draw may still span
 
 // Every corner of the box inside every plane: nothing of it leaves the image.
 bool whollyInside(const Frustum& frustum, glm::vec3 lo, glm::vec3 hi) {
@@ -69,6 +73,7 @@ bool whollyInside(const Frustum& frustum, glm::vec3 lo, glm::vec3 hi) {
 
 struct Piece {
   Buffer instances;
+  std::vector<WallBox> walls;  // each wall's bounds, for the proxies' selection on the CPU
   std::vector<WallRun> runs;
   CullBatch cull;  // one object per wall; its output: the visible walls' instances, in order
   uint32_t count = 0;
@@ -94,6 +99,7 @@ class FacadeModuleImpl final : public FacadeModule {
   ~FacadeModuleImpl() override {
     for (Piece& piece : pieces_) destroyPiece(piece);
     for (Piece& piece : retired_) destroyPiece(piece);
+    destroyBuffer(gpu_.allocator, proxy_walls_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
     destroyCullPipeline(gpu_.device.device, cull_pipeline_);
     if (proxy_pipeline_) vkDestroyPipeline(gpu_.device.device, proxy_pipeline_, nullptr);
@@ -135,6 +141,8 @@ class FacadeModuleImpl final : public FacadeModule {
     eye_ = glm::vec3(frame.camera.position);
     frustum_ = frustumFromViewProjection(frame.uniforms.view_proj);
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
+    proxy_count_ = 0;
+    if (proxies_this_frame_ && proxy_pipeline_ && drawsDetail()) gatherProxies(frame.command_buffer);
     culled_ = frame.options.cull;
     if (!culled_) return;
     std::vector<const CullBatch*> batches;
@@ -194,19 +202,22 @@ class FacadeModuleImpl final : public FacadeModule {
     }
     Piece piece;
     piece.count = static_cast<uint32_t>(instances.size());
+    piece.walls.reserve(piece.count);
+    for (const gpu::CullObject& b : bounds) piece.walls.push_back({glm::vec3(b.lo), glm::vec3(b.hi)});
     for (uint32_t first = 0; first < piece.count; first += kWallsPerRun) {
-      WallRun run{first, std::min(kWallsPerRun, piece.count - first), glm::vec3(bounds[first].lo),
-                  glm::vec3(bounds[first].hi)};
+      WallRun run{first, std::min(kWallsPerRun, piece.count - first), piece.walls[first]};
       for (uint32_t i = first; i < first + run.count; ++i) {
-        run.lo = glm::min(run.lo, glm::vec3(bounds[i].lo));
-        run.hi = glm::max(run.hi, glm::vec3(bounds[i].hi));
+        run.box.lo = glm::min(run.box.lo, piece.walls[i].lo);
+        run.box.hi = glm::max(run.box.hi, piece.walls[i].hi);
       }
       piece.runs.push_back(run);
     }
     const VkDeviceSize bytes = instances.size() * sizeof(gpu::FacadeInstance);
-    // Storage too: the cull pass copies the visible walls' instances out of it.
+    // Storage too: the cull pass copies the visible walls' instances out of it; the proxies'
+    // selection copies from it.
     piece.instances = createBuffer(gpu_.allocator, bytes,
                                    VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                       VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                    MemoryUsage::DeviceLocal);
     stageBufferUpload(gpu_.staging, piece.instances.buffer, 0, instances.data(), bytes);
@@ -323,37 +334,64 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   // Every wall in reach, not the culled list: a proxy stands for detail whose wall may be off
-  // screen. Runs of walls beyond reach are skipped here, the rest per wall in the shader.
+  // screen. Walls whose slab is beyond reach, outside the frustum or wholly inside the image
+  // need none (inside it, the walls' own pixels ask for their cells); the others' instances are
+  // copied into one buffer, so the proxies are one draw whose vertices all do work.
+  void gatherProxies(VkCommandBuffer command_buffer) {
+    const float reach = proxy_.lod_m + proxy_.depth_m;
+    const glm::vec3 slab(proxy_.depth_m);  // the slabs reach this far out of the walls
+    auto wanted = [&](const WallBox& box) {
+      const glm::vec3 lo = box.lo - slab, hi = box.hi + slab;
+      return glm::distance(glm::clamp(eye_, lo, hi), eye_) <= reach &&
+             mayBeVisible(frustum_, lo, hi) && !whollyInside(frustum_, lo, hi);
+    };
+    std::vector<std::vector<VkBufferCopy>> copies(pieces_.size());
+    const VkDeviceSize stride = sizeof(gpu::FacadeInstance);
+    for (size_t p = 0; p < pieces_.size(); ++p) {
+      const Piece& piece = pieces_[p];
+      for (const WallRun& run : piece.runs) {
+        if (!wanted(run.box)) continue;
+        for (uint32_t i = run.first; i < run.first + run.count; ++i) {
+          if (!wanted(piece.walls[i])) continue;
+          std::vector<VkBufferCopy>& regions = copies[p];
+          if (!regions.empty() && regions.back().srcOffset + regions.back().size == i * stride) {
+            regions.back().size += stride;  // consecutive walls: one region
+          } else {
+            regions.push_back({i * stride, proxy_count_ * stride, stride});
+          }
+          ++proxy_count_;
+        }
+      }
+    }
+    if (proxy_count_ == 0) return;
+    if (proxy_walls_.size < proxy_count_ * stride) {
+      // No frame is in flight while this one records, so the smaller buffer can go now.
+      destroyBuffer(gpu_.allocator, proxy_walls_);
+      proxy_walls_ = createBuffer(gpu_.allocator, std::max<VkDeviceSize>(proxy_count_, 1024) * 2 * stride,
+                                  VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                  MemoryUsage::DeviceLocal);
+    }
+    // The last frame's proxies read the buffer this copy overwrites.
+    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, 0,
+                           VK_PIPELINE_STAGE_2_COPY_BIT, 0);
+    for (size_t p = 0; p < pieces_.size(); ++p) {
+      if (copies[p].empty()) continue;
+      vkCmdCopyBuffer(command_buffer, pieces_[p].instances.buffer, proxy_walls_.buffer,
+                      static_cast<uint32_t>(copies[p].size()), copies[p].data());
+    }
+    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
+                           VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
+  }
+
   void drawProxies(PassContext& pass) {
-    if (pieces_.empty()) return;
+    if (proxy_count_ == 0) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, proxy_pipeline_);
     detail_->bindForColor(pass.command_buffer, layout_);
-    const float reach = proxy_.lod_m + proxy_.depth_m;
-    for (const Piece& piece : pieces_) {
-      const VkDeviceSize offset = 0;
-      vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
-                             &offset);
-      // Selected runs close together are drawn as one: a draw costs more than the few walls
-      // between them, which leave the vertex shader at once.
-      uint32_t first = 0, count = 0;
-      for (const WallRun& run : piece.runs) {
-        const glm::vec3 nearest = glm::clamp(eye_, run.lo, run.hi);
-        const glm::vec3 slab(proxy_.depth_m);  // the slabs reach this far out of the walls
-        // Runs wholly inside the image need no proxy either: their walls' pixels ask themselves.
-        const bool wanted = glm::distance(nearest, eye_) <= reach &&
-                            mayBeVisible(frustum_, run.lo - slab, run.hi + slab) &&
-                            !whollyInside(frustum_, run.lo - slab, run.hi + slab);
-        if (!wanted) continue;
-        if (count && run.first - (first + count) <= kMaxProxyGapWalls) {
-          count = run.first + run.count - first;
-          continue;
-        }
-        if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
-        first = run.first;
-        count = run.count;
-      }
-      if (count) vkCmdDraw(pass.command_buffer, kVerticesPerProxy, count, 0, first);
-    }
+    const VkDeviceSize offset = 0;
+    vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &proxy_walls_.buffer,
+                           &offset);
+    vkCmdDraw(pass.command_buffer, kVerticesPerProxy, proxy_count_, 0, 0);
   }
 
   GpuContext& gpu_;
@@ -363,6 +401,8 @@ class FacadeModuleImpl final : public FacadeModule {
   bool proxies_this_frame_ = true;
   glm::vec3 eye_{0};  // this frame's camera, for the proxies' reach
   Frustum frustum_{};
+  Buffer proxy_walls_;        // this frame's walls that need a proxy, copied from their pieces
+  uint32_t proxy_count_ = 0;
   VkPipelineLayout layout_ = VK_NULL_HANDLE;
   CullPipeline cull_pipeline_;
   bool culled_ = false;  // this frame draws the cull pass's output
