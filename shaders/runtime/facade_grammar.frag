@@ -60,7 +60,7 @@ void main() {
                       0.0, 1.0);
     return;
   }
-  requestDetail(hit);
+  requestDetailOncePerQuad(hit);
   SurfacePoint s = facadeSurface(hit, io_facade_uv, eye_f, sun_f);
   FacadeHit front = hit;  // the cell the wall point is in: its asset, if any
   if (s.back_plane) {

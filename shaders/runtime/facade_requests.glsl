@@ -29,14 +29,27 @@ uint detailKey(uint cell_key) {
   return detailHash(h ^ cell_key) | 1u;
 }
 
-void requestDetail(FacadeHit hit) {
+// The asset the terminal asks for when it is within that asset's LOD distance, else 0.
+uint requestedAsset(FacadeHit hit) {
   uint asset = kTerminalAsset[min(hit.terminal, kFacadeTerminalCount - 1u)];
-  if (asset == 0u || asset >= kAssetSlots) return;
+  if (asset == 0u || asset >= kAssetSlots) return 0u;
   float lod = kAssetLodM[asset];
-  if (lod <= 0.0 || distance(frame.camera_position.xyz, io_world_position) > lod) return;
-  uint key = detailKey(hit.cell_key);
+  if (lod <= 0.0 || distance(frame.camera_position.xyz, io_world_position) > lod) return 0u;
+  return asset;
+}
+
+void insertRequest(FacadeHit hit, uint asset, uint key) {
   uint slot = key & (kDetailHashSlots - 1u);
   for (int probe = 0; probe < 8; ++probe) {
+    // Most pixels of a cell come after its first: a plain read finds the key without an
+    // atomic, whose cache line every shading thread would otherwise fight over. A stale 0
+    // only sends the pixel on to the compare-and-swap, which sees the truth.
+    uint seen = detail_hash.slots[slot];
+    if (seen == key) return;
+    if (seen != 0u) {
+      slot = (slot + 1u) & (kDetailHashSlots - 1u);
+      continue;
+    }
     uint previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
     if (previous == key) return;
     if (previous == 0u) {
@@ -66,6 +79,31 @@ void requestDetail(FacadeHit hit) {
     }
     slot = (slot + 1u) & (kDetailHashSlots - 1u);
   }
+}
+
+// For pixels shaded in isolation (the proxy volumes' ray samples).
+void requestDetail(FacadeHit hit) {
+  uint asset = requestedAsset(hit);
+  if (asset != 0u) insertRequest(hit, asset, detailKey(hit.cell_key));
+}
+
+// The hash set's atomics are the costly part of a request (a scalar loop over the lanes on CPU
+// devices), and the pixels of a 2x2 quad nearly always share their cell: a pixel whose quad
+// partner asks for the same cell stays quiet. Fine derivatives compare the partners' keys
+// (16-bit halves, exact in float). The top-left pixel always asks; the others defer to their
+// partner along x (the top row's partner is the top-left; the bottom-right's, the bottom-left,
+// which asks for that cell itself or defers to the top-left with the same key); the
+// bottom-left defers to the top-left along y. Helpers have key 0 and never ask. Needs uniform
+// control flow (derivatives).
+void requestDetailOncePerQuad(FacadeHit hit) {
+  uint asset = gl_HelperInvocation ? 0u : requestedAsset(hit);
+  uint key = asset != 0u ? detailKey(hit.cell_key) : 0u;  // keys are odd: 0 is "none"
+  vec2 halves = vec2(float(key & 0xFFFFu), float(key >> 16));
+  bool same_along_x = all(equal(dFdxFine(halves), vec2(0.0)));
+  bool same_along_y = all(equal(dFdyFine(halves), vec2(0.0)));
+  bool right = (int(gl_FragCoord.x) & 1) == 1, bottom = (int(gl_FragCoord.y) & 1) == 1;
+  bool deferred = right ? same_along_x : (bottom && same_along_y);
+  if (key != 0u && !deferred) insertRequest(hit, asset, key);
 }
 
 #endif
