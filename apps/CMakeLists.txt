@@ -36,6 +36,7 @@ add_library(polis_app STATIC
   bake_command.cpp
   baked_city.cpp
   tile_loader.cpp
+  tile_reader.cpp
   tile_manifest.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})

@@ -163,12 +163,13 @@ std::optional<Camera> resolveBakedCamera(const SourceArgs& args, const Session& 
 std::string tileLoaderSummary(const TileLoaderStats& stats, const TileLoaderOptions& options) {
   char line[256];
   std::snprintf(line, sizeof line,
-                "tiles: %zu of %zu resident (%zu of %zu buildings), %.1f of %.1f MiB budget, %zu bad, "
-                "%zu loaded, %zu unloaded",
+                "tiles: %zu of %zu resident (%zu of %zu buildings), %.1f of %.1f MiB budget on the "
+                "device (%.1f MiB by the manifest), %zu bad, %zu loaded (%zu read ahead), %zu unloaded",
                 stats.resident, stats.tiles, stats.resident_buildings, stats.total_buildings,
                 static_cast<double>(stats.resident_bytes) / (1 << 20),
-                static_cast<double>(options.budget_bytes) / (1 << 20), stats.failed, stats.loaded,
-                stats.unloaded);
+                static_cast<double>(options.budget_bytes) / (1 << 20),
+                static_cast<double>(stats.resident_manifest_bytes) / (1 << 20), stats.failed,
+                stats.loaded, stats.read_ahead, stats.unloaded);
   return line;
 }
 

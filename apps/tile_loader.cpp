@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <set>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -26,19 +26,6 @@ void offsetMesh(CityMesh& mesh, glm::dvec2 offset) {
     f.origin += glm::dvec3(offset, 0.0);
   }
   mesh.bounds_min += d, mesh.bounds_max += d;
-}
-
-bool readBytes(const fs::path& file, std::vector<uint8_t>& bytes, std::string& error) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) {
-    error = "cannot open";
-    return false;
-  }
-  bytes.resize(static_cast<std::size_t>(in.tellg()));
-  in.seekg(0);
-  in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  if (!in) error = "read failed";
-  return static_cast<bool>(in);
 }
 
 }  // namespace
@@ -83,35 +70,36 @@ glm::dvec2 TileLoader::copyOffset(uint32_t copy) const {
   return glm::dvec2(cell * m_copy_step) * m_manifest.tile_size_m;
 }
 
-bool TileLoader::load(Slot& slot) {
-  const fs::path file = m_dir / slot.entry->file;
-  std::vector<uint8_t> bytes;
-  std::string error;
-  TileContent content;
-  if (readBytes(file, bytes, error) && decodeTileFile(bytes, content, error)) {
-    if (content.tile != slot.entry->tile || content.pieces.size() != slot.entry->pieces)
-      error = "holds tile " + std::to_string(content.tile.x) + "," + std::to_string(content.tile.y) +
-              " with " + std::to_string(content.pieces.size()) + " pieces; the manifest says " +
-              std::to_string(slot.entry->tile.x) + "," + std::to_string(slot.entry->tile.y) +
-              " with " + std::to_string(slot.entry->pieces);
-  }
-  if (!error.empty()) {
+uint64_t TileLoader::estimate(const Slot& slot) const {
+  // Until a tile has loaded, assume half as much again as the manifest says (per-piece buffers
+  // and culling data come on top of its vertices, indices and walls).
+  const double scale = m_stats.resident_manifest_bytes
+                           ? double(m_stats.resident_bytes) / double(m_stats.resident_manifest_bytes)
+                           : 1.5;
+  return static_cast<uint64_t>(double(slot.entry->gpu_bytes) * std::max(scale, 1.0));
+}
+
+bool TileLoader::load(Slot& slot, DecodedTile tile) {
+  if (!tile.error.empty()) {
     // Once per file: every copy of it is marked failed with it.
-    m_diagnostics.warn("bad-tile", file.string(), error + "; tile left out");
+    const fs::path file = m_dir / slot.entry->file;
+    m_diagnostics.warn("bad-tile", file.string(), tile.error + "; tile left out");
     for (Slot& s : m_slots)
       if (s.entry == slot.entry) s.state = Slot::State::Failed;
     return false;
   }
   const glm::dvec2 offset = copyOffset(slot.copy);
-  for (TilePiece& piece : content.pieces) {
+  slot.device_bytes = 0;
+  for (TilePiece& piece : tile.content.pieces) {
     if (slot.copy != 0) offsetMesh(piece.mesh, offset);
-    m_renderer.setCityPiece(tilePieceKey(slot.tile, piece.batch), piece.mesh);
+    slot.device_bytes += m_renderer.setCityPiece(tilePieceKey(slot.tile, piece.batch), piece.mesh);
     slot.batches.push_back(piece.batch);
   }
   slot.state = Slot::State::Resident;
   ++m_stats.resident;
   ++m_stats.loaded;
-  m_stats.resident_bytes += slot.entry->gpu_bytes;
+  m_stats.resident_bytes += slot.device_bytes;
+  m_stats.resident_manifest_bytes += slot.entry->gpu_bytes;
   m_stats.resident_buildings += slot.entry->buildings;
   return true;
 }
@@ -122,11 +110,13 @@ void TileLoader::unload(Slot& slot) {
   slot.state = Slot::State::Absent;
   --m_stats.resident;
   ++m_stats.unloaded;
-  m_stats.resident_bytes -= slot.entry->gpu_bytes;
+  m_stats.resident_bytes -= slot.device_bytes;
+  m_stats.resident_manifest_bytes -= slot.entry->gpu_bytes;
   m_stats.resident_buildings -= slot.entry->buildings;
+  slot.device_bytes = 0;
 }
 
-std::size_t TileLoader::update(glm::dvec3 eye) {
+std::size_t TileLoader::update(glm::dvec3 eye, bool wait) {
   const glm::vec2 p(eye);
   for (Slot& s : m_slots) {
     const glm::vec2 d = glm::max(glm::max(s.lo - p, p - s.hi), glm::vec2(0));
@@ -134,31 +124,63 @@ std::size_t TileLoader::update(glm::dvec3 eye) {
   }
   std::stable_sort(m_order.begin(), m_order.end(),
                    [](const Slot* a, const Slot* b) { return a->distance_m < b->distance_m; });
+  const bool read_here = m_options.read_ahead == 0;
   std::size_t loaded = 0;
   uint64_t uploaded = 0;
   auto far_end = m_order.end();  // resident tiles beyond the wanted one are the ones to give up
-  for (auto it = m_order.begin(); it != m_order.end() && it < far_end; ++it) {
+  auto it = m_order.begin();
+  for (; it != m_order.end() && it < far_end; ++it) {
     Slot& slot = **it;
     if (slot.state != Slot::State::Absent) continue;
-    if (uploaded > 0 && uploaded + slot.entry->gpu_bytes > m_options.upload_bytes_per_frame) break;
+    const uint64_t bytes = estimate(slot);
+    if (uploaded > 0 && uploaded + bytes > m_options.upload_bytes_per_frame) break;
     // Room for it: the farthest resident tiles go first; none nearer than this one does.
-    while (m_stats.resident_bytes + slot.entry->gpu_bytes > m_options.budget_bytes) {
+    while (m_stats.resident_bytes + bytes > m_options.budget_bytes) {
       while (far_end > it + 1 && (*(far_end - 1))->state != Slot::State::Resident) --far_end;
       if (far_end <= it + 1) break;
       unload(**(far_end - 1));
       --far_end;
     }
-    if (m_stats.resident_bytes + slot.entry->gpu_bytes > m_options.budget_bytes) break;
+    if (m_stats.resident_bytes + bytes > m_options.budget_bytes) break;
+    const fs::path file = m_dir / slot.entry->file;
+    std::optional<DecodedTile> tile;
+    if (read_here) {
+      tile = readTile(file, *slot.entry);
+    } else {
+      tile = m_reader.take(index(slot), file, *slot.entry, false);
+      if (tile) ++m_stats.read_ahead;
+      else if (wait) tile = m_reader.take(index(slot), file, *slot.entry, true);
+      else break;  // nearest first: the reader is on it (below)
+    }
     ++loaded;  // a failed file counts too: it changed what the next update sees
-    if (load(slot)) uploaded += slot.entry->gpu_bytes;
+    const uint64_t before = m_stats.resident_bytes;
+    if (load(slot, std::move(*tile))) uploaded += m_stats.resident_bytes - before;
+  }
+  if (!read_here) {
+    // The next missing tiles in distance order, read while the frames draw; queued reads of
+    // tiles no longer among them are dropped.
+    std::set<std::size_t> wanted;
+    for (; it != m_order.end() && wanted.size() < m_options.read_ahead; ++it)
+      if ((*it)->state == Slot::State::Absent) wanted.insert(index(**it));
+    m_reader.keepOnly(wanted);
+    for (auto w = m_order.begin(); w != m_order.end(); ++w)
+      if (wanted.count(index(**w))) m_reader.prefetch(index(**w), m_dir / (*w)->entry->file, *(*w)->entry);
   }
   m_stats.failed = static_cast<std::size_t>(
       std::count_if(m_slots.begin(), m_slots.end(), [](const Slot& s) { return s.state == Slot::State::Failed; }));
   return loaded;
 }
 
+std::vector<TileStatus> TileLoader::status() const {
+  std::vector<TileStatus> all;
+  for (const Slot& s : m_slots)
+    all.push_back({s.tile, s.copy, s.state == Slot::State::Resident, s.state == Slot::State::Failed,
+                   s.distance_m, s.device_bytes});
+  return all;
+}
+
 void TileLoader::settle(glm::dvec3 eye) {
-  while (update(eye) > 0) {
+  while (update(eye, true) > 0) {
   }
 }
 

@@ -68,6 +68,7 @@ void countAllocation(MemoryAllocator& allocator, Allocation& allocation) {
   allocation.kind = allocator.current_kind;
   const auto k = static_cast<int>(allocation.kind);
   allocator.live_bytes[k] += allocation.size;
+  allocator.allocated_bytes[k] += allocation.size;
   allocator.peak_bytes[k] = std::max(allocator.peak_bytes[k], allocator.live_bytes[k]);
   VkDeviceSize total = 0;
   for (VkDeviceSize bytes : allocator.live_bytes) total += bytes;

@@ -64,6 +64,9 @@ struct MemoryAllocator {
   MemoryKind current_kind = MemoryKind::Other;       // given to new allocations
   VkDeviceSize live_bytes[kMemoryKindCount] = {};    // requested sizes of live allocations
   VkDeviceSize peak_bytes[kMemoryKindCount] = {};
+  // Every allocation ever made, never decreased: its growth over a call is what the call
+  // allocated, whatever it freed meanwhile.
+  VkDeviceSize allocated_bytes[kMemoryKindCount] = {};
   VkDeviceSize peak_total_bytes = 0;  // peak of the sum over kinds
 };
 

@@ -71,13 +71,15 @@ class VulkanRenderer final : public Renderer {
     ground_stale_ = true;
   }
 
-  void setCityPiece(uint64_t key, const CityMesh& mesh) override {
+  uint64_t setCityPiece(uint64_t key, const CityMesh& mesh) override {
     if (!buildings_) beginCity();
     const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
+    const VkDeviceSize before = context_->allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)];
     buildings_->setPiece(key, mesh.vertices, mesh.indices,
                          buildingRanges(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, 0}));
     facades_->setPiece(key, mesh.facades);
     growCityBounds(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
+    return context_->allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)] - before;
   }
 
   void removeCityPiece(uint64_t key) override {

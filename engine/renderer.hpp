@@ -178,7 +178,9 @@ class Renderer {
   // Tiled form (apps/tile_streamer.hpp): the whole of `mesh` becomes the piece called `key`
   // (a tile), replacing the piece of that key in the draw order; an empty mesh removes it.
   // Replaced buffers are destroyed once the GPU finished copying into them (no host wait).
-  virtual void setCityPiece(uint64_t key, const CityMesh& mesh) = 0;
+  // Returns the device bytes allocated for the piece (buffers, culling data), what a memory
+  // budget has to count.
+  virtual uint64_t setCityPiece(uint64_t key, const CityMesh& mesh) = 0;
   virtual void removeCityPiece(uint64_t key) = 0;
   // Facade colour shader for every wall: SPIR-V of a fragment shader built on
   // shaders/shared/facade_inputs.glsl (a compiled grammar library, see apps/facade_shader).

@@ -373,10 +373,13 @@ int runFly(const FlyArgs& args) {
       sink.waitIdle();
     options.width = uint32_t(fb_width);
     options.height = uint32_t(fb_height);
-    if (baked) baked->loader->update(camera.position);
+    const bool last_frame = args.frames > 0 && frame + 1 == std::size_t(args.frames);
+    // Tiles stream in over the frames; a scripted run's screenshot shows the city settled for
+    // its camera, as polis render would draw it.
+    if (baked && last_frame && !args.screenshot.empty()) baked->loader->settle(camera.position);
+    else if (baked) baked->loader->update(camera.position);
     frame_result = renderer->render(camera, options);
 
-    const bool last_frame = args.frames > 0 && frame + 1 == std::size_t(args.frames);
     const bool want_file = (last_frame && !args.screenshot.empty()) || screenshot_key;
     PresentRequest request;
     request.source = &renderer->renderTargets();
@@ -418,6 +421,8 @@ int runFly(const FlyArgs& args) {
     std::fprintf(stderr, "%s\n", message.c_str());
   }
   ui.reset();
+  if (baked && !args.quiet)
+    std::fprintf(stderr, "%s\n", tileLoaderSummary(baked->loader->stats(), tileLoaderOptions(args.source)).c_str());
   if (session->diagnostics.count() && !args.quiet) session->diagnostics.print(stderr);
   const uint32_t validation = renderer->validationMessageCount();
   if (validation) std::fprintf(stderr, "vulkan validation: %u messages\n", validation);

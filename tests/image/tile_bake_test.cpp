@@ -6,7 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -14,6 +16,7 @@
 #include "apps/baked_city.hpp"
 #include "apps/gpu_city.hpp"
 #include "apps/session.hpp"
+#include "apps/tile_loader.hpp"
 #include "city/city_tiles.hpp"
 #include "city/tile_file.hpp"
 
@@ -236,6 +239,86 @@ TEST(TileBake, DamagedFilesAreNamedAndTheRestRenders) {
   EXPECT_EQ(runRender(args), 1);
   writeAll(dir / "manifest.json", {'{', '"', 'x'});
   EXPECT_EQ(runRender(args), 2);
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace polis
+
+namespace polis {
+namespace {
+
+uint64_t buildingsLive(const Renderer& renderer) {
+  for (const GpuMemoryReport::Kind& k : renderer.gpuMemory().kinds)
+    if (k.name == "buildings") return k.live_bytes;
+  return 0;
+}
+
+// The resident tiles are the nearest ones: none farther than a good tile left out.
+void expectNearestWithinBudget(const TileLoader& loader, uint64_t budget, const char* where) {
+  const TileLoaderStats& stats = loader.stats();
+  EXPECT_LE(stats.resident_bytes, budget) << where;
+  EXPECT_GT(stats.resident, 0u) << where;
+  EXPECT_LT(stats.resident, stats.tiles) << where;
+  double farthest_resident = 0, nearest_absent = std::numeric_limits<double>::max();
+  for (const TileStatus& t : loader.status()) {
+    if (t.resident) farthest_resident = std::max(farthest_resident, t.distance_m);
+    else if (!t.failed) nearest_absent = std::min(nearest_absent, t.distance_m);
+  }
+  EXPECT_LE(farthest_resident, nearest_absent) << where;
+}
+
+// The budget counts what the renderer allocated for each tile (not the manifest's estimate),
+// keeps the nearest tiles as the camera moves, and the files are read ahead on the loader's
+// thread while frames go on.
+TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
+  const fs::path dir = bake("roof_gallery.toml", "budget");
+  std::string error;
+  const auto manifest = loadManifests(dir, error);
+  ASSERT_TRUE(manifest) << error;
+  ASSERT_GE(manifest->tiles.size(), 6u);
+  const glm::vec3 lo = manifest->bounds_min, hi = manifest->bounds_max;
+  const glm::dvec3 west(lo.x - 10, (lo.y + hi.y) / 2, 40), east(hi.x + 10, (lo.y + hi.y) / 2, 40);
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  Diagnostics diagnostics;
+
+  renderer->beginCity();
+  const uint64_t empty = buildingsLive(*renderer);
+  uint64_t all_bytes = 0;
+  {
+    TileLoader loader(*renderer, dir, *manifest, {}, diagnostics);
+    loader.settle(west);
+    EXPECT_EQ(loader.stats().resident, loader.stats().tiles);
+    all_bytes = loader.stats().resident_bytes;
+    EXPECT_EQ(all_bytes, buildingsLive(*renderer) - empty);
+    // Per-piece buffers and culling data come on top of the manifest's vertices and walls.
+    EXPECT_GT(all_bytes, loader.stats().resident_manifest_bytes);
+  }
+
+  renderer->beginCity();
+  TileLoaderOptions half;
+  half.budget_bytes = all_bytes / 2;
+  TileLoader loader(*renderer, dir, *manifest, half, diagnostics);
+  loader.settle(west);
+  expectNearestWithinBudget(loader, half.budget_bytes, "west");
+  loader.settle(east);
+  expectNearestWithinBudget(loader, half.budget_bytes, "east");
+  EXPECT_GT(loader.stats().unloaded, 0u);
+
+  renderer->beginCity();
+  TileLoaderOptions frames;
+  frames.upload_bytes_per_frame = 1;  // one tile per frame
+  TileLoader streaming(*renderer, dir, *manifest, frames, diagnostics);
+  int updates = 0;
+  for (; updates < 5000 && streaming.stats().resident < streaming.stats().tiles; ++updates) {
+    streaming.update(west);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  EXPECT_EQ(streaming.stats().resident, streaming.stats().tiles);
+  EXPECT_GT(streaming.stats().read_ahead, 0u);
+  EXPECT_GE(updates, static_cast<int>(streaming.stats().tiles));
+  EXPECT_EQ(diagnostics.count(), 0u);
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
   fs::remove_all(dir);
 }
 

@@ -127,6 +127,35 @@ TEST(FlyWindow, PresentedImageMatchesTheOffscreenRender) {
   EXPECT_LE(d.mean_error, 0.002);
 }
 
+// A baked city streams its tiles in while the window draws (files read ahead on the loader's
+// thread); the scripted run's last frame, settled, equals polis render's from the same tiles.
+TEST(FlyWindow, BakedTilesStreamInAndMatchTheOffscreenRender) {
+  REQUIRE_XVFB();
+  const fs::path tiles = fs::path(POLIS_ACTUAL_DIR) / "fly_block_tiles";
+  fs::remove_all(tiles);
+  const CommandRun bake = shell(polis() + " bake --quiet --tile-size 30 --scene " + scene("block") +
+                                " --out " + tiles.string());
+  ASSERT_EQ(bake.exit_code, 0) << bake.output;
+  const std::string offscreen = actual("fly_tiles_render.png");
+  const std::string window = actual("fly_tiles_window.png");
+  const CommandRun render = shell(polis() + " render --strict --quiet --tiles " + tiles.string() +
+                                  " --size 256x256 --out " + offscreen);
+  ASSERT_EQ(render.exit_code, 0) << render.output;
+  const CommandRun run = fly("--tiles " + tiles.string() +
+                             " --frames 12 --no-ui --size 256x256 --screenshot " + window);
+  expectClean(run);
+  const size_t at = run.output.find(" read ahead)");
+  ASSERT_NE(at, std::string::npos) << run.output;
+  const size_t open = run.output.rfind('(', at);
+  EXPECT_GT(std::stoi(run.output.substr(open + 1, at - open - 1)), 0) << run.output;
+  const Rgba a = readPng(offscreen), b = readPng(window);
+  ASSERT_EQ(b.width, 256) << run.output;
+  const Difference d = compare(a, b);
+  EXPECT_LE(d.bad_fraction, 0.001);
+  EXPECT_LE(d.mean_error, 0.002);
+  fs::remove_all(tiles);
+}
+
 TEST(FlyWindow, CameraPathPlaybackIsDeterministicFrameByFrame) {
   REQUIRE_XVFB();
   using polis::CameraPath;
