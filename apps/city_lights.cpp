@@ -21,9 +21,16 @@ void buildCityLights(LoadedCity& city, const std::string& file_label, Diagnostic
     ground_height = [terrain](double x, double y) { return terrain->surfaceHeightAt(x, y); };
   const FurnitureStyle& lamp_style =
       city.furniture_styles[static_cast<std::size_t>(FurnitureKind::StreetLamp)];
-  set.lights = mappedLampLights(city.import.furniture, city.furniture, lamp_style, &stats.lamps);
+  std::vector<std::size_t> head_records;
+  set.lights = mappedLampLights(city.import.furniture, city.furniture, lamp_style, &stats.lamps,
+                                &head_records);
+  // Before the generated lamps: a mapped lamp tagged off still covers its street (it is there,
+  // switched off), so the generator must not light that stretch either.
+  std::vector<LightSource> mapped_positions = set.lights;
+  applyLampSchedules(city.import.furniture, head_records, file_label, set, diagnostics,
+                     &stats.schedules);
   std::vector<LightSource> generated = generateRoadLamps(
-      city.import.streets, city.import.street_nodes, set.lights, ground_height, &stats.lamps);
+      city.import.streets, city.import.street_nodes, mapped_positions, ground_height, &stats.lamps);
   set.lights.insert(set.lights.end(), generated.begin(), generated.end());
   addShopLights(city.mesh, city.import.buildings, file_label, set, diagnostics, &stats.shops);
   stats.counts = countLights(set);
@@ -39,11 +46,14 @@ std::string lightSummary(const CityLightStats& stats) {
     line += (k ? ", " : "") + std::to_string(stats.counts.per_kind[k]) + " " +
             std::string(kLightKindNames[k]);
   }
-  char tail[160];
+  char tail[320];
   std::snprintf(tail, sizeof tail,
-                "); %zu generated lamps dropped near mapped ones; %zu shops with opening_hours, "
-                "%zu unreadable; in %.2f s\n",
-                stats.lamps.suppressed, stats.shops.with_hours, stats.shops.bad_hours, stats.seconds);
+                "); %zu generated lamps dropped near mapped ones; mapped heads by light:lit: %zu "
+                "on a timetable, %zu day and night, %zu switched off; %zu shops with "
+                "opening_hours, %zu unreadable; in %.2f s\n",
+                stats.lamps.suppressed, stats.schedules.scheduled, stats.schedules.always,
+                stats.schedules.switched_off, stats.shops.with_hours, stats.shops.bad_hours,
+                stats.seconds);
   return line + tail;
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "city/lamp_schedule.hpp"
 #include "city/light_sources.hpp"
 #include "city/shop_lights.hpp"
 #include "city/street_lamps.hpp"
@@ -16,6 +17,7 @@ namespace polis {
 struct LoadedCity;  // apps/city_loader.hpp
 
 struct CityLightStats {
+  LampScheduleStats schedules;  // light:lit of mapped lamps
   StreetLampStats lamps;
   ShopLightStats shops;
   LightCounts counts;

@@ -25,6 +25,7 @@ add_library(polis_city STATIC
   opening_hours.cpp
   light_sources.cpp
   street_lamps.cpp
+  lamp_schedule.cpp
   shop_lights.cpp
   tile_file.cpp
 )

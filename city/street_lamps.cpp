@@ -87,7 +87,8 @@ LightSource streetLampHead(glm::vec3 position, glm::vec3 direction, LightKind ki
 std::vector<LightSource> mappedLampLights(const std::vector<FurnitureRecord>& records,
                                           const std::vector<FurnitureInstance>& instances,
                                           const FurnitureStyle& lamp_style,
-                                          StreetLampStats* stats) {
+                                          StreetLampStats* stats,
+                                          std::vector<std::size_t>* head_records) {
   std::vector<LightSource> lights;
   const std::size_t n = std::min(records.size(), instances.size());
   for (std::size_t i = 0; i < n; ++i) {
@@ -140,6 +141,7 @@ std::vector<LightSource> mappedLampLights(const std::vector<FurnitureRecord>& re
       light.intensity *= (height * height) / 36.0f;
       light.range_m = std::max(light.range_m, height * 4.0f);
       lights.push_back(light);
+      if (head_records) head_records->push_back(i);
     }
   }
   if (stats) stats->mapped_heads = lights.size();

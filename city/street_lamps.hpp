@@ -39,10 +39,12 @@ struct StreetLampStats {
 // The lights of mapped lamps. `instances` are placeFurniture's output for `records` (same
 // order, one per record); `lamp_style` the style it used for street lamps (height: the model's
 // head height when the lamp has no height=*; yaw_deg: to recover the road-facing direction).
+// `head_records`, when given, receives each light's index into `records`.
 std::vector<LightSource> mappedLampLights(const std::vector<FurnitureRecord>& records,
                                           const std::vector<FurnitureInstance>& instances,
                                           const FurnitureStyle& lamp_style,
-                                          StreetLampStats* stats = nullptr);
+                                          StreetLampStats* stats = nullptr,
+                                          std::vector<std::size_t>* head_records = nullptr);
 
 // Lamps along every lit street way (not tunnels or bridges, whose deck is not the ground),
 // spaced per roadLighting, set back to the carriageway's edge, except where a light in

@@ -8,6 +8,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "importers/street_record.hpp"
@@ -49,6 +50,7 @@ struct LampTags {
   std::optional<glm::vec3> colour;       // light:colour=* (CSS names, #rrggbb): linear RGB
   std::optional<float> direction_deg;    // light:direction=*: compass degrees the light faces
   std::optional<float> height_m;         // height=*: of the head above the ground
+  std::string lit;                       // light:lit=*, raw (city/lamp_schedule.hpp reads it)
   bool operator==(const LampTags&) const = default;
 };
 

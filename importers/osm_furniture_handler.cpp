@@ -39,6 +39,7 @@ LampTags lampTagsOf(const osmium::TagList& tags) {
     if (const auto d = parseDirection(direction)) lamp.direction_deg = float(*d);
   if (const char* height = tags.get_value_by_key("height"))
     if (const auto h = parseLength(height); h && *h > 0.3 && *h < 40) lamp.height_m = float(*h);
+  if (const char* lit = tags.get_value_by_key("light:lit")) lamp.lit = lit;
   return lamp;
 }
 

@@ -45,6 +45,14 @@ TEST(OsmFurniture, KindsOfEveryTag) {
   for (int64_t id : {20, 21, 22, 23, 26, 100}) EXPECT_FALSE(furniture.contains(id)) << id;
 }
 
+TEST(OsmFurniture, LampLitIsKeptForTheLights) {
+  Diagnostics diagnostics;
+  const auto furniture = importFurniture(diagnostics);
+  ASSERT_TRUE(furniture.contains(27) && furniture.contains(1));
+  EXPECT_EQ(furniture.at(27).lamp.lit, "Mo-Su 17:00-01:00");
+  EXPECT_EQ(furniture.at(1).lamp.lit, "");
+}
+
 TEST(OsmFurniture, PositionsInTheLocalFrame) {
   Diagnostics diagnostics;
   const auto furniture = importFurniture(diagnostics);
