@@ -68,6 +68,13 @@ class Cursor {
     return hours * 60 + minutes;
   }
   std::size_t column() const { return m_pos + 1; }
+  // A "comment" (by appointment, ...): true when one was skipped.
+  bool skipComment() {
+    if (peek() != '"') return false;
+    const std::size_t close = m_text.find('"', m_pos + 1);
+    m_pos = close == std::string_view::npos ? m_text.size() : close + 1;
+    return true;
+  }
   // Past everything up to the next ';' (left for the caller).
   void skipRule() {
     while (m_pos < m_text.size() && m_text[m_pos] != ';') ++m_pos;
@@ -101,12 +108,20 @@ bool weekdays(Cursor& c, uint8_t& days) {
       if (d == last) break;
     }
     // ',' continues the selector only when a day follows; else it separates time spans.
-    if (c.peek() != ',') return true;
-    Cursor probe = c;
-    probe.accept(',');
-    first = probe.day();
-    if (!first) return true;
-    c = probe;
+    // Holidays in the list ("Su,PH off") drop out: the frame's day is an ordinary one.
+    while (true) {
+      if (c.peek() != ',') return true;
+      Cursor probe = c;
+      probe.accept(',');
+      if (probe.acceptWord("PH") || probe.acceptWord("SH")) {
+        c = probe;
+        continue;
+      }
+      first = probe.day();
+      if (!first) return true;
+      c = probe;
+      break;
+    }
   }
 }
 
@@ -118,14 +133,20 @@ bool parseRule(Cursor& c, OpeningHours& hours, std::string* error) {
   // Public and school holiday rules (PH off, SH 10:00-12:00) say nothing about ordinary days,
   // which is what a frame's weekday is.
   if (c.acceptWord("PH") || c.acceptWord("SH")) {
-    c.skipRule();
-    return true;
+    Cursor probe = c;
+    // "PH,Su off": the days after the holiday still count.
+    if (!(probe.accept(',') && probe.day())) {
+      c.skipRule();
+      return true;
+    }
+    c.accept(',');
   }
   uint8_t days = 0;
   if (!weekdays(c, days)) days = 0x7F;
   std::vector<OpeningHours::Span> spans;
-  if (c.acceptWord("off") || c.acceptWord("closed")) {
-    // closed: no spans
+  if (c.acceptWord("off") || c.acceptWord("closed") || c.skipComment()) {
+    // closed: no spans. A comment instead of times ("Sa \"by appointment\"") is no hours a
+    // passer-by would find the shop lit in.
   } else {
     do {
       const std::optional<int> start = c.time();
@@ -149,6 +170,7 @@ bool parseRule(Cursor& c, OpeningHours& hours, std::string* error) {
       return true;
     }());
   }
+  c.skipComment();  // "Su off \"except fairs\"": the rule stands as written
   for (int d = 0; d < 7; ++d) {
     if ((days & (1u << d)) == 0) continue;
     OpeningHours::Day& day = hours.days[d];
@@ -201,6 +223,12 @@ std::optional<OpeningHours> parseOpeningHours(std::string_view text, std::string
   while (true) {
     if (!parseRule(c, hours, error)) return std::nullopt;
     if (c.atEnd()) return hours;
+    // A fallback rule ("|| \"by appointment\"") only covers what the rules before it leave
+    // open, which for the lights is closed: skipped.
+    if (c.peek() == '|') {
+      c.skipRule();
+      if (c.atEnd()) return hours;
+    }
     // ';' separates rules; so does ',' when a weekday follows (parseRule left it there).
     if (!c.accept(';') && !c.accept(',')) {
       fail(error, c, "unexpected '" + std::string(1, c.peek()) + "'");

@@ -41,9 +41,11 @@ OpeningHours defaultShopHours();
 // optional weekday selector ("Mo-Fr", "Mo,We,Fr", "Sa-Mo") and either time spans
 // ("09:00-12:30,14:00-18:00", "18:00-02:00" past midnight, "22:00-26:00") or "off"/"closed".
 // A rule naming days replaces what earlier rules said for those days; one without days applies
-// to all; holiday rules ("PH off", "SH ...") are skipped, the frame's day being an ordinary
-// one. Anything else (months, dates, sunrise, comments, "+"): nullopt, with the
-// reason and the column (1-based) in `error` when given.
+// to all; holiday rules ("PH off", "SH ...") and holidays in a day list ("Su,PH off") are
+// skipped, the frame's day being an ordinary one; a comment in place of times ("Sa \"by
+// appointment\"") closes those days; a fallback rule after "||" is skipped. Anything else
+// (months, dates, sunrise, "Sa[1]", "+"): nullopt, with the reason and the column (1-based) in
+// `error` when given.
 std::optional<OpeningHours> parseOpeningHours(std::string_view text, std::string* error = nullptr);
 
 }  // namespace polis

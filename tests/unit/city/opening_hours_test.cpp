@@ -56,7 +56,7 @@ TEST(OpeningHours, LaterRulesReplaceDaysAndAllDayForms) {
 
 TEST(OpeningHours, BadInputIsRejectedWithAColumn) {
   for (const char* bad : {"", "sunrise-sunset", "Mo-Fr 9-17", "Mo-Fr 09:00", "Mo-Fr 25:00-26:00",
-                          "Jan-Mar Mo 10:00-12:00", "Mo-Fr 09:00-18:00 \"by appointment\"",
+                          "Jan-Mar Mo 10:00-12:00",
                           "Mo 08:00-09:00,10:00-11:00,12:00-13:00,14:00-15:00,16:00-17:00",
                           "Mo-Fr 09:61-10:00", "Mo-Fr 10:00+", ";;;", "Xx 10:00-12:00"}) {
     std::string error;
@@ -70,6 +70,31 @@ TEST(OpeningHours, HolidayRulesAreSkipped) {
   ASSERT_TRUE(h);
   EXPECT_TRUE(h->isOpen(2, 15.0));
   EXPECT_FALSE(h->isOpen(6, 15.0));
+}
+
+// The forms most of Aachen's shops are tagged with: holidays inside a day list, comments in
+// place of times, fallback rules.
+TEST(OpeningHours, HolidaysInDayListsCommentsAndFallbacks) {
+  const auto sunday_off = parseOpeningHours("Mo-Fr 10:00-19:00; Sa 10:00-18:00; Su,PH off");
+  ASSERT_TRUE(sunday_off);
+  EXPECT_TRUE(sunday_off->isOpen(5, 17.5));
+  EXPECT_FALSE(sunday_off->isOpen(6, 12.0));
+  const auto holidays_first = parseOpeningHours("Mo-Sa 09:00-20:00; PH,Su off");
+  ASSERT_TRUE(holidays_first);
+  EXPECT_FALSE(holidays_first->isOpen(6, 12.0));
+  EXPECT_TRUE(holidays_first->isOpen(2, 12.0));
+  const auto by_appointment = parseOpeningHours(R"(Mo-Fr 08:00-18:00; Sa "nach Vereinbarung"; Su,PH off)");
+  ASSERT_TRUE(by_appointment);
+  EXPECT_FALSE(by_appointment->isOpen(5, 12.0));
+  EXPECT_TRUE(by_appointment->isOpen(4, 12.0));
+  const auto fallback = parseOpeningHours(R"(Mo-Fr 10:00-18:30; Sa 10:00-14:00 || "und auf Vereinbarung")");
+  ASSERT_TRUE(fallback);
+  EXPECT_TRUE(fallback->isOpen(5, 13.0));
+  EXPECT_FALSE(fallback->isOpen(5, 15.0));
+  const auto remark = parseOpeningHours(R"(Mo-Fr 09:00-18:00 "by appointment")");  // a remark on the rule
+  ASSERT_TRUE(remark);
+  EXPECT_TRUE(remark->isOpen(0, 10.0));
+  EXPECT_FALSE(parseOpeningHours("Mar 15-Oct 31 Mo-Th 07:00-17:00"));
 }
 
 TEST(OpeningHours, DefaultShopHours) {
