@@ -35,7 +35,7 @@ void applyAtmosphere(gpu::FrameUniforms& uniforms, const AtmosphereLook& look) {
   uniforms.sky_colour = glm::vec4(look.sky_ambient, 0.0f);
   uniforms.ground_colour = glm::vec4(look.ground_ambient, 0.0f);
   uniforms.haze_colour = glm::vec4(look.haze_colour, look.haze_per_metre);
-  uniforms.weather = glm::vec4(look.weather.wetness, look.weather.rain_intensity,
+  uniforms.weather = glm::vec4(look.weather.wetness, look.weather.snow_cover,
                                look.weather.snow_intensity, look.exposure);
 }
 

@@ -155,7 +155,7 @@ std::filesystem::path defaultWeatherCacheDir() {
 std::string openMeteoUrl(std::string_view base_url, double latitude_deg, double longitude_deg) {
   char query[160];
   std::snprintf(query, sizeof query,
-                "latitude=%.4f&longitude=%.4f&current=weather_code,cloud_cover,precipitation,visibility",
+                "latitude=%.4f&longitude=%.4f&current=weather_code,cloud_cover,precipitation,visibility,snow_depth",
                 latitude_deg, longitude_deg);
   std::string url(base_url);
   url += url.find('?') == std::string::npos ? '?' : '&';
@@ -189,6 +189,7 @@ std::optional<WeatherReport> parseOpenMeteo(std::string_view json, std::string& 
   if (auto cover = optionalNumber(current, "cloud_cover")) report.cloud_cover = *cover / 100.0f;
   report.precipitation_mm = optionalNumber(current, "precipitation");
   report.visibility_m = optionalNumber(current, "visibility");
+  report.snow_depth_m = optionalNumber(current, "snow_depth");
   return report;
 }
 

@@ -83,8 +83,9 @@ Weather weatherFor(WeatherState state) {
       w.sun_visibility = 0.05f;
       w.turbidity = 5.0f;
       w.haze_per_metre = extinctionForVisibility(3000.0f);
-      w.wetness = 0.5f;
+      w.wetness = 0.15f;  // slush in the gaps; the rest lies white
       w.snow_intensity = 0.6f;
+      w.snow_cover = 0.85f;
       break;
   }
   return w;
@@ -109,6 +110,9 @@ Weather weatherFor(const WeatherReport& report) {
     if (w.state == WeatherState::Snow) w.snow_intensity = 0.3f + 0.7f * strength;
     w.wetness = std::max(w.wetness, 0.6f + 0.4f * strength);
   }
+  // Snow lies after it stopped falling, and a fresh fall may not have settled yet: the depth
+  // decides when it is reported; about 5 cm hides the ground.
+  if (report.snow_depth_m) w.snow_cover = std::clamp(*report.snow_depth_m / 0.05f, 0.0f, 1.0f);
   if (report.visibility_m && *report.visibility_m > 0.0f)
     w.haze_per_metre = std::max(1.2e-4f, extinctionForVisibility(*report.visibility_m));
   return w;

@@ -22,6 +22,7 @@ struct WeatherReport {
   std::optional<float> cloud_cover;       // 0..1
   std::optional<float> precipitation_mm;  // in the last interval (Open-Meteo: 15 min)
   std::optional<float> visibility_m;
+  std::optional<float> snow_depth_m;  // lying snow, whatever the weather now
 };
 
 // Parameters the sky, the lighting and the weather passes read.
@@ -34,6 +35,7 @@ struct Weather {
   float wetness = 0;          // 0 dry .. 1 soaked: darker albedo, stronger specular, puddles
   float rain_intensity = 0;   // 0..1: density of rain streaks
   float snow_intensity = 0;   // 0..1: density of snowflakes
+  float snow_cover = 0;       // 0..1: snow lying on ground and roofs (whitens upward faces)
 };
 
 // The typical look of each state.

@@ -71,6 +71,7 @@ vec3 groundBeyond(vec3 d) {
   float height_m = max(frame.camera_position.z - sky.ground.w, 0.1);
   float distance_m = height_m / max(-d.z, 1e-6);
   vec3 albedo = sky.ground.rgb * mix(1.0, 0.6, sky.precipitation.w);  // wet_surface.glsl
+  albedo = mix(albedo, vec3(0.82, 0.84, 0.88), frame.weather.y);    // snow_cover.glsl
   vec3 lit = albedo * (frame.sun_colour.rgb * max(frame.sun_direction.z, 0.0) + frame.sky_colour.rgb);
   return mix(lit, frame.haze_colour.rgb, 1.0 - exp(-distance_m * frame.haze_colour.w));
 }

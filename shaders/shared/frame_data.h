@@ -34,8 +34,9 @@ struct FrameUniforms {
                          // w: depth slices per unit of ln(distance / near)
   uvec4 clusters;        // x, y: screen tiles; z: depth slices; w: max lights per cluster
   uvec4 lights;          // x: lights in the buffer; y: kLightMode*; z, w unused
-  // Weather for surface shading (environment/weather.hpp): x wetness 0..1, y rain 0..1,
-  // z snow 0..1, w the exposure the colours above were multiplied by (1 without atmosphere).
+  // Weather for surface shading (environment/weather.hpp): x wetness 0..1, y snow cover
+  // 0..1, z snowfall 0..1, w the exposure the colours above were multiplied by (1 without
+  // atmosphere).
   vec4 weather;
 };
 

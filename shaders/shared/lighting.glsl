@@ -155,9 +155,11 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
 }
 
 #include "wet_surface.glsl"
+#include "snow_cover.glsl"
 
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
+  if (frame.weather.y > 0.0) albedo = snowCovered(albedo, normalize(normal), world_position, frame.weather.y);
   if (frame.weather.x > 0.0)
     return shadeWetDaylight(albedo, normal, world_position, sun_visibility, ambient_occlusion,
                             min(frame.weather.x, 1.0));

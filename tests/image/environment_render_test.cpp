@@ -227,6 +227,20 @@ TEST_F(EnvironmentImage, RainStreaksOnlyWhileRainingAndWetGroundDarker) {
   EXPECT_LT(l_wet, 0.9 * l_dry);
 }
 
+// Snow lies white on the ground (and roofs), not wet and dark: the ground in the lower third is
+// much brighter than under the same overcast sky without it, while the walls keep their colour.
+TEST_F(EnvironmentImage, LyingSnowWhitensTheGround) {
+  const Camera camera = farView();
+  FrameOptions bare = at("13:00", "overcast");
+  FrameOptions snow = bare;
+  snow.atmosphere->weather.snow_cover = 1;
+  const FrameResult without = render(camera, bare, "env_snow_bare");
+  const FrameResult with = render(camera, snow, "env_snow_lying");
+  const double ground_bare = luminanceStats(without, kHeight * 2 / 3, kHeight - 16).mean;
+  const double ground_snow = luminanceStats(with, kHeight * 2 / 3, kHeight - 16).mean;
+  EXPECT_GT(ground_snow, 1.4 * ground_bare);
+}
+
 TEST_F(EnvironmentImage, FogGreysTheFarBuildings) {
   // 250 m further south, a narrow view over the buildings and the ground before them.
   Camera camera = farView();

@@ -61,6 +61,24 @@ TEST(OpenMeteo, ParsesRecordedResponse) {
   EXPECT_GT(w.wetness, 0.8f);
 }
 
+// A clear morning after a night of snow: the sky is sunny, the ground still white.
+TEST(OpenMeteo, LyingSnowWhitensTheGroundWhateverTheWeatherNow) {
+  std::string error;
+  auto report = parseOpenMeteo(readFixture("open_meteo_aachen_snow_lying.json"), error);
+  ASSERT_TRUE(report) << error;
+  ASSERT_TRUE(report->snow_depth_m);
+  EXPECT_FLOAT_EQ(*report->snow_depth_m, 0.08f);
+  const Weather w = weatherFor(*report);
+  EXPECT_EQ(w.state, WeatherState::Sunny);
+  EXPECT_FLOAT_EQ(w.snow_cover, 1.0f);
+  EXPECT_FLOAT_EQ(w.snow_intensity, 0.0f);  // nothing falling
+  auto rain = parseOpenMeteo(readFixture("open_meteo_aachen_rain.json"), error);
+  ASSERT_TRUE(rain);
+  EXPECT_FALSE(rain->snow_depth_m);
+  EXPECT_FLOAT_EQ(weatherFor(*rain).snow_cover, 0.0f);
+  EXPECT_GT(weatherFor(WeatherState::Snow).snow_cover, 0.5f);
+}
+
 TEST(OpenMeteo, RejectsBadResponsesWithReason) {
   std::string error;
   EXPECT_FALSE(parseOpenMeteo("{\"current\": {\"weather_code\": 6", error));
@@ -77,7 +95,7 @@ TEST(OpenMeteo, RejectsBadResponsesWithReason) {
 TEST(OpenMeteo, UrlCarriesPlaceAndFields) {
   EXPECT_EQ(openMeteoUrl("http://x/v1/forecast", 50.7753, 6.0839),
             "http://x/v1/forecast?latitude=50.7753&longitude=6.0839&current=weather_code,cloud_cover,"
-            "precipitation,visibility");
+            "precipitation,visibility,snow_depth");
   EXPECT_NE(openMeteoUrl("http://x/f?key=1", 0, 0).find("?key=1&latitude="), std::string::npos);
 }
 
