@@ -40,6 +40,9 @@ struct LightSource {
   int32_t hours = -1;
   // On when FrameOptions::night reaches this (0 day .. 1 night).
   float min_night = 0.3f;
+  // Radius of the glowing part seen from the street (a lamp's diffuser); 0: the light itself
+  // is not seen (shop fronts light the pavement from the window, which the facade shows).
+  float glow_radius_m = 0;
 };
 
 struct LightSet {

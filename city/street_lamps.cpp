@@ -81,6 +81,7 @@ LightSource streetLampHead(glm::vec3 position, glm::vec3 direction, LightKind ki
   light.spot_inner_deg = 45;
   light.kind = kind;
   light.min_night = 0.3f;
+  light.glow_radius_m = 0.18f;
   return light;
 }
 

@@ -16,7 +16,7 @@ constexpr uint64_t kFacadeBytes = 12 + 12 + 24 + 16 + 12 + 24 + 4 + 4 + 12 + 4 +
 constexpr uint64_t kDrawBytes = 4 + 4 + 4 + 4 + 8;
 constexpr uint64_t kTreeBytes = 12 + 12 + 1;
 constexpr uint64_t kFurnitureBytes = 12 + 8 + 1;
-constexpr uint64_t kLightBytes = 3 * 12 + 4 * 4 + 1 + 4 + 4;
+constexpr uint64_t kLightBytes = 3 * 12 + 4 * 4 + 1 + 4 + 4 + 4;
 constexpr uint64_t kHoursBytes = 7 * (1 + 4 * kMaxOpeningSpansPerDay);
 
 std::string format(const char* fmt, auto... args) {
@@ -299,7 +299,7 @@ std::vector<uint8_t> encodeBaseFile(const BaseContent& base) {
   for (const LightSource& l : base.lights.lights) {
     w.vec3(l.position), w.vec3(l.colour), w.f32(l.intensity), w.f32(l.range_m);
     w.vec3(l.direction), w.f32(l.spot_outer_deg), w.f32(l.spot_inner_deg);
-    w.u8(static_cast<uint8_t>(l.kind)), w.i32(l.hours), w.f32(l.min_night);
+    w.u8(static_cast<uint8_t>(l.kind)), w.i32(l.hours), w.f32(l.min_night), w.f32(l.glow_radius_m);
   }
   w.u32(static_cast<uint32_t>(base.lights.hours.size()));
   for (const OpeningHours& h : base.lights.hours)
@@ -384,7 +384,7 @@ bool decodeBaseFile(std::span<const uint8_t> bytes, BaseContent& out, std::strin
     l.position = r.vec3(), l.colour = r.vec3(), l.intensity = r.f32(), l.range_m = r.f32();
     l.direction = r.vec3(), l.spot_outer_deg = r.f32(), l.spot_inner_deg = r.f32();
     const uint8_t kind = r.u8();
-    l.hours = r.i32(), l.min_night = r.f32();
+    l.hours = r.i32(), l.min_night = r.f32(), l.glow_radius_m = r.f32();
     if (kind >= kLightKindCount) {
       error = format("light kind %u", kind);
       return payloadError(r, error);

@@ -23,7 +23,7 @@ namespace polis {
 
 inline constexpr char kTileFileMagic[8] = {'P', 'O', 'L', 'I', 'S', 'T', 'I', 'L'};
 // Bumped whenever the payload layout changes; readers accept only their own version.
-inline constexpr uint32_t kTileFormatVersion = 1;
+inline constexpr uint32_t kTileFormatVersion = 2;  // 2: lights carry their glow radius
 inline constexpr std::size_t kTileHeaderBytes = 32;
 
 enum class TileFileKind : uint32_t { Tile = 1, Base = 2 };

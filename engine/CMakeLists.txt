@@ -39,6 +39,7 @@ add_library(polis_engine STATIC
   one_shot.cpp
   atmosphere_uniforms.cpp
   modules/uniform_block.cpp
+  modules/lamp_glow_module.cpp
   modules/sky_module.cpp
   swapchain.cpp
   window_surface.cpp

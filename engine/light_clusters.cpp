@@ -72,6 +72,7 @@ LightClusters::LightClusters(const Device& device, MemoryAllocator& allocator,
 LightClusters::~LightClusters() {
   vkDestroyPipeline(device_.device, pipeline_, nullptr);
   destroyBuffer(allocator_, lights_);
+  destroyBuffer(allocator_, glows_);
   destroyClusterBuffers();
 }
 
@@ -96,9 +97,23 @@ uint32_t LightClusters::select(float night, float local_hour, int weekday) {
   if (selection_valid_ && night == last_night_ && local_hour == last_hour_ && weekday == last_weekday_)
     return uint32_t(selected_.size());
   selected_.clear();
+  glow_selected_.clear();
+  auto take = [&](const LightSource& light) {
+    selected_.push_back(toGpuLight(light));
+    if (light.glow_radius_m > 0)
+      glow_selected_.push_back({glm::vec4(light.position, light.glow_radius_m), glm::vec4(light.colour, 1.0f)});
+  };
   for (const LightSource& light : set_.lights)
-    if (lightIsOn(set_, light, night, local_hour, weekday)) selected_.push_back(toGpuLight(light));
-  for (const LightSource& light : extra_) selected_.push_back(toGpuLight(light));
+    if (lightIsOn(set_, light, night, local_hour, weekday)) take(light);
+  for (const LightSource& light : extra_) take(light);
+  if (glow_selected_.size() > glow_capacity_) {
+    destroyBuffer(allocator_, glows_);  // no frame in flight between renders
+    glow_capacity_ = std::max(glow_selected_.size(), glow_capacity_ * 2);
+    glows_ = createBuffer(allocator_, glow_capacity_ * sizeof(gpu::LampGlow), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                          MemoryUsage::Upload);
+  }
+  if (!glow_selected_.empty())
+    std::memcpy(glows_.data, glow_selected_.data(), glow_selected_.size() * sizeof(gpu::LampGlow));
   if (selected_.size() > light_capacity_) {
     // No frame is in flight between renders, so the old buffer may go now.
     destroyBuffer(allocator_, lights_);

@@ -12,6 +12,7 @@
 #include "city/light_sources.hpp"
 #include "engine/light_options.hpp"
 #include "engine/resources.hpp"
+#include "shaders/shared/lamp_glow.h"
 #include "shaders/shared/light_data.h"
 
 namespace polis {
@@ -51,6 +52,11 @@ class LightClusters {
   void recordReadback(VkCommandBuffer command_buffer);
   ClusterReadback readback() const;  // after the frame completed
 
+  // The selected lights that are seen glowing (LightSource::glow_radius_m > 0), as
+  // gpu::LampGlow instances in a host-visible vertex buffer.
+  VkBuffer glowBuffer() const { return glows_.buffer; }
+  uint32_t glowCount() const { return uint32_t(glow_selected_.size()); }
+
  private:
   void destroyClusterBuffers();
 
@@ -66,6 +72,9 @@ class LightClusters {
   float last_night_ = -1, last_hour_ = -1;
   int last_weekday_ = -1;
 
+  std::vector<gpu::LampGlow> glow_selected_;
+  Buffer glows_;   // Upload, persistently mapped
+  std::size_t glow_capacity_ = 0;
   Buffer lights_;  // Upload, persistently mapped
   std::size_t light_capacity_ = 0;
   ClusterGrid grid_{};

@@ -13,6 +13,7 @@
 #include "engine/staging.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
+#include "engine/modules/lamp_glow_module.hpp"
 #include "engine/modules/sky_module.hpp"
 #include "engine/modules/facade_module.hpp"
 #include "engine/modules/instanced_module.hpp"
@@ -32,6 +33,7 @@ class VulkanRenderer final : public Renderer {
     // Both draw nothing unless a frame brings FrameOptions::atmosphere.
     frame_->addModule(createSkyModule(frame_->gpuContext()));
     frame_->addModule(createPrecipitationModule(frame_->gpuContext()));
+    frame_->addModule(createLampGlowModule(frame_->gpuContext(), frame_->lights()));
   }
 
   ~VulkanRenderer() override {

@@ -10,6 +10,9 @@
 #include "apps/city_lights.hpp"
 #include "apps/image_output.hpp"
 #include "apps/session.hpp"
+#include "engine/camera.hpp"
+
+#include <glm/mat4x4.hpp>
 
 namespace polis {
 namespace {
@@ -146,6 +149,43 @@ TEST_F(LightsImage, ShopsCloseAndLampsStayOn) {
   const CityLightStats& s = session_->city.light_stats;
   EXPECT_EQ(night_hours, s.counts.per_kind[std::size_t(LightKind::MappedLamp)] +
                              s.counts.per_kind[std::size_t(LightKind::GeneratedLamp)]);
+}
+
+// Lit lamp heads are seen glowing where they stand (lamp_glow sprites), shop lights are not
+// (their light comes out of the shop window the facade draws), and nothing glows with the
+// lights off.
+TEST_F(LightsImage, LampHeadsGlowWhereTheyStand) {
+  const auto camera = resolveCamera(source_, *session_);
+  ASSERT_TRUE(camera);
+  FrameOptions o = night();
+  const FrameResult lit = renderer_->render(*camera, o);
+  o.lights = LightMode::Off;
+  const FrameResult off = renderer_->render(*camera, o);
+  save(lit, "lights_glow");
+  const glm::dmat4 vp(viewProjection(*camera, double(o.width) / o.height));
+  auto luminance = [&](const FrameResult& f, int x, int y) {
+    const uint8_t* p = &f.rgba[(std::size_t(y) * f.width + std::size_t(x)) * 4];
+    return (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+  };
+  int lamps = 0, glowing = 0;
+  for (const LightSource& l : session_->city.lights.lights) {
+    if (l.kind != LightKind::MappedLamp && l.kind != LightKind::GeneratedLamp) continue;
+    const glm::dvec4 clip = vp * glm::dvec4(glm::dvec3(l.position), 1.0);
+    if (clip.w <= 0) continue;
+    const int x = int((clip.x / clip.w + 1) / 2 * o.width), y = int((clip.y / clip.w + 1) / 2 * o.height);
+    if (x < 2 || y < 2 || x >= int(o.width) - 2 || y >= int(o.height) - 2) continue;
+    ++lamps;
+    double brightest = 0, unlit = 0;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        brightest = std::max(brightest, luminance(lit, x + dx, y + dy));
+        unlit = std::max(unlit, luminance(off, x + dx, y + dy));
+      }
+    glowing += brightest > 0.6 && brightest > unlit + 0.3;
+  }
+  EXPECT_GE(lamps, 8);
+  // From this corner 6 of the 19 stand behind the two buildings' roofs.
+  EXPECT_GE(glowing, 12) << glowing << " of " << lamps << " lamps in view glow";
 }
 
 }  // namespace

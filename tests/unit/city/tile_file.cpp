@@ -149,7 +149,7 @@ TEST(TileFile, BadMagicVersionKindAndChecksumAreRefused) {
   EXPECT_NE(decodeError(magic).find("bad magic"), std::string::npos);
   auto version = good;
   version[8] = static_cast<uint8_t>(kTileFormatVersion + 1);
-  EXPECT_NE(decodeError(version).find("format version 2"), std::string::npos);
+  EXPECT_NE(decodeError(version).find("format version " + std::to_string(kTileFormatVersion + 1)), std::string::npos);
   auto flipped = good;
   flipped[good.size() - 3] ^= 0x10;
   EXPECT_NE(decodeError(flipped).find("checksum mismatch"), std::string::npos);
@@ -192,6 +192,7 @@ TEST(TileFile, BaseRoundTripKeepsEveryField) {
   light.position = {1, 2, 5}, light.colour = {1, 0.8f, 0.6f}, light.intensity = 40;
   light.range_m = 18, light.direction = {0, 0.5f, -0.8f}, light.spot_outer_deg = 60;
   light.spot_inner_deg = 30, light.kind = LightKind::ShopFront, light.hours = 0, light.min_night = 0.2f;
+  light.glow_radius_m = 0.18f;
   base.lights.lights = {light};
   base.lights.hours = {defaultShopHours()};
   const std::vector<uint8_t> bytes = encodeBaseFile(base);
@@ -215,6 +216,7 @@ TEST(TileFile, BaseRoundTripKeepsEveryField) {
   ASSERT_EQ(back.lights.lights.size(), 1u);
   EXPECT_EQ(back.lights.lights[0].kind, LightKind::ShopFront);
   EXPECT_EQ(back.lights.lights[0].spot_inner_deg, 30);
+  EXPECT_EQ(back.lights.lights[0].glow_radius_m, 0.18f);
   EXPECT_EQ(back.lights.hours, base.lights.hours);
   base.lights.lights[0].hours = 5;  // names a schedule that is not there
   EXPECT_FALSE(decodeBaseFile(encodeBaseFile(base), back, error));
