@@ -176,20 +176,30 @@ void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
     }
     if (phase != gpu::kCullPhaseScatter) computeToCompute(command_buffer);
   }
+  // Draws read the output as commands, counts and instance attributes (vertex shaders may read
+  // it as storage too), the copy below the counts.
   recordMemoryDependency(
       command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
-          VK_PIPELINE_STAGE_2_COPY_BIT,
+          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
-          VK_ACCESS_2_TRANSFER_READ_BIT);
+          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
   for (const CullBatch* b : batches) {
     if (b->object_count == 0) continue;
     const VkBufferCopy counts{0, 0, 16};
     vkCmdCopyBuffer(command_buffer, b->state.buffer, b->readback.buffer, 1, &counts);
   }
+  // The host reads the copies once the frame's fence signalled. Vertex input is in the
+  // destination too although no draw reads `readback`: synchronization validation (layers
+  // 1.3.239) takes a non-indexed draw's instance-rate vertex range as vertexCount * stride from
+  // the bound offset, unclamped, so a proxy draw (30 vertices over 80-byte walls) reaches past
+  // a small piece's instance buffer into the readback buffers allocated after it and reports
+  // SYNC-HAZARD-READ-AFTER-WRITE against these copies. The extra stage costs nothing where
+  // the barrier is recorded anyway.
   recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
-                         VK_ACCESS_2_HOST_READ_BIT);
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                         VK_PIPELINE_STAGE_2_HOST_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
+                         VK_ACCESS_2_HOST_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
 }
 
 glm::uvec4 readCullCounts(const CullBatch& batch) {

@@ -66,8 +66,10 @@ struct CullBatch {
   VkDeviceSize levelOffset(uint32_t level) const {
     return VkDeviceSize(level) * object_count * payload_words * 4;
   }
-  // The draw count (kCullModeCommands) in `state`, and a level's command (kCullModeInstances).
+  // In `state`: the draw count (kCullModeCommands), a level's command (kCullModeInstances) and
+  // the draw count of such a command, always 1 (see recordIndirectDraw).
   static constexpr VkDeviceSize kCountOffset = 0;
+  static constexpr VkDeviceSize kSingleDrawCountOffset = 12;
   static VkDeviceSize commandOffset(uint32_t level) { return 16 + VkDeviceSize(level) * 20; }
 };
 
@@ -86,6 +88,13 @@ CullView cullView(const glm::mat4& view_proj, const glm::dvec3& eye);
 // Records all three phases for every batch, with the barriers between them, then makes the
 // output visible to indirect draws and vertex input and copies the counts for
 // readCullCounts(). Outside any render pass.
+//
+// Draw the output only through the Count variants (vkCmdDraw*IndirectCount), one-command draws
+// with kSingleDrawCountOffset as their count: lavapipe (Mesa 22.3) keeps the count buffer of
+// the last vkCmdDrawIndexedIndirectCount in its command-buffer state and clamps every later
+// vkCmdDraw*Indirect of the command buffer to the count it reads there, so after the
+// buildings' count draws (0 when no building is in view) later walls, trees and detail
+// meshes were dropped.
 void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
                 std::span<const CullBatch* const> batches, const CullView& view);
 

@@ -86,7 +86,7 @@ void scanPhase() {
   }
   if (t == kCullGroupSize - 1u) {
     uvec4 total = s_scan4[t];
-    state.counts = uvec4(total.xyz, 0u);
+    state.counts = uvec4(total.xyz, 1u);
     if (mode() == kCullModeInstances)
       for (uint l = 0u; l < kCullMaxLods; ++l) state.commands[l * 5u + 1u] = total[l];
   }

@@ -56,6 +56,8 @@ void main() {
       first += n;
     }
     counters.total = first;
+    // The draw count after the commands (the detail pass draws through a count buffer).
+    commands.words[kDetailMaxAssets * 5u] = push.asset_count;
     return;
   }
   if (i >= requestCount()) return;

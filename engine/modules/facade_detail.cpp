@@ -25,6 +25,8 @@ static_assert(sizeof(gpu::DetailInstance) == 48);
 static_assert(sizeof(FacadeAssetVertex) == 28);
 
 constexpr uint32_t kCommandWords = 5;  // VkDrawIndexedIndirectCommand
+// The draw count the compaction writes after the commands.
+constexpr VkDeviceSize kDrawCountOffset = gpu::kDetailMaxAssets * kCommandWords * 4;
 constexpr uint32_t kCounterWords = gpu::kDetailMaxAssets * 3 + 1;
 constexpr uint32_t kGroupSize = 64;
 
@@ -115,7 +117,7 @@ FacadeDetail::FacadeDetail(GpuContext& gpu)
                              VkDeviceSize(gpu::kDetailMaxInstances) * sizeof(gpu::DetailInstance),
                       VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   asset_draws_ = storage(a, gpu::kDetailMaxAssets * sizeof(gpu::DetailAssetDraw), 0);
-  commands_ = storage(a, gpu::kDetailMaxAssets * kCommandWords * 4, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
+  commands_ = storage(a, kDrawCountOffset + 16, VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT);
   counters_ = storage(a, kCounterWords * 4, 0);
   instances_ = storage(a, VkDeviceSize(gpu::kDetailMaxInstances) * sizeof(gpu::DetailInstance),
                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT);
@@ -292,8 +294,9 @@ void FacadeDetail::draw(VkCommandBuffer command_buffer) {
   vkCmdBindIndexBuffer(command_buffer, indices_.buffer, 0, VK_INDEX_TYPE_UINT32);
   for (VkPipeline pipeline : {depth_pipeline_, color_pipeline_}) {
     vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
-    vkCmdDrawIndexedIndirect(command_buffer, commands_.buffer, 0, asset_count_,
-                             kCommandWords * 4);
+    // Through a count buffer like every indirect draw (gpu_cull.hpp says why).
+    vkCmdDrawIndexedIndirectCount(command_buffer, commands_.buffer, 0, commands_.buffer,
+                                  kDrawCountOffset, asset_count_, kCommandWords * 4);
   }
 }
 

@@ -312,8 +312,9 @@ class FacadeModuleImpl final : public FacadeModule {
       if (culled_) {
         vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
                                &piece.cull.output.buffer, &offset);
-        vkCmdDrawIndirect(pass.command_buffer, piece.cull.state.buffer, CullBatch::commandOffset(0),
-                          1, 4 * sizeof(uint32_t));
+        vkCmdDrawIndirectCount(pass.command_buffer, piece.cull.state.buffer,
+                               CullBatch::commandOffset(0), piece.cull.state.buffer,
+                               CullBatch::kSingleDrawCountOffset, 1, 4 * sizeof(uint32_t));
         continue;
       }
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,

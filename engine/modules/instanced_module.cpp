@@ -170,8 +170,9 @@ class InstancedModule final : public RenderModule {
       for (uint32_t level = 0; level < draw.cull.levels; ++level) {
         const VkDeviceSize offset = draw.cull.levelOffset(level);
         vkCmdBindVertexBuffers(cb, gpu::kInstanceBinding, 1, &draw.cull.output.buffer, &offset);
-        vkCmdDrawIndexedIndirect(cb, draw.cull.state.buffer, CullBatch::commandOffset(level), 1,
-                                 5 * sizeof(uint32_t));
+        vkCmdDrawIndexedIndirectCount(cb, draw.cull.state.buffer, CullBatch::commandOffset(level),
+                                      draw.cull.state.buffer, CullBatch::kSingleDrawCountOffset, 1,
+                                      5 * sizeof(uint32_t));
       }
     }
   }

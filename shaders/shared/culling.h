@@ -35,7 +35,8 @@ struct CullObject {
 };
 
 struct CullState {
-  uvec4 counts;        // objects drawn per level (the draw count of kCullModeCommands)
+  uvec4 counts;        // xyz: objects drawn per level (x: the draw count of kCullModeCommands);
+                       // w: 1, the draw count of each level's command (kCullModeInstances)
   uint commands[20];   // kCullModeInstances: per level a 5-word command template; word 1 is
                        // the instance count the scan writes
 };
