@@ -230,7 +230,7 @@ int runBench(const BenchArgs& args) {
     std::string name;
     const auto camera = resolveCamera(source, *session, &name);
     if (!camera) return kExitUnusable;
-    options.cull = false;
+    options.cull = !args.no_cull;
     options.prepass = true;
     ModeResult with = measure(*renderer, *camera, options, args.frames);
     options.prepass = false;

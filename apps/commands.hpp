@@ -45,7 +45,8 @@ struct RenderArgs {
   bool timings = false;
   std::string timings_json;
   bool no_prepass = false;
-  bool cull = false;  // GPU culling and LOD (FrameOptions::cull, experimental)
+  bool cull = false;     // --cull: accepted for older scripts, culling is the default
+  bool no_cull = false;  // everything drawn, no culling or LOD (FrameOptions::cull = false)
   bool no_lod = false;   // culling on, every instance at full detail (FrameOptions::lod)
   bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
   bool night = false;         // after dark: no sun, lit windows and shop fronts
@@ -64,7 +65,8 @@ struct BenchArgs {
   int frames = 10;
   std::string out = "out/bench.json";
   bool light_sweep = false;          // the lights benchmark only (apps/light_bench.hpp)
-  bool cull = false;  // also measure views culled against not (FrameOptions::cull)
+  bool cull = false;     // also measure views culled against not (FrameOptions::cull)
+  bool no_cull = false;  // the views' prepass figures without culling
   uint32_t brute_max_lights = 10000;  // brute-force frames only up to this many lights
   // The benchmark flight (apps/flight_bench.hpp): a camera path, a PNG plot, and the modes.
   std::string path;             // fly this path (bench/paths/*.json) instead of the views

@@ -102,9 +102,9 @@ int runFlightBench(const BenchArgs& args, Renderer& renderer, const Session& ses
   Mode no_prepass{"no_prepass", base};
   no_prepass.options.prepass = false;
   modes.push_back(no_prepass);
-  Mode culled{"gpu_culling", base};
-  culled.options.cull = true;
-  modes.push_back(culled);
+  Mode unculled{"no_culling", base};
+  unculled.options.cull = false;
+  modes.push_back(unculled);
   if (args.with_brute) {
     Mode brute{"lights_brute", base};
     brute.options.lights = LightMode::Brute;
@@ -172,7 +172,7 @@ int runFlightBench(const BenchArgs& args, Renderer& renderer, const Session& ses
     }
     plot.stacked.push_back({"other", other});
     plot.lines.push_back({"no prepass (total)", series("no_prepass", "total")});
-    plot.lines.push_back({"GPU culling (total)", series("gpu_culling", "total")});
+    plot.lines.push_back({"no culling (total)", series("no_culling", "total")});
     plot.lines.push_back({"fill reference", series("fill_reference", "total")});
     plot.lines.push_back({"CPU frame", series("as_rendered", "cpu")});
     if (args.with_brute) plot.lines.push_back({"brute lights", series("lights_brute", "total")});

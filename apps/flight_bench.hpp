@@ -1,7 +1,7 @@
 #pragma once
 // The benchmark flight (issue-level "benchmark suite"): a camera path flown once per mode in
 // the same run, per-pass GPU timestamps and CPU frame times per frame, a JSON report and a PNG
-// plot. Modes: as rendered; without the depth prepass; with GPU culling; brute-force lights
+// plot. Modes: as rendered; without the depth prepass; without GPU culling; brute-force lights
 // (on request); and the
 // fill-limit reference (the depth prepass plus one trivial full-screen shade), so every figure
 // also reads as a ratio to what the device does at best.

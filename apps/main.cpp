@@ -66,8 +66,11 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--timings-json", render.timings_json, "Write GPU pass timings as JSON");
   render_cmd->add_flag("--no-prepass", render.no_prepass,
                        "Shade without the depth prepass (depth LESS + writes), for comparison");
-  render_cmd->add_flag("--cull", render.cull,
-                       "GPU frustum culling and LOD (experimental, see FrameOptions::cull)");
+  // --cull stays accepted: culling is the default now.
+  render_cmd->add_flag("--cull", render.cull, "GPU frustum culling and LOD (the default)");
+  render_cmd->add_flag("--no-cull", render.no_cull,
+                       "Draw everything, without GPU culling and LOD (for comparison)")
+      ->excludes("--cull");
   render_cmd->add_flag("--no-lod", render.no_lod, "Cull, but draw trees and furniture at full detail");
   render_cmd->add_flag("--night", render.night,
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
@@ -106,7 +109,9 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
   bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
   bench_cmd->add_flag("--cull", bench.cull,
-                      "Also measure every view with GPU culling (experimental) against without");
+                      "Also measure every view with GPU culling against without");
+  bench_cmd->add_flag("--no-cull", bench.no_cull,
+                      "Measure the views without GPU culling (culling is the default)");
   bench_cmd->add_flag("--light-sweep", bench.light_sweep,
                       "Only the lights benchmark: frame time vs 0/1k/10k/50k lights at night, "
                       "clustered and brute force (bench/README.md)");

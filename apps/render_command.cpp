@@ -96,7 +96,7 @@ int runRender(const RenderArgs& args) {
   options.width = size->first;
   options.height = size->second;
   options.prepass = !args.no_prepass;
-  options.cull = args.cull;
+  options.cull = !args.no_cull;
   options.lod = !args.no_lod;
   options.night = args.night ? 1.0f : 0.0f;
   options.local_hour = static_cast<float>(args.hour);

@@ -45,12 +45,11 @@ struct FrameOptions {
   uint32_t height = 720;
   bool prepass = true;  // false: no depth pass, colour pass with GREATER + writes (comparison mode)
   // GPU-driven frustum culling of buildings, walls, terrain chunks and instances (a compute
-  // pass writes the indirect draws both passes consume). Off by default (`--cull` turns it on)
-  // until known faults are fixed: with it, facade detail meshes of protruding assets go
-  // missing, streamed tiles can vanish and instanced trees differ at one test camera. false:
-  // everything drawn, at full detail, with no compute pass; FrameResult::culling then reports
-  // everything drawn.
-  bool cull = false;
+  // pass writes the indirect draws both passes consume); frames equal unculled ones pixel for
+  // pixel (tests/image/cull_render_test.cpp). false (`--no-cull`, for comparison): everything
+  // drawn, at full detail, with no compute pass; FrameResult::culling then reports everything
+  // drawn.
+  bool cull = true;
   // With cull: instanced meshes switch to their simplified levels by distance
   // (InstancedMesh::lod_distances_m). false: level 0 everywhere (culling alone, for tests).
   bool lod = true;
