@@ -63,8 +63,9 @@ target_compile_definitions(test_image_weather_cli PRIVATE
 add_dependencies(test_image_weather_cli polis)
 gtest_discover_tests(test_image_weather_cli PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
 
-# GPU culling: counts against the CPU frustum reference, culled frames equal --no-cull frames.
-add_executable(test_image_cull cull_render_test.cpp)
+# GPU culling: counts against the CPU frustum reference, culled frames equal --no-cull frames
+# (whole-file cities, streamed and baked tiles, facade detail, trees).
+add_executable(test_image_cull cull_render_test.cpp cull_streaming_test.cpp)
 target_link_libraries(test_image_cull PRIVATE polis_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_image_cull PRIVATE
   POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")

@@ -12,54 +12,12 @@
 #include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/frustum.hpp"
+#include "cull_support.hpp"
 
 namespace polis {
 namespace {
 
-namespace fs = std::filesystem;
-
-// Bounds margin the modules add (0.25 m) plus float error, and a tolerance inside.
-constexpr float kGrowM = 0.3f;
-constexpr float kShrinkM = 0.01f;
-
-std::string scenePath(const std::string& name) {
-  return (fs::path(POLIS_TEST_DATA_DIR) / "scenes" / (name + ".toml")).string();
-}
-
-const CullCount* find(const FrameResult& frame, const std::string& name) {
-  for (const CullCount& c : frame.culling)
-    if (c.name == name) return &c;
-  return nullptr;
-}
-
-struct Reference {
-  uint32_t surely = 0, maybe = 0;  // inside with bounds shrunk / grown
-};
-
-void count(Reference& r, const Frustum& f, glm::vec3 lo, glm::vec3 hi, float grow_m = kGrowM) {
-  r.surely += mayBeVisible(f, lo + glm::vec3(kShrinkM), hi - glm::vec3(kShrinkM));
-  r.maybe += mayBeVisible(f, lo - glm::vec3(grow_m), hi + glm::vec3(grow_m));
-}
-
-// The scene's view turned around and tilted: some cameras see most of it, some little.
-std::vector<Camera> aroundView(const Camera& view) {
-  std::vector<Camera> cameras;
-  for (int i = 0; i < 5; ++i) {
-    Camera c = view;
-    c.heading_deg = view.heading_deg + 72.0 * i;
-    c.pitch_deg = i == 3 ? -80 : view.pitch_deg;
-    c.fov_deg = i == 4 ? 25 : view.fov_deg;
-    cameras.push_back(c);
-  }
-  return cameras;
-}
-
-std::size_t differingPixels(const FrameResult& a, const FrameResult& b) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
-    n += !std::equal(&a.rgba[i], &a.rgba[i] + 4, &b.rgba[i]);
-  return n + (a.rgba.size() != b.rgba.size());
-}
+using namespace cull_test;
 
 TEST(CullRender, BuildingsAndWallsMatchCpuReferenceAndNoCullImages) {
   const SourceArgs source{.scene = scenePath("streets")};
@@ -143,10 +101,11 @@ TEST(CullRender, TerrainChunksOnRelief) {
   EXPECT_EQ(renderer->validationMessageCount(), 0u);
 }
 
-// Disabled: on the trees scene turned to heading 72 the culled frame lacks the trees at the
-// left edge that --no-cull draws (361 pixels), even with every instance kept; the instanced
-// indirect path is still being investigated.
-TEST(CullRender, DISABLED_TreesCulledAndDistantOnesSimplified) {
+// Instances against the CPU reference: an instance whose base point is in the frustum must be
+// drawn, one whose generous box (crowns and furniture are narrower than this) is outside must
+// not. Heading 72 once lost the trees at the left edge: the house's count draw read 0 and
+// lavapipe applied that count to the later instanced draws (gpu_cull.hpp).
+TEST(CullRender, TreesCulledAndDistantOnesSimplified) {
   const SourceArgs source{.scene = scenePath("trees")};
   int exit_code = 0;
   auto session = openSession(source, exit_code);
@@ -159,6 +118,7 @@ TEST(CullRender, DISABLED_TreesCulledAndDistantOnesSimplified) {
   options.width = 160;
   options.height = 120;
   options.lod = false;
+  bool some_culled = false;
   for (const Camera& camera : aroundView(*view)) {
     options.cull = true;
     const FrameResult culled = renderer->render(camera, options);
@@ -169,9 +129,24 @@ TEST(CullRender, DISABLED_TreesCulledAndDistantOnesSimplified) {
     const CullCount* t = find(culled, "trees");
     ASSERT_TRUE(t);
     EXPECT_GT(t->total, 10u);
-    EXPECT_LE(t->total, session->city.trees.size() + session->city.furniture.size());
+    EXPECT_EQ(t->total, session->city.trees.size() + session->city.furniture.size());
     EXPECT_EQ(t->drawn_per_level[1] + t->drawn_per_level[2], 0u) << "levels off";
+    const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
+    Reference reference;
+    const auto instance = [&](glm::vec3 base, float radius_m, float height_m) {
+      reference.surely += mayBeVisible(frustum, base, base);
+      reference.maybe += mayBeVisible(frustum, base - glm::vec3(radius_m, radius_m, 1),
+                                      base + glm::vec3(radius_m, radius_m, height_m + 1));
+    };
+    for (const TreeInstance& tree : session->city.trees)
+      instance(tree.position, tree.height_m * std::max(tree.crown_scale, 1.0f) + 1, tree.height_m);
+    for (const FurnitureInstance& f : session->city.furniture)
+      instance(f.position, 3 * f.height_m + 1, f.height_m);
+    EXPECT_GE(t->drawn, reference.surely) << "heading " << camera.heading_deg;
+    EXPECT_LE(t->drawn, reference.maybe) << "heading " << camera.heading_deg;
+    some_culled = some_culled || t->drawn < t->total;
   }
+  EXPECT_TRUE(some_culled) << "no camera culled a tree: the test would prove nothing";
   // From 1.5 km away every tree is beyond both switch distances and drawn simplified.
   Camera far = *view;
   far.position.y -= 1500;

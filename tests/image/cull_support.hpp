@@ -1,0 +1,57 @@
+#pragma once
+// Helpers of the culling image tests: the CPU frustum reference for bounds, the turned
+// cameras, and pixel comparison of culled against unculled frames.
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "engine/frustum.hpp"
+#include "engine/renderer.hpp"
+
+namespace polis::cull_test {
+
+// Bounds margin the modules add (0.25 m) plus float error, and a tolerance inside.
+constexpr float kGrowM = 0.3f;
+constexpr float kShrinkM = 0.01f;
+
+inline std::string scenePath(const std::string& name) {
+  return (std::filesystem::path(POLIS_TEST_DATA_DIR) / "scenes" / (name + ".toml")).string();
+}
+
+inline const CullCount* find(const FrameResult& frame, const std::string& name) {
+  for (const CullCount& c : frame.culling)
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+struct Reference {
+  uint32_t surely = 0, maybe = 0;  // inside with bounds shrunk / grown
+};
+
+inline void count(Reference& r, const Frustum& f, glm::vec3 lo, glm::vec3 hi, float grow_m = kGrowM) {
+  r.surely += mayBeVisible(f, lo + glm::vec3(kShrinkM), hi - glm::vec3(kShrinkM));
+  r.maybe += mayBeVisible(f, lo - glm::vec3(grow_m), hi + glm::vec3(grow_m));
+}
+
+// The scene's view turned around and tilted: some cameras see most of it, some little.
+inline std::vector<Camera> aroundView(const Camera& view) {
+  std::vector<Camera> cameras;
+  for (int i = 0; i < 5; ++i) {
+    Camera c = view;
+    c.heading_deg = view.heading_deg + 72.0 * i;
+    c.pitch_deg = i == 3 ? -80 : view.pitch_deg;
+    c.fov_deg = i == 4 ? 25 : view.fov_deg;
+    cameras.push_back(c);
+  }
+  return cameras;
+}
+
+inline std::size_t differingPixels(const FrameResult& a, const FrameResult& b) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
+    n += !std::equal(&a.rgba[i], &a.rgba[i] + 4, &b.rgba[i]);
+  return n + (a.rgba.size() != b.rgba.size());
+}
+
+}  // namespace polis::cull_test
