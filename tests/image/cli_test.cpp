@@ -65,6 +65,36 @@ TEST(Cli, CleanSceneRendersWithoutWarningsUnderStrict) {
   EXPECT_NE(text.find("\"color\""), std::string::npos) << text;
 }
 
+// Culling is the default: --no-cull draws everything (its report says so), --cull is still
+// accepted, and the two together are refused.
+TEST(Cli, NoCullDrawsEverythingAndCullStaysAccepted) {
+  const std::string out = actual("cli_cull.png");
+  // The birdseye view turned to look away from most of the town.
+  const std::string view = " --camera 49.998785,6.0,118,180,-45,55";
+  PolisRun culled =
+      polis("render --scene " + scene("streets") + view + " --size 96x64 --timings --out " + out);
+  EXPECT_EQ(culled.exit_code, 0) << culled.output;
+  PolisRun unculled = polis("render --scene " + scene("streets") + view +
+                            " --size 96x64 --timings --no-cull --out " + out);
+  EXPECT_EQ(unculled.exit_code, 0) << unculled.output;
+  EXPECT_EQ(unculled.output.find("vulkan error"), std::string::npos) << unculled.output;
+  // "culling: walls drawn D of T": culled frames draw fewer walls than --no-cull frames.
+  const auto drawn = [](const std::string& output) {
+    unsigned d = 0, t = 0;
+    const std::size_t at = output.find("culling: walls drawn ");
+    if (at != std::string::npos) std::sscanf(output.c_str() + at, "culling: walls drawn %u of %u", &d, &t);
+    return std::make_pair(d, t);
+  };
+  const auto [culled_drawn, culled_total] = drawn(culled.output);
+  const auto [all_drawn, all_total] = drawn(unculled.output);
+  EXPECT_GT(all_total, 0u) << unculled.output;
+  EXPECT_EQ(all_drawn, all_total);
+  EXPECT_EQ(culled_total, all_total);
+  EXPECT_LT(culled_drawn, culled_total) << culled.output;
+  EXPECT_EQ(polis("render --scene " + scene("streets") + " --size 96x64 --cull --out " + out).exit_code, 0);
+  EXPECT_EQ(polis("render --scene " + scene("streets") + " --cull --no-cull --out " + out).exit_code, 2);
+}
+
 TEST(Cli, MissingDataListsPathsTriedAndExits2) {
   PolisRun r = polis("render --osm no-such-city.osm.pbf --out " + actual("never.png"));
   EXPECT_EQ(r.exit_code, 2) << r.output;
