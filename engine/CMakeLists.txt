@@ -20,6 +20,7 @@ add_library(polis_engine STATIC
   barriers.cpp
   frame_pipeline.cpp
   cluster_math.cpp
+  shadow_cascades.cpp
   light_clusters.cpp
   vulkan_context.cpp
   renderer.cpp
