@@ -128,6 +128,7 @@ int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& sess
   options.frame.height = size.second;
   options.frame.night = 1;
   options.frame.local_hour = 21.5f;
+  options.frame.shadows = args.shadows;
   applyBenchEnvironment(environment, session, options.frame, report);
   options.frames = args.frames;
   options.brute_max_lights = args.brute_max_lights;
@@ -223,6 +224,7 @@ int runBench(const BenchArgs& args) {
   FrameOptions options;
   options.width = size->first;
   options.height = size->second;
+  options.shadows = args.shadows;
   applyBenchEnvironment(*environment, *session, options, report);
   for (const auto& view : views) {
     SourceArgs source = args.source;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "apps/environment_args.hpp"
+#include "engine/shadow_options.hpp"
 
 namespace polis {
 
@@ -53,6 +54,7 @@ struct RenderArgs {
   std::string lights = "clustered";  // clustered | brute | off (engine/light_options.hpp)
   int weekday = 0;                   // 0 Monday .. 6 Sunday
   EnvironmentArgs environment;       // --time, --tz, --weather: sun, sky and weather
+  ShadowOptions shadows;             // --shadows on|off, --shadow-size N
   bool strict = false;
   bool quiet = false;
 };
@@ -75,6 +77,7 @@ struct BenchArgs {
   double hour = 21.5;
   bool with_brute = false;      // also fly with brute-force lights (slow on CPU devices)
   EnvironmentArgs environment;        // --time, --tz, --weather: as polis render
+  ShadowOptions shadows;              // --shadows, --shadow-size: as polis render
 };
 
 struct EvalHeightsArgs {

@@ -98,6 +98,7 @@ int runFlightBench(const BenchArgs& args, Renderer& renderer, const Session& ses
   base.height = size.second;
   base.night = args.night ? 1.0f : 0.0f;
   base.local_hour = float(args.hour);
+  base.shadows = args.shadows;
   std::vector<Mode> modes{{"as_rendered", base}};
   Mode no_prepass{"no_prepass", base};
   no_prepass.options.prepass = false;
@@ -164,7 +165,7 @@ int runFlightBench(const BenchArgs& args, Renderer& renderer, const Session& ses
                  std::to_string(size.first) + "x" + std::to_string(size.second) + " on " +
                  renderer.deviceName();
     std::vector<double> other = series("as_rendered", "total");
-    for (const std::string pass : {"clusters", "depth", "color", "detail"}) {
+    for (const std::string pass : {"clusters", "shadows", "depth", "color", "detail"}) {
       std::vector<double> v = series("as_rendered", pass);
       if (std::all_of(v.begin(), v.end(), [](double x) { return x == 0; })) continue;
       for (std::size_t i = 0; i < other.size(); ++i) other[i] -= v[i];

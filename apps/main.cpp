@@ -47,6 +47,18 @@ void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {
   cmd.add_option("--gpu", d.gpu, "Use the Vulkan device whose name contains NAME");
 }
 
+// Cascaded sun shadow maps (FrameOptions::shadows).
+void addShadowOptions(CLI::App& cmd, polis::ShadowOptions& s) {
+  cmd.add_option("--shadows", s.enabled, "Cascaded sun shadow maps: on or off")
+      ->check(CLI::IsMember({"on", "off"}))
+      ->default_str("on");
+  cmd.add_option("--shadow-size", s.map_size,
+                 "Texels per side of each shadow cascade (64-8192); 0: the image's larger side "
+                 "rounded up to a power of two, at most 2048")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 8192));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -81,6 +93,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--weekday", render.weekday, "0 Monday .. 6 Sunday, for shops' opening_hours")
       ->capture_default_str()
       ->check(CLI::Range(0, 6));
+  addShadowOptions(*render_cmd, render.shadows);
   render_cmd->add_flag("--flat-facades", render.flat_facades,
                        "Walls in their colour without facade grammars (comparison mode)");
   render_cmd->add_option("--time", render.environment.time,
@@ -119,6 +132,7 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--weather", bench.environment.weather,
                         "live, sunny, cloudy, overcast, rain, fog, snow (as render)");
   bench_cmd->add_option("--weather-url", bench.environment.weather_url, "Weather service for --weather live");
+  addShadowOptions(*bench_cmd, bench.shadows);
   bench_cmd->add_option("--path", bench.path,
                         "Fly this camera path (bench/paths/*.json): per-frame pass times for every "
                         "mode and the fill-limit reference; --frames frames spread along it");
@@ -153,6 +167,7 @@ int main(int argc, char** argv) {
   fly_cmd->add_flag("--flat-facades", fly.flat_facades, "Walls in their colour without grammars");
   fly_cmd->add_flag("--night", fly.night, "Start after dark");
   fly_cmd->add_option("--hour", fly.hour, "Local hour 0-24")->capture_default_str()->check(CLI::Range(0.0, 24.0));
+  addShadowOptions(*fly_cmd, fly.shadows);
   fly_cmd->add_flag("--strict", fly.strict, "Exit 1 when any warning was reported");
   fly_cmd->add_flag("--quiet", fly.quiet, "Only errors on stderr");
 

@@ -102,6 +102,7 @@ int runRender(const RenderArgs& args) {
   options.local_hour = static_cast<float>(args.hour);
   options.weekday = args.weekday;
   parseLightMode(args.lights, options.lights);  // CLI11 checked the value
+  options.shadows = args.shadows;
   const std::string sky = applyEnvironment(*environment, session->frame->origin(), options,
                                            session->diagnostics, &options.weekday);
   if (!sky.empty() && !args.quiet) std::fprintf(stderr, "%s\n", sky.c_str());

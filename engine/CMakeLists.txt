@@ -21,6 +21,7 @@ add_library(polis_engine STATIC
   frame_pipeline.cpp
   cluster_math.cpp
   shadow_cascades.cpp
+  shadow_maps.cpp
   light_clusters.cpp
   vulkan_context.cpp
   renderer.cpp

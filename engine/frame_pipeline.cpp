@@ -19,10 +19,24 @@ namespace polis {
 namespace {
 
 constexpr uint32_t kMaxExtent = 16384;
-constexpr uint32_t kMaxTimedPasses = 10;
+constexpr uint32_t kMaxTimedPasses = 11;
 constexpr uint32_t kDepthStatistics = 0;
 constexpr uint32_t kColorStatistics = 1;
 
+
+// The sun's cascades, or none: at night, with the sun below the horizon (the moon is no shadow
+// caster here), and in the modes that shade nothing (terminal ids, the fill reference).
+ShadowCascades frameShadowCascades(const Camera& camera, const FrameOptions& options,
+                                   const gpu::FrameUniforms& uniforms) {
+  const bool sun_up = options.atmosphere ? options.atmosphere->sun_direction.z > 0.0f
+                                         : options.night < 1.0f && options.sun_direction.z > 0.0f;
+  if (!sun_up || options.facade_terminal_ids || (options.fill_reference && options.prepass))
+    return {};
+  ShadowOptions shadows = options.shadows;
+  shadows.map_size = shadowMapSize(shadows, options.width, options.height);
+  return computeShadowCascades(camera, double(options.width) / double(options.height),
+                               glm::dvec3(glm::vec3(uniforms.sun_direction)), shadows);
+}
 
 // The sky behind everything: the haze colour, so distant geometry fades into it seamlessly.
 VkClearValue skyClear(const glm::vec4& haze) {
@@ -78,9 +92,13 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
       {gpu::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
       {gpu::kClusterCountsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
       {gpu::kClusterIndicesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
+      {gpu::kShadowUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+      {gpu::kShadowMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
   };
   VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 5;
+  set_info.bindingCount = 7;
   set_info.pBindings = bindings;
   VK_CHECK(vkCreateDescriptorSetLayout(vk, &set_info, nullptr, &frame_set_layout_));
 
@@ -91,11 +109,12 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   gpu_.frame_set_layout = frame_set_layout_;
   gpu_.frame_layout = frame_layout_;
 
-  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1},
-                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4}};
+  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
+                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
+                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
   VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
   pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 2;
+  pool_info.poolSizeCount = 3;
   pool_info.pPoolSizes = pool_sizes;
   VK_CHECK(vkCreateDescriptorPool(vk, &pool_info, nullptr, &descriptor_pool_));
   VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -129,6 +148,7 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   vkUpdateDescriptorSets(vk, 2, writes, 0, nullptr);
   lights_ = std::make_unique<LightClusters>(device, allocator_, frame_layout_);
   lights_->updateDescriptors(frame_set_, true);
+  shadows_ = std::make_unique<ShadowMaps>(device, allocator_, frame_set_layout_, frame_layout_);
 
   VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -174,6 +194,7 @@ FramePipeline::~FramePipeline() {
   waitStaging(staging_, flushStaging(staging_));
   modules_.clear();
   lights_.reset();
+  shadows_.reset();
   destroyRenderTargets(allocator_, targets_);
   destroyTimestampQueries(vk, timestamps_);
   destroyStatisticsQueries(vk, statistics_);
@@ -285,6 +306,17 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
     endTimestamp(command_buffer, timestamps_, clusters_slot);
   }
 
+  // The sun's depth before anything samples it; every module's depth() per cascade.
+  const ShadowCascades cascades = frameShadowCascades(camera, options, uniforms);
+  const float cloud = options.atmosphere ? options.atmosphere->weather.cloud_cover : 0.0f;
+  if (cascades.count > 0) {
+    const uint32_t shadows_slot = beginTimestamp(command_buffer, timestamps_, "shadows");
+    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud);
+    endTimestamp(command_buffer, timestamps_, shadows_slot);
+  } else {
+    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud);
+  }
+
   if (options.pipeline_statistics) {
     vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
     // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
@@ -382,6 +414,10 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
           ? 0
           : lights_->select(std::clamp(options.night, 0.0f, 1.0f), options.local_hour, options.weekday);
   lights_->updateDescriptors(frame_set_);
+  ShadowOptions shadows = options.shadows;
+  shadows.map_size = shadowMapSize(shadows, options.width, options.height);
+  if (shadows_->ensure(shadows)) shadows_->updateDescriptors(frame_set_);
+  shadows_->copyFrameBindings(frame_set_);
   uniforms.lights = glm::uvec4(lights_on,
                                options.lights == LightMode::Clustered ? gpu::kLightModeClustered
                                : options.lights == LightMode::Brute   ? gpu::kLightModeBrute

@@ -11,6 +11,7 @@
 #include "engine/render_module.hpp"
 #include "engine/light_clusters.hpp"
 #include "engine/render_targets.hpp"
+#include "engine/shadow_maps.hpp"
 #include "engine/statistics_queries.hpp"
 #include "engine/timestamps.hpp"
 
@@ -76,6 +77,7 @@ class FramePipeline {
 
   std::vector<std::unique_ptr<RenderModule>> modules_;
   std::unique_ptr<LightClusters> lights_;
+  std::unique_ptr<ShadowMaps> shadows_;
 };
 
 // The uniforms for a camera and options (sun normalised, default look from scene_look.hpp).

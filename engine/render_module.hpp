@@ -1,7 +1,8 @@
 #pragma once
 // The one interface every kind of geometry implements. The frame pipeline calls, per frame:
 //   prepare(frame)      outside rendering: uploads, culling dispatches, per-frame data
-//   depth(pass)         depth only (the prepass; later also shadow maps)
+//   depth(pass)         depth only (the prepass, and each sun shadow cascade: PassKind::Shadow,
+//                       the frame set's view_proj then the cascade's, from the sun)
 //   color(pass)         shading; after a prepass with depth EQUAL and writes off
 //   transparent(pass)   after every module's color(): glass, rain, particles
 // Modules bind their own pipelines and buffers; the frame set (set 0, FrameUniforms) is bound
@@ -43,6 +44,8 @@ struct FrameContext {
 
 enum class PassKind {
   DepthPrepass,       // depth attachment only
+  Shadow,             // depth only into a shadow cascade (engine/shadow_maps): the depth
+                      // pipelines, drawn from the sun, never the camera-culled lists
   ColorAfterPrepass,  // depth loaded, test EQUAL, no writes
   ColorOnly,          // no prepass ran: depth test GREATER with writes
   Detail,             // after colour and afterColor(): colour and depth loaded; the module
@@ -53,10 +56,15 @@ struct PassContext {
   VkCommandBuffer command_buffer;
   PassKind kind;
 
+  // The camera's culled draw lists hold what the camera sees; a shadow cascade also needs the
+  // casters outside the view, so its pass draws everything.
+  bool viewCulled() const { return kind != PassKind::Shadow; }
+
   // The variant of a module's pipelines that belongs to this pass.
   VkPipeline select(const PassPipelines& pipelines) const {
     switch (kind) {
       case PassKind::DepthPrepass:
+      case PassKind::Shadow:
         return pipelines.depth;
       case PassKind::ColorAfterPrepass:
         return pipelines.color_equal;

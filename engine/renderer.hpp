@@ -12,6 +12,7 @@
 #include "city/city_mesh.hpp"
 #include "city/light_sources.hpp"
 #include "engine/light_options.hpp"
+#include "engine/shadow_options.hpp"
 #include "environment/atmosphere.hpp"
 #include "importers/facade_assets.hpp"
 
@@ -74,6 +75,9 @@ struct FrameOptions {
   ClusterGrid clusters;
   bool read_clusters = false;  // FrameResult::clusters: the build pass's lists (clustered only)
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
+  // Cascaded sun shadow maps (engine/shadow_cascades.hpp); skipped at night, with the sun below
+  // the horizon and for terminal ids or the fill reference.
+  ShadowOptions shadows;
   // Sun, moon and weather (apps/environment_args.hpp): when set, the light, ambient and haze
   // come from it pre-exposed (sun_direction and the night dimming above are ignored for
   // lighting; night and local_hour still light the windows), and the sky pass draws the sky,

@@ -265,6 +265,7 @@ int runFly(const FlyArgs& args) {
   FrameOptions options;
   options.night = args.night ? 1.0f : 0.0f;
   options.local_hour = static_cast<float>(args.hour);
+  options.shadows = args.shadows;
   bool grammar_facades = !args.flat_facades;
   InputReader input_reader(window.window);
 

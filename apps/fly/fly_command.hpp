@@ -25,6 +25,7 @@ struct FlyArgs {
   bool flat_facades = false;
   bool night = false;
   double hour = 21.5;
+  ShadowOptions shadows;  // --shadows on|off, --shadow-size N
   bool strict = false;  // exit 1 when any warning or validation message was reported
   bool quiet = false;
 };

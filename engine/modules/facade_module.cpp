@@ -309,7 +309,7 @@ class FacadeModuleImpl final : public FacadeModule {
     if (color) detail_->bindForColor(pass.command_buffer, layout_);
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
-      if (culled_) {
+      if (culled_ && pass.viewCulled()) {
         vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
                                &piece.cull.output.buffer, &offset);
         vkCmdDrawIndirect(pass.command_buffer, piece.cull.state.buffer, CullBatch::commandOffset(0),

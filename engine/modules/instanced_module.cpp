@@ -161,7 +161,7 @@ class InstancedModule final : public RenderModule {
     vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.select(pipelines_));
     for (const ModelDraw& draw : draws_) {
       bindMesh(cb, draw.mesh);
-      if (!culled_) {
+      if (!culled_ || !pass.viewCulled()) {
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(cb, gpu::kInstanceBinding, 1, &draw.instances.buffer, &offset);
         vkCmdDrawIndexed(cb, draw.levels[0].index_count, draw.instance_count, 0, 0, 0);

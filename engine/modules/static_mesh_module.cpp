@@ -145,7 +145,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
     for (const Piece& piece : pieces_) {
-      if (!culled_) {
+      if (!culled_ || !pass.viewCulled()) {
         drawMesh(pass.command_buffer, piece.mesh);
         continue;
       }

@@ -74,7 +74,7 @@ class TerrainModule final : public RenderModule {
     if (mesh_.index_count == 0) return;
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
-    if (!culled_) {
+    if (!culled_ || !pass.viewCulled()) {
       drawMesh(pass.command_buffer, mesh_);
       return;
     }

@@ -10,6 +10,7 @@
 
 #include "frame_bindings.glsl"
 #include "clusters.glsl"
+#include "shadows.glsl"
 
 const float kPi = 3.14159265;
 const float kDefaultRoughness = 0.8;  // weathered plaster, asphalt, roof tiles: mostly matte
@@ -156,8 +157,12 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
 
 #include "wet_surface.glsl"
 
+// sun_visibility: what the caller knows shadows the sun (a window's recess); the cascaded
+// shadow maps are applied here, so every module's sun term is shadowed alike.
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
+  if (sun_visibility > 0.0 && dot(normal, frame.sun_direction.xyz) > 0.0)
+    sun_visibility *= sunShadow(world_position, normal);
   if (frame.weather.x > 0.0)
     return shadeWetDaylight(albedo, normal, world_position, sun_visibility, ambient_occlusion,
                             min(frame.weather.x, 1.0));

@@ -105,18 +105,20 @@ TEST_F(RenderBox, PrepassAndSinglePassGiveTheSameImage) {
 
 TEST_F(RenderBox, ReportsPassTimingsAndResizes) {
   const FrameResult frame = renderer_->render(camera_, frame_options_);
-  // The light cluster build (clustered lights, the default), then the passes, then the frame.
-  ASSERT_EQ(frame.timings.size(), 4u);
+  // The light cluster build (clustered lights, the default), the sun's shadow cascades, then
+  // the passes, then the frame.
+  ASSERT_EQ(frame.timings.size(), 5u);
   EXPECT_EQ(frame.timings[0].name, "clusters");
-  EXPECT_EQ(frame.timings[1].name, "depth");
-  EXPECT_EQ(frame.timings[2].name, "color");
-  EXPECT_EQ(frame.timings[3].name, "total");
+  EXPECT_EQ(frame.timings[1].name, "shadows");
+  EXPECT_EQ(frame.timings[2].name, "depth");
+  EXPECT_EQ(frame.timings[3].name, "color");
+  EXPECT_EQ(frame.timings[4].name, "total");
   for (const PassTiming& timing : frame.timings) {
     if (timing.name != "clusters") EXPECT_GT(timing.ms, 0.0) << timing.name;
     EXPECT_GE(timing.ms, 0.0) << timing.name;
     std::printf("%s: %.3f ms\n", timing.name.c_str(), timing.ms);
   }
-  EXPECT_GE(frame.timings[3].ms, frame.timings[2].ms);
+  EXPECT_GE(frame.timings[4].ms, frame.timings[3].ms);
   EXPECT_GT(frame.color_fragment_invocations, 0u);
   EXPECT_EQ(frame.color_shaded_fragments, frame.covered_pixels)
       << "prepass: each covered pixel shaded once";
