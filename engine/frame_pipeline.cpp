@@ -13,6 +13,7 @@
 #include "engine/atmosphere_uniforms.hpp"
 #include "engine/scene_look.hpp"
 #include "engine/staging.hpp"
+#include "engine/tonemap.hpp"
 #include "engine/vk_check.hpp"
 
 namespace polis {
@@ -294,7 +295,7 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   if (options.pipeline_statistics) resetStatistics(command_buffer, statistics_);
   const uint32_t total = beginTimestamp(command_buffer, timestamps_, "total");
 
-  sky_ = uniforms.haze_colour;
+  sky_ = glm::vec4(tonemap(glm::vec3(uniforms.haze_colour)), 1.0f);  // as the shaders map it
   FrameContext frame{command_buffer, uniforms, camera, options};
   for (auto& module : modules_) module->prepare(frame);
 

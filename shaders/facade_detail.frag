@@ -44,9 +44,10 @@ void main() {
     vec3 sky = r.z < 0.0 ? frame.ground_colour.rgb * 0.6
                          : mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(r.z));
     vec3 interior = litDaylight(vec3(0.05, 0.06, 0.07), n, 0.3, 0.7) + windowEmission(in_light);
-    out_colour = vec4(applyHaze(mix(interior, sky, fresnel * 0.9 + 0.06), in_world_position) +
-                          localLightsHazed(vec3(0.0), n, in_world_position), 1.0);
+    out_colour = vec4(tonemap(applyHaze(mix(interior, sky, fresnel * 0.9 + 0.06), in_world_position) +
+                              localLightsHazed(vec3(0.0), n, in_world_position)),
+                      1.0);
     return;
   }
-  out_colour = vec4(shadeDaylight(albedoOf(in_material), n, in_world_position), 1.0);
+  out_colour = vec4(tonemap(shadeDaylight(albedoOf(in_material), n, in_world_position)), 1.0);
 }

@@ -14,5 +14,5 @@ layout(location = 0) out vec4 out_colour;
 void main() {
   countShadedFragment();
   countFacadeEvaluation();  // one wall pixel
-  out_colour = vec4(shadeDaylight(io_colour.rgb, io_normal, io_world_position), 1.0);
+  out_colour = vec4(tonemap(shadeDaylight(io_colour.rgb, io_normal, io_world_position)), 1.0);
 }

@@ -25,5 +25,5 @@ void main() {
   float line = 1.0 - min(min(distance_px.x, distance_px.y), 1.0);
   float fade = clamp(1.0 - 4.0 * max(cell_per_pixel.x, cell_per_pixel.y), 0.0, 1.0);
   vec3 albedo = in_colour * (1.0 - kGridDarkening * line * fade);
-  out_colour = vec4(shadeDaylight(albedo, in_normal, in_world_position), 1.0);
+  out_colour = vec4(tonemap(shadeDaylight(albedo, in_normal, in_world_position)), 1.0);
 }

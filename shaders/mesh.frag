@@ -17,5 +17,5 @@ layout(location = 0) out vec4 out_colour;
 
 void main() {
   countShadedFragment();
-  out_colour = vec4(shadeDaylight(in_colour, in_normal, in_world_position), 1.0);
+  out_colour = vec4(tonemap(shadeDaylight(in_colour, in_normal, in_world_position)), 1.0);
 }

@@ -4,6 +4,7 @@
 
 #include "shared/frame_bindings.glsl"
 #include "shared/sky_data.h"
+#include "shared/tonemap.glsl"
 
 layout(set = kSkySet, binding = kSkyUniformsBinding, std140) uniform SkyBlock { SkyUniforms sky; };
 
@@ -18,5 +19,5 @@ void main() {
   float across = 1.0 - abs(in_streak.x);
   float along = snow ? 1.0 : sin(3.14159 * in_streak.y);
   float alpha = (snow ? 0.85 : 0.45) * across * along * in_fade;
-  out_colour = vec4(light, alpha);
+  out_colour = vec4(tonemap(light), alpha);
 }

@@ -8,6 +8,7 @@
 
 #include "shared/frame_bindings.glsl"
 #include "shared/sky_data.h"
+#include "shared/tonemap.glsl"
 
 layout(set = kSkySet, binding = kSkyUniformsBinding, std140) uniform SkyBlock { SkyUniforms sky; };
 
@@ -78,7 +79,7 @@ vec3 groundBeyond(vec3 d) {
 void main() {
   vec3 d = normalize(in_ray);
   if (d.z < 0.0) {
-    out_colour = vec4(groundBeyond(d), 1.0);
+    out_colour = vec4(tonemap(groundBeyond(d)), 1.0);
     return;
   }
   vec3 colour = clearSky(d);
@@ -120,5 +121,5 @@ void main() {
   float scale = mix(0.03, 0.5, fog);
   float haze = exp(-max(d.z, 0.0) / scale);
   colour = mix(colour, sky.haze.rgb, clamp(haze, 0.0, 1.0));
-  out_colour = vec4(colour, 1.0);
+  out_colour = vec4(tonemap(colour), 1.0);
 }

@@ -78,5 +78,5 @@ void main() {
   vec3 colour = shadeFacadeTerminal(hit, s, world_normal, io_world_position, to_eye);
   if (light_surface == kMaterialGlass) colour += localLightsHazed(vec3(0.0), world_normal, io_world_position);
   colour = withBakedDetail(colour, front, io_facade_uv, n, io_world_position);
-  out_colour = vec4(colour, 1.0);
+  out_colour = vec4(tonemap(colour), 1.0);
 }

@@ -11,6 +11,7 @@
 #include "frame_bindings.glsl"
 #include "clusters.glsl"
 #include "shadows.glsl"
+#include "tonemap.glsl"
 
 const float kPi = 3.14159265;
 const float kDefaultRoughness = 0.8;  // weathered plaster, asphalt, roof tiles: mostly matte

@@ -8,6 +8,7 @@
 
 #include "engine/renderer.hpp"
 #include "engine/scene_look.hpp"
+#include "engine/tonemap.hpp"
 #include "test_meshes.hpp"
 
 namespace polis {
@@ -66,7 +67,8 @@ TEST_F(RenderBox, CentreIsTheLitBoxTopIsSky) {
   ASSERT_EQ(frame.rgba.size(), 128u * 128u * 4u);
 
   const Pixel top = pixelAt(frame, 64, 0);
-  EXPECT_TRUE(near(top, kSkyColour, 1)) << "top " << top.r << " " << top.g << " " << top.b;
+  // The clear colour is mapped like every shaded pixel (its blue is past the shoulder).
+  EXPECT_TRUE(near(top, tonemap(kSkyColour), 1)) << "top " << top.r << " " << top.g << " " << top.b;
   EXPECT_EQ(top.a, 255);
 
   // The south face: Lambert sun + hemisphere ambient (horizontal normal: halfway sky/ground).
@@ -137,7 +139,7 @@ TEST_F(RenderBox, ReplacingTheCityKeepsRendering) {
   renderer_->setCity(empty);
   const FrameResult frame = renderer_->render(camera_, frame_options_);
   EXPECT_FALSE(near(pixelAt(frame, 64, 127), kSkyColour, 8)) << "ground still there";
-  EXPECT_TRUE(near(pixelAt(frame, 64, 60), kSkyColour, 2))
+  EXPECT_TRUE(near(pixelAt(frame, 64, 60), tonemap(kSkyColour), 2))
       << "box gone: sky just above the horizon";
   EXPECT_EQ(renderer_->validationMessageCount(), 0u);
 }
