@@ -120,7 +120,11 @@ ShadowCascades computeShadowCascades(const Camera& camera, double aspect,
   const uint32_t count = std::clamp(options.cascades, 1u, kMaxShadowCascades);
   const uint32_t size = shadowMapSize(options, 0, 0);
   const double near_m = std::max(camera.near_m, 0.01);
-  const double far_m = std::max(double(options.distance_m), near_m * 2.0);
+  // From high up the city lies beyond any street-level distance: reach kShadowHeightFactor
+  // times the camera's height at least (aerial views keep their shadows, texels grow with the
+  // pixels' footprint).
+  const double far_m = std::max({double(options.distance_m), near_m * 2.0,
+                                 kShadowHeightFactor * camera.position.z});
   const auto splits = cascadeSplits(near_m, far_m, count, options.split_lambda);
   result.count = count;
   for (uint32_t i = 0; i < count; ++i) {

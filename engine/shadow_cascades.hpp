@@ -16,6 +16,8 @@ namespace polis {
 // How far towards the sun beyond a cascade's sphere casters are still drawn into it (m): the
 // tallest towers of a city at a low sun.
 inline constexpr double kShadowCasterReachM = 300;
+// The shadowed range reaches at least this many times the camera's height above z = 0.
+inline constexpr double kShadowHeightFactor = 3.0;
 // Share of each cascade's depth range, at its far end, over which shading blends into the
 // next cascade (or, for the last, fades out); the next cascade is fitted to cover it too.
 inline constexpr double kShadowBlendFraction = 0.1;

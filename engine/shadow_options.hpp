@@ -16,8 +16,8 @@ struct ShadowOptions {
   // so shadow texels stay about as fine as the pixels they land on.
   uint32_t map_size = 0;
   uint32_t cascades = 4;     // [1, kMaxShadowCascades]
-  // View distance (m along the view axis) up to which surfaces are shadowed; the last cascade
-  // fades out over its final blend band, beyond it the haze hides the missing shadows.
+  // View distance (m along the view axis) up to which surfaces are shadowed, at least 3x the
+  // camera's height (aerial views); the last cascade fades out over its final blend band.
   float distance_m = 500;
   // Practical split scheme (Zhang et al. 2006): 0 uniform .. 1 logarithmic split distances.
   float split_lambda = 0.75f;

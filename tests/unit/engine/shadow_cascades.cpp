@@ -146,6 +146,17 @@ TEST(ShadowCascades, TurningKeepsTheTexelSize) {
   for (uint32_t i = 1; i < a.count; ++i) EXPECT_LT(a.cascades[i - 1].texel_m, a.cascades[i].texel_m);
 }
 
+TEST(ShadowCascades, AerialViewsReachTheGround) {
+  ShadowOptions options;
+  Camera high = streetCamera(0, -38);
+  high.position.z = 650;
+  const ShadowCascades cascades = computeShadowCascades(high, kAspect, kSunMorning, options);
+  EXPECT_DOUBLE_EQ(cascades.cascades[cascades.count - 1].far_m, 3.0 * 650);
+  EXPECT_DOUBLE_EQ(computeShadowCascades(streetCamera(0, -10), kAspect, kSunMorning, options)
+                       .cascades[3].far_m,
+                   options.distance_m);
+}
+
 TEST(ShadowCascades, MapSizeFollowsTheImageUnlessGiven) {
   ShadowOptions options;
   EXPECT_EQ(shadowMapSize(options, 1280, 720), 2048u);
