@@ -68,8 +68,8 @@ void frustumSliceSphere(const Camera& camera, double aspect, double near_m, doub
   center = camera.position + cameraForward(camera) * along;
 }
 
-ShadowCascade fitShadowCascade(const Camera& camera, double aspect, double fit_near_m,
-                               double far_m, const glm::dvec3& to_sun, uint32_t map_size) {
+ShadowCascade fitShadowCascade(const Camera& camera, double aspect, double fit_near_m, double far_m,
+                               const glm::dvec3& to_sun, uint32_t map_size) {
   ShadowCascade cascade;
   cascade.near_m = cascade.fit_near_m = fit_near_m;
   cascade.far_m = far_m;
@@ -112,8 +112,8 @@ ShadowCascade fitShadowCascade(const Camera& camera, double aspect, double fit_n
   return cascade;
 }
 
-ShadowCascades computeShadowCascades(const Camera& camera, double aspect,
-                                     const glm::dvec3& to_sun, const ShadowOptions& options) {
+ShadowCascades computeShadowCascades(const Camera& camera, double aspect, const glm::dvec3& to_sun,
+                                     const ShadowOptions& options) {
   ShadowCascades result;
   if (!options.enabled || glm::length(to_sun) <= 0.0) return result;
   if (glm::normalize(to_sun).z <= 0.0) return result;  // the sun below the horizon
@@ -123,8 +123,8 @@ ShadowCascades computeShadowCascades(const Camera& camera, double aspect,
   // From high up the city lies beyond any street-level distance: reach kShadowHeightFactor
   // times the camera's height at least (aerial views keep their shadows, texels grow with the
   // pixels' footprint).
-  const double far_m = std::max({double(options.distance_m), near_m * 2.0,
-                                 kShadowHeightFactor * camera.position.z});
+  const double far_m =
+      std::max({double(options.distance_m), near_m * 2.0, kShadowHeightFactor * camera.position.z});
   const auto splits = cascadeSplits(near_m, far_m, count, options.split_lambda);
   result.count = count;
   for (uint32_t i = 0; i < count; ++i) {

@@ -36,12 +36,12 @@ struct LightBasis {
 LightBasis lightBasis(const glm::dvec3& to_sun);
 
 struct ShadowCascade {
-  glm::mat4 view_proj{1.0f};  // world -> Vulkan clip: x, y in [-1, 1] over the box, depth
-                              // reversed (1 at the sunward face, 0 at the far face)
-  glm::dvec3 center{0};       // the sphere's centre, snapped (world m)
-  double radius_m = 0;        // the sphere's radius: the box is 2r x 2r across
-  double texel_m = 0;         // world size of one shadow texel (2r / map size)
-  double depth_range_m = 0;   // world depth the [0, 1] range covers
+  glm::mat4 view_proj{1.0f};     // world -> Vulkan clip: x, y in [-1, 1] over the box, depth
+                                 // reversed (1 at the sunward face, 0 at the far face)
+  glm::dvec3 center{0};          // the sphere's centre, snapped (world m)
+  double radius_m = 0;           // the sphere's radius: the box is 2r x 2r across
+  double texel_m = 0;            // world size of one shadow texel (2r / map size)
+  double depth_range_m = 0;      // world depth the [0, 1] range covers
   double near_m = 0, far_m = 0;  // view distances this cascade is selected for
   double fit_near_m = 0;         // where its box's slice begins: near_m less the previous band
 };
@@ -55,8 +55,8 @@ void frustumSliceSphere(const Camera& camera, double aspect, double near_m, doub
 // reaching kShadowCasterReachM further towards the sun; its centre snapped to whole texels of
 // the light-space grid (and its depth to whole texels along the light), so moving the camera
 // moves the box by whole texels or not at all.
-ShadowCascade fitShadowCascade(const Camera& camera, double aspect, double fit_near_m,
-                               double far_m, const glm::dvec3& to_sun, uint32_t map_size);
+ShadowCascade fitShadowCascade(const Camera& camera, double aspect, double fit_near_m, double far_m,
+                               const glm::dvec3& to_sun, uint32_t map_size);
 
 struct ShadowCascades {
   uint32_t count = 0;  // 0: no shadows this frame
@@ -65,7 +65,7 @@ struct ShadowCascades {
 
 // Every cascade of a frame; options clamped to their documented ranges, map_size resolved by
 // the caller (shadowMapSize: 0 here means 64).
-ShadowCascades computeShadowCascades(const Camera& camera, double aspect,
-                                     const glm::dvec3& to_sun, const ShadowOptions& options);
+ShadowCascades computeShadowCascades(const Camera& camera, double aspect, const glm::dvec3& to_sun,
+                                     const ShadowOptions& options);
 
 }  // namespace polis

@@ -37,8 +37,8 @@ ShadowMaps::ShadowMaps(const Device& device, MemoryAllocator& allocator,
   // Bilinear comparison where the format allows it: each tap then filters 2x2 texels.
   VkFormatProperties format{};
   vkGetPhysicalDeviceFormatProperties(device.physical, kDepthFormat, &format);
-  const bool linear = format.optimalTilingFeatures &
-                      VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
+  const bool linear =
+      format.optimalTilingFeatures & VK_FORMAT_FEATURE_SAMPLED_IMAGE_FILTER_LINEAR_BIT;
   VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
   sampler.magFilter = sampler.minFilter = linear ? VK_FILTER_LINEAR : VK_FILTER_NEAREST;
   sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
@@ -135,7 +135,8 @@ bool ShadowMaps::ensure(const ShadowOptions& options) {
   VK_CHECK(vkCreateImage(vk, &info, nullptr, &image_));
   VkMemoryRequirements requirements;
   vkGetImageMemoryRequirements(vk, image_, &requirements);
-  memory_ = allocateMemory(allocator_, requirements, MemoryUsage::DeviceLocal, ResourceKind::Optimal);
+  memory_ =
+      allocateMemory(allocator_, requirements, MemoryUsage::DeviceLocal, ResourceKind::Optimal);
   VK_CHECK(vkBindImageMemory(vk, image_, memory_.memory, memory_.offset));
 
   VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
@@ -208,17 +209,16 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
                        1.0f + 2.0f * std::clamp(softness, 0.0f, 1.0f), 1.0f / float(size_));
   std::memcpy(uniforms_.data, &u, sizeof(u));
 
-  const VkImageLayout from = sampled_layout_ ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL
-                                             : VK_IMAGE_LAYOUT_UNDEFINED;
+  const VkImageLayout from =
+      sampled_layout_ ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
   if (count == 0) {
     // Nothing to draw, but the colour shaders' binding must be in its layout.
     if (!sampled_layout_)
-      recordImageBarrier(command_buffer,
-                         imageBarrier(image_, layers(0, layers_), from,
-                                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                                      VK_PIPELINE_STAGE_2_NONE, 0,
-                                      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
+      recordImageBarrier(
+          command_buffer,
+          imageBarrier(image_, layers(0, layers_), from, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
     sampled_layout_ = true;
     return;
   }
@@ -256,12 +256,12 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
     for (const auto& module : modules) module->depth(pass);
     vkCmdEndRendering(command_buffer);
   }
-  recordImageBarrier(command_buffer,
-                     imageBarrier(image_, layers(0, layers_), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                  VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
-                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                  VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
+  recordImageBarrier(
+      command_buffer,
+      imageBarrier(image_, layers(0, layers_), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
   sampled_layout_ = true;
 }
 

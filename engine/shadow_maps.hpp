@@ -44,7 +44,8 @@ class ShadowMaps {
   // cascade: every module's depth() into its layer, the image left for sampling by fragment
   // shaders. Outside rendering; binds descriptor set 0, which the caller rebinds afterwards.
   // softness: 0 clear sky .. 1 overcast (wider filter).
-  void record(VkCommandBuffer command_buffer, std::span<const std::unique_ptr<RenderModule>> modules,
+  void record(VkCommandBuffer command_buffer,
+              std::span<const std::unique_ptr<RenderModule>> modules,
               const gpu::FrameUniforms& frame, const ShadowCascades& cascades, float softness);
 
  private:

@@ -15,7 +15,7 @@ struct ShadowOptions {
   // two at or above its larger side, at most 2048 (1280x720: 2048; a 384x288 test image: 512),
   // so shadow texels stay about as fine as the pixels they land on.
   uint32_t map_size = 0;
-  uint32_t cascades = 4;     // [1, kMaxShadowCascades]
+  uint32_t cascades = 4;  // [1, kMaxShadowCascades]
   // View distance (m along the view axis) up to which surfaces are shadowed, at least 3x the
   // camera's height (aerial views); the last cascade fades out over its final blend band.
   float distance_m = 500;

@@ -1,6 +1,8 @@
 // Cascaded shadow map math (engine/shadow_cascades): split distances, every cascade's slice of
 // the view frustum inside its light box, and texel snapping that pins the box's texel grid to
 // the world while the camera moves.
+#include "engine/shadow_cascades.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "engine/camera.hpp"
-#include "engine/shadow_cascades.hpp"
 
 namespace polis {
 namespace {
@@ -57,7 +58,8 @@ TEST(ShadowCascades, SplitsRiseFromNearToFar) {
       const auto splits = cascadeSplits(0.5, 500.0, count, lambda);
       EXPECT_DOUBLE_EQ(splits[0], 0.5);
       EXPECT_DOUBLE_EQ(splits[count], 500.0);
-      for (uint32_t i = 1; i <= count; ++i) EXPECT_GT(splits[i], splits[i - 1]) << count << " " << lambda;
+      for (uint32_t i = 1; i <= count; ++i)
+        EXPECT_GT(splits[i], splits[i - 1]) << count << " " << lambda;
     }
   // Logarithmic splits are nearer the camera than uniform ones.
   EXPECT_LT(cascadeSplits(0.5, 500.0, 4, 1.0)[1], cascadeSplits(0.5, 500.0, 4, 0.0)[1]);
@@ -143,7 +145,8 @@ TEST(ShadowCascades, TurningKeepsTheTexelSize) {
     EXPECT_DOUBLE_EQ(a.cascades[i].texel_m, 2.0 * a.cascades[i].radius_m / options.map_size);
   }
   // Nearer cascades have finer texels.
-  for (uint32_t i = 1; i < a.count; ++i) EXPECT_LT(a.cascades[i - 1].texel_m, a.cascades[i].texel_m);
+  for (uint32_t i = 1; i < a.count; ++i)
+    EXPECT_LT(a.cascades[i - 1].texel_m, a.cascades[i].texel_m);
 }
 
 TEST(ShadowCascades, AerialViewsReachTheGround) {
@@ -152,9 +155,9 @@ TEST(ShadowCascades, AerialViewsReachTheGround) {
   high.position.z = 650;
   const ShadowCascades cascades = computeShadowCascades(high, kAspect, kSunMorning, options);
   EXPECT_DOUBLE_EQ(cascades.cascades[cascades.count - 1].far_m, 3.0 * 650);
-  EXPECT_DOUBLE_EQ(computeShadowCascades(streetCamera(0, -10), kAspect, kSunMorning, options)
-                       .cascades[3].far_m,
-                   options.distance_m);
+  EXPECT_DOUBLE_EQ(
+      computeShadowCascades(streetCamera(0, -10), kAspect, kSunMorning, options).cascades[3].far_m,
+      options.distance_m);
 }
 
 TEST(ShadowCascades, MapSizeFollowsTheImageUnlessGiven) {

@@ -1,12 +1,12 @@
 // The display mapping (engine/tonemap.hpp, shaders/shared/tonemap.glsl): identity below the
 // shoulder, a smooth monotone roll-off under 1 above it, the CPU and GLSL constants alike.
+#include "engine/tonemap.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <sstream>
 #include <string>
-
-#include "engine/tonemap.hpp"
 
 namespace polis {
 namespace {
