@@ -320,7 +320,7 @@ class FacadeModuleImpl final : public FacadeModule {
     if (color) detail_->bindForColor(pass.command_buffer, layout_);
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
-      if (culled_) {
+      if (culled_ && pass.viewCulled()) {
         vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
                                &piece.cull.output.buffer, &offset);
         vkCmdDrawIndirectCount(pass.command_buffer, piece.cull.state.buffer,

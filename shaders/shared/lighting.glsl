@@ -10,6 +10,8 @@
 
 #include "frame_bindings.glsl"
 #include "clusters.glsl"
+#include "shadows.glsl"
+#include "tonemap.glsl"
 
 const float kPi = 3.14159265;
 const float kDefaultRoughness = 0.8;  // weathered plaster, asphalt, roof tiles: mostly matte
@@ -157,9 +159,13 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
 #include "wet_surface.glsl"
 #include "snow_cover.glsl"
 
+// sun_visibility: what the caller knows shadows the sun (a window's recess); the cascaded
+// shadow maps are applied here, so every module's sun term is shadowed alike.
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
   if (frame.weather.y > 0.0) albedo = snowCovered(albedo, normalize(normal), world_position, frame.weather.y);
+  if (sun_visibility > 0.0 && dot(normal, frame.sun_direction.xyz) > 0.0)
+    sun_visibility *= sunShadow(world_position, normal);
   if (frame.weather.x > 0.0)
     return shadeWetDaylight(albedo, normal, world_position, sun_visibility, ambient_occlusion,
                             min(frame.weather.x, 1.0));

@@ -8,6 +8,7 @@
 
 #include "engine/renderer.hpp"
 #include "engine/scene_look.hpp"
+#include "engine/tonemap.hpp"
 #include "test_meshes.hpp"
 
 namespace polis {
@@ -66,7 +67,8 @@ TEST_F(RenderBox, CentreIsTheLitBoxTopIsSky) {
   ASSERT_EQ(frame.rgba.size(), 128u * 128u * 4u);
 
   const Pixel top = pixelAt(frame, 64, 0);
-  EXPECT_TRUE(near(top, kSkyColour, 1)) << "top " << top.r << " " << top.g << " " << top.b;
+  // The clear colour is mapped like every shaded pixel (its blue is past the shoulder).
+  EXPECT_TRUE(near(top, tonemap(kSkyColour), 1)) << "top " << top.r << " " << top.g << " " << top.b;
   EXPECT_EQ(top.a, 255);
 
   // The south face: Lambert sun + hemisphere ambient (horizontal normal: halfway sky/ground).
@@ -105,18 +107,20 @@ TEST_F(RenderBox, PrepassAndSinglePassGiveTheSameImage) {
 
 TEST_F(RenderBox, ReportsPassTimingsAndResizes) {
   const FrameResult frame = renderer_->render(camera_, frame_options_);
-  // The light cluster build (clustered lights, the default), then the passes, then the frame.
-  ASSERT_EQ(frame.timings.size(), 4u);
+  // The light cluster build (clustered lights, the default), the sun's shadow cascades, then
+  // the passes, then the frame.
+  ASSERT_EQ(frame.timings.size(), 5u);
   EXPECT_EQ(frame.timings[0].name, "clusters");
-  EXPECT_EQ(frame.timings[1].name, "depth");
-  EXPECT_EQ(frame.timings[2].name, "color");
-  EXPECT_EQ(frame.timings[3].name, "total");
+  EXPECT_EQ(frame.timings[1].name, "shadows");
+  EXPECT_EQ(frame.timings[2].name, "depth");
+  EXPECT_EQ(frame.timings[3].name, "color");
+  EXPECT_EQ(frame.timings[4].name, "total");
   for (const PassTiming& timing : frame.timings) {
     if (timing.name != "clusters") EXPECT_GT(timing.ms, 0.0) << timing.name;
     EXPECT_GE(timing.ms, 0.0) << timing.name;
     std::printf("%s: %.3f ms\n", timing.name.c_str(), timing.ms);
   }
-  EXPECT_GE(frame.timings[3].ms, frame.timings[2].ms);
+  EXPECT_GE(frame.timings[4].ms, frame.timings[3].ms);
   EXPECT_GT(frame.color_fragment_invocations, 0u);
   EXPECT_EQ(frame.color_shaded_fragments, frame.covered_pixels)
       << "prepass: each covered pixel shaded once";
@@ -135,7 +139,7 @@ TEST_F(RenderBox, ReplacingTheCityKeepsRendering) {
   renderer_->setCity(empty);
   const FrameResult frame = renderer_->render(camera_, frame_options_);
   EXPECT_FALSE(near(pixelAt(frame, 64, 127), kSkyColour, 8)) << "ground still there";
-  EXPECT_TRUE(near(pixelAt(frame, 64, 60), kSkyColour, 2))
+  EXPECT_TRUE(near(pixelAt(frame, 64, 60), tonemap(kSkyColour), 2))
       << "box gone: sky just above the horizon";
   EXPECT_EQ(renderer_->validationMessageCount(), 0u);
 }
