@@ -65,7 +65,8 @@ glm::vec3 clearSkyExposed(const AtmosphereLook& look, const glm::vec3& direction
   const float up = std::max(d.z, 0.0f);
   // Night sky: brighter towards the horizon (longer path through the lit air).
   const glm::vec3 night = look.night_sky * (0.6f + 0.9f * (1.0f - up));
-  return preethamRadiance(look.sky, d) * look.day_sky_scale * look.twilight_tint + night;
+  const glm::vec3 tint = glm::mix(glm::vec3(1), look.twilight_tint, std::sqrt(up));  // sky.frag
+  return preethamRadiance(look.sky, d) * look.day_sky_scale * tint + night;
 }
 
 AtmosphereLook computeAtmosphereLook(const AtmosphereState& state, const glm::vec3& view_forward) {
@@ -129,8 +130,10 @@ AtmosphereLook computeAtmosphereLook(const AtmosphereState& state, const glm::ve
                         chroma(glm::vec3(1.0f, 0.85f, 0.7f));
 
   look.day_sky_scale = k * twilight;
-  look.twilight_tint = glm::mix(glm::vec3(1), glm::vec3(0.55f, 0.75f, 1.35f),
-                                std::clamp(-sun_el / 6.0f, 0.0f, 1.0f));
+  // From a few degrees above the horizon to the end of civil twilight the zenith deepens to
+  // the ozone blue of the "blue hour" (Preetham's model has no ozone and stays grey there).
+  const float blue_hour = std::clamp((4.0f - sun_el) / 10.0f, 0.0f, 1.0f);
+  look.twilight_tint = glm::mix(glm::vec3(1), glm::vec3(0.40f, 0.64f, 1.50f), blue_hour * blue_hour * (3.0f - 2.0f * blue_hour));
   look.night_sky = k * night_sky_kcd * night_tint;
   const float disc_solid_angle = kPi * kDiscRadiusRad * kDiscRadiusRad;
   look.sun_disc = std::min(sun_n * vis / disc_solid_angle * k, kMaxDiscExposed) * chroma(sun_t);

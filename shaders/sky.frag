@@ -39,7 +39,10 @@ vec3 clearSky(vec3 d) {
   vec3 Yxy = sky.zenith_over_f0.xyz * perez(v.z, acos(cos_gamma), cos_gamma);
   float up = max(d.z, 0.0);
   vec3 night = sky.night_sky.rgb * (0.6 + 0.9 * (1.0 - up));
-  return xyYToRgb(Yxy) * sky.zenith_over_f0.w * sky.twilight_tint.rgb + night;
+  // Twilight's blue is ozone absorbing the long, low light path's orange (Chappuis band); it
+  // shows overhead, while the glow along the horizon keeps its warmth.
+  vec3 tint = mix(vec3(1.0), sky.twilight_tint.rgb, sqrt(up));
+  return xyYToRgb(Yxy) * sky.zenith_over_f0.w * tint + night;
 }
 
 float hash(vec2 p) {

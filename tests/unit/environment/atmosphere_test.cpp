@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
 #include <cmath>
 
 #include "environment/celestial.hpp"
@@ -58,6 +60,21 @@ TEST(Atmosphere, NoonMatchesTheDefaultDaylightLook) {
   EXPECT_GT(noon.sky_ambient.b, noon.sky_ambient.r);
   EXPECT_EQ(noon.night, 0.0f);
   EXPECT_GT(luminance(noon.sun_disc), 10.0f);
+}
+
+// The blue hour: overhead the sky is a deep blue (ozone), not grey, while the horizon under the
+// set sun keeps its warm glow.
+TEST(Atmosphere, DuskZenithIsBlueAndItsHorizonWarm) {
+  const AtmosphereLook dusk = lookAt(-3.0);
+  const glm::vec3 zenith = clearSkyExposed(dusk, glm::vec3(0, 0, 1));
+  EXPECT_GT(zenith.b, 1.8f * zenith.r);
+  EXPECT_GT(zenith.b, 1.2f * zenith.g);
+  const glm::vec3 towards_sun = glm::normalize(glm::vec3(dusk.sun_direction.x, dusk.sun_direction.y, 0.02f));
+  const glm::vec3 glow = clearSkyExposed(dusk, towards_sun);
+  EXPECT_GT(glow.r, glow.b);
+  // Bluer overhead than the clear noon sky (whose blue Preetham gives without ozone).
+  const glm::vec3 noon_zenith = clearSkyExposed(lookAt(45.0), glm::vec3(0, 0, 1));
+  EXPECT_GT(zenith.b / zenith.g, noon_zenith.b / noon_zenith.g);
 }
 
 TEST(Atmosphere, DayDuskNightOrdering) {
