@@ -4,6 +4,9 @@
 #ifndef POLIS_FACADE_REQUESTS_GLSL
 #define POLIS_FACADE_REQUESTS_GLSL
 
+#extension GL_KHR_shader_subgroup_basic : require
+#extension GL_KHR_shader_subgroup_vote : require
+
 #include "shared/facade_detail.h"
 
 layout(set = kDetailSet, binding = kDetailHashBinding, std430) buffer DetailHash {
@@ -38,46 +41,51 @@ uint requestedAsset(FacadeHit hit) {
   return asset;
 }
 
+// The cell's instance, appended once its key claimed a slot.
+void appendInstance(FacadeHit hit, uint asset) {
+  uint i = atomicAdd(detail_requests.header.count, 1u);
+  if (i >= kDetailMaxInstances) {
+    atomicAdd(detail_requests.header.dropped, 1u);
+    return;
+  }
+  vec3 t = vec3(-io_normal.y, io_normal.x, 0.0);
+  float y0 = hit.cell_min.y, y_scale = hit.cell_size.y;
+  if (kAssetAnchor[asset] == 1u) y_scale = kAssetNominalH[asset];
+  if (kAssetAnchor[asset] == 2u) {
+    y_scale = kAssetNominalH[asset];
+    y0 = hit.cell_min.y + hit.cell_size.y - y_scale;
+  }
+  DetailInstance d;
+  d.origin = vec4(io_start + t * hit.cell_min.x + vec3(0.0, 0.0, y0), float(asset));
+  d.along = vec4(t * hit.cell_size.x, y_scale);
+  // Signs keep their shop's colour; everything else lines its reveals with the wall's.
+  uint terminal = min(hit.terminal, kFacadeTerminalCount - 1u);
+  // w: the window's light code, so the mesh's glass glows like the flat pass's would.
+  d.colour = vec4(kTerminalMaterial[terminal] == kMaterialSign ? terminalColour(terminal)
+                                                               : io_colour.rgb,
+                  float(cellLight(terminal, hit.cell_key)));
+  detail_requests.items[i] = d;
+}
+
+// Open addressing: the cell's first visible pixel claims its home slot; the others find their
+// key there in one compare-and-swap, outside any loop (a loop around atomics costs every lane
+// on CPU devices). Only a taken home slot walks on.
 void insertRequest(FacadeHit hit, uint asset, uint key) {
   uint slot = key & (kDetailHashSlots - 1u);
-  for (int probe = 0; probe < 8; ++probe) {
-    // Most pixels of a cell come after its first: a plain read finds the key without an
-    // atomic, whose cache line every shading thread would otherwise fight over. A stale 0
-    // only sends the pixel on to the compare-and-swap, which sees the truth.
-    uint seen = detail_hash.slots[slot];
-    if (seen == key) return;
-    if (seen != 0u) {
-      slot = (slot + 1u) & (kDetailHashSlots - 1u);
-      continue;
-    }
-    uint previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
+  uint previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
+  if (previous == key) return;
+  if (previous == 0u) {
+    appendInstance(hit, asset);
+    return;
+  }
+  for (int probe = 1; probe < 8; ++probe) {
+    slot = (slot + 1u) & (kDetailHashSlots - 1u);
+    previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
     if (previous == key) return;
     if (previous == 0u) {
-      uint i = atomicAdd(detail_requests.header.count, 1u);
-      if (i >= kDetailMaxInstances) {
-        atomicAdd(detail_requests.header.dropped, 1u);
-        return;
-      }
-      vec3 t = vec3(-io_normal.y, io_normal.x, 0.0);
-      float y0 = hit.cell_min.y, y_scale = hit.cell_size.y;
-      if (kAssetAnchor[asset] == 1u) y_scale = kAssetNominalH[asset];
-      if (kAssetAnchor[asset] == 2u) {
-        y_scale = kAssetNominalH[asset];
-        y0 = hit.cell_min.y + hit.cell_size.y - y_scale;
-      }
-      DetailInstance d;
-      d.origin = vec4(io_start + t * hit.cell_min.x + vec3(0.0, 0.0, y0), float(asset));
-      d.along = vec4(t * hit.cell_size.x, y_scale);
-      // Signs keep their shop's colour; everything else lines its reveals with the wall's.
-      uint terminal = min(hit.terminal, kFacadeTerminalCount - 1u);
-      // w: the window's light code, so the mesh's glass glows like the flat pass's would.
-      d.colour = vec4(kTerminalMaterial[terminal] == kMaterialSign ? terminalColour(terminal)
-                                                                   : io_colour.rgb,
-                      float(cellLight(terminal, hit.cell_key)));
-      detail_requests.items[i] = d;
+      appendInstance(hit, asset);
       return;
     }
-    slot = (slot + 1u) & (kDetailHashSlots - 1u);
   }
 }
 
@@ -98,6 +106,11 @@ void requestDetail(FacadeHit hit) {
 void requestDetailOncePerQuad(FacadeHit hit) {
   uint asset = gl_HelperInvocation ? 0u : requestedAsset(hit);
   uint key = asset != 0u ? detailKey(hit.cell_key) : 0u;  // keys are odd: 0 is "none"
+  // Most subgroups lie inside one cell: a single lane asks for all of them.
+  if (subgroupAllEqual(key)) {
+    if (key != 0u && subgroupElect()) insertRequest(hit, asset, key);
+    return;
+  }
   vec2 halves = vec2(float(key & 0xFFFFu), float(key >> 16));
   bool same_along_x = all(equal(dFdxFine(halves), vec2(0.0)));
   bool same_along_y = all(equal(dFdyFine(halves), vec2(0.0)));
