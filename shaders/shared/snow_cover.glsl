@@ -2,31 +2,19 @@
 // the albedo of every module's daylight shading while the cover is above 0. Snow settles on
 // faces that look up: flat ground and roofs go white, walls stay as they are except for a
 // dusting on ledges; at its edges it thins out in drifts rather than along a straight line.
+// Uses wet_surface.glsl's value noise (lighting.glsl includes that first).
 #ifndef POLIS_SNOW_COVER_GLSL
 #define POLIS_SNOW_COVER_GLSL
 
 const vec3 kSnowAlbedo = vec3(0.82, 0.84, 0.88);  // old, trodden snow; fresh is ~0.9
 const float kSnowDriftCellM = 3.0;
 
-float snowHash(vec2 p) {
-  p = fract(p * vec2(127.1, 311.7));
-  p += dot(p, p + 19.19);
-  return fract(p.x * p.y);
-}
-
-float snowNoise(vec2 p) {
-  vec2 i = floor(p), f = fract(p);
-  vec2 u = f * f * (3.0 - 2.0 * f);
-  return mix(mix(snowHash(i), snowHash(i + vec2(1, 0)), u.x),
-             mix(snowHash(i + vec2(0, 1)), snowHash(i + vec2(1, 1)), u.x), u.y);
-}
-
 // 0..1: the share of snow on the surface at p with unit normal n under `cover`.
 float snowAmount(vec3 p, vec3 n, float cover) {
   float facing_up = smoothstep(0.35, 0.8, n.z);  // roofs of 35 degrees and less hold it
   if (facing_up <= 0.0) return 0.0;
   // Thin cover leaves bare patches; they close as the cover grows.
-  float drift = snowNoise(p.xy / kSnowDriftCellM) * 0.6 + snowNoise(p.xy / (kSnowDriftCellM * 0.3)) * 0.4;
+  float drift = wetNoise(p.xy / kSnowDriftCellM) * 0.6 + wetNoise(p.xy / (kSnowDriftCellM * 0.3)) * 0.4;
   float patches = smoothstep(1.0 - cover * 1.2, 1.1 - cover * 1.2 + 0.2, drift + 0.1);
   return facing_up * mix(patches, 1.0, smoothstep(0.7, 1.0, cover));
 }
