@@ -43,23 +43,7 @@ TEST(CullRender, BuildingsAndWallsMatchCpuReferenceAndNoCullImages) {
     const FrameResult all = renderer->render(camera, options);
     EXPECT_EQ(differingPixels(culled, all), 0u) << "heading " << camera.heading_deg;
 
-    const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
-    Reference buildings, walls;
-    for (const BuildingDraw& b : mesh.buildings)
-      if (b.index_count > 0) count(buildings, frustum, b.bounds_min, b.bounds_max);
-    for (const FacadeFrame& f : mesh.facades)
-      count(walls, frustum, glm::min(f.start_base, f.end_top), glm::max(f.start_base, f.end_top));
-    const CullCount* b = find(culled, "buildings");
-    const CullCount* w = find(culled, "walls");
-    ASSERT_TRUE(b && w);
-    EXPECT_EQ(w->total, mesh.facades.size());
-    // One object per building, plus one per stretch of indices outside every building.
-    ASSERT_GE(b->total, mesh.buildings.size());
-    EXPECT_GE(b->drawn, buildings.surely) << "heading " << camera.heading_deg;
-    EXPECT_LE(b->drawn, buildings.maybe + (b->total - mesh.buildings.size()));
-    EXPECT_GE(w->drawn, walls.surely);
-    EXPECT_LE(w->drawn, walls.maybe);
-    some_culled = some_culled || (b->drawn < b->total && w->drawn < w->total);
+    some_culled = expectBuildingsAndWallsMatchReference(mesh, camera, options, culled) || some_culled;
     // --no-cull reports everything drawn.
     EXPECT_EQ(find(all, "walls")->drawn, find(all, "walls")->total);
   }

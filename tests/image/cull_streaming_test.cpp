@@ -62,22 +62,7 @@ TEST(CullStreaming, StreamedTilesWithFacadeDetailMatchNoCullAndCpuReference) {
     EXPECT_EQ(culled.facade_detail_instances, all.facade_detail_instances);
     some_detail = some_detail || culled.facade_detail_instances > 0;
 
-    const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
-    Reference buildings, walls;
-    for (const BuildingDraw& b : mesh.buildings)
-      if (b.index_count > 0) count(buildings, frustum, b.bounds_min, b.bounds_max);
-    for (const FacadeFrame& f : mesh.facades)
-      count(walls, frustum, glm::min(f.start_base, f.end_top), glm::max(f.start_base, f.end_top));
-    const CullCount* b = find(culled, "buildings");
-    const CullCount* w = find(culled, "walls");
-    ASSERT_TRUE(b && w);
-    EXPECT_EQ(w->total, mesh.facades.size());
-    ASSERT_GE(b->total, mesh.buildings.size());
-    EXPECT_GE(b->drawn, buildings.surely);
-    EXPECT_LE(b->drawn, buildings.maybe + (b->total - mesh.buildings.size()));
-    EXPECT_GE(w->drawn, walls.surely);
-    EXPECT_LE(w->drawn, walls.maybe);
-    some_culled = some_culled || (b->drawn < b->total && w->drawn < w->total);
+    some_culled = expectBuildingsAndWallsMatchReference(mesh, camera, options, culled) || some_culled;
   }
   EXPECT_TRUE(some_culled) << "no camera culled anything: the test would prove nothing";
   EXPECT_TRUE(some_detail) << "no detail meshes asked for: the test would prove nothing";

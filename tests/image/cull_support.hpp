@@ -6,6 +6,10 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+#include <glm/common.hpp>
+
+#include "engine/frame_pipeline.hpp"
 #include "engine/frustum.hpp"
 #include "engine/renderer.hpp"
 
@@ -52,6 +56,30 @@ inline std::size_t differingPixels(const FrameResult& a, const FrameResult& b) {
   for (std::size_t i = 0; i + 3 < a.rgba.size() && i + 3 < b.rgba.size(); i += 4)
     n += !std::equal(&a.rgba[i], &a.rgba[i] + 4, &b.rgba[i]);
   return n + (a.rgba.size() != b.rgba.size());
+}
+
+// The culled frame's building and wall counts lie between what the CPU reference surely keeps
+// and what it may keep for this camera. Returns whether the frame culled anything of either.
+inline bool expectBuildingsAndWallsMatchReference(const CityMesh& mesh, const Camera& camera,
+                                                  const FrameOptions& options, const FrameResult& culled) {
+  const Frustum frustum = frustumFromViewProjection(makeFrameUniforms(camera, options).view_proj);
+  Reference buildings, walls;
+  for (const BuildingDraw& b : mesh.buildings)
+    if (b.index_count > 0) count(buildings, frustum, b.bounds_min, b.bounds_max);
+  for (const FacadeFrame& f : mesh.facades)
+    count(walls, frustum, glm::min(f.start_base, f.end_top), glm::max(f.start_base, f.end_top));
+  const CullCount* b = find(culled, "buildings");
+  const CullCount* w = find(culled, "walls");
+  EXPECT_TRUE(b && w);
+  if (!b || !w) return false;
+  EXPECT_EQ(w->total, mesh.facades.size());
+  // One object per building, plus one per stretch of indices outside every building.
+  EXPECT_GE(b->total, mesh.buildings.size());
+  EXPECT_GE(b->drawn, buildings.surely) << "heading " << camera.heading_deg;
+  EXPECT_LE(b->drawn, buildings.maybe + (b->total - mesh.buildings.size()));
+  EXPECT_GE(w->drawn, walls.surely) << "heading " << camera.heading_deg;
+  EXPECT_LE(w->drawn, walls.maybe);
+  return b->drawn < b->total && w->drawn < w->total;
 }
 
 }  // namespace polis::cull_test
