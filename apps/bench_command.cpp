@@ -25,6 +25,7 @@ double median(std::vector<double> v) {
 }
 
 struct ModeResult {
+  std::map<std::string, std::vector<double>> samples;  // per pass, every timed frame
   std::map<std::string, double> pass_ms;  // medians over frames
   uint64_t color_invocations = 0;  // pipeline statistic (lavapipe counts before the depth test)
   uint64_t color_shaded = 0;       // fragments the colour shaders actually ran for
@@ -36,14 +37,17 @@ struct ModeResult {
   std::vector<CullCount> culling;  // drawn of total per module (GPU culling)
 };
 
-ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
-  ModeResult result;
-  std::map<std::string, std::vector<double>> samples;
-  renderer.render(camera, options);  // warm-up: pipeline caches, first-touch of memory
+// Adds `frames` timed frames of one mode to `result` (medians over all its frames so far);
+// the first call also reads the statistics.
+void sampleMode(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
+                ModeResult& result, bool warm_up = true) {
+  const bool first = result.samples.empty();
+  if (warm_up) renderer.render(camera, options);  // pipeline caches, first-touch of memory
   for (int i = 0; i < frames; ++i) {
-    for (const auto& t : renderer.render(camera, options).timings) samples[t.name].push_back(t.ms);
+    for (const auto& t : renderer.render(camera, options).timings) result.samples[t.name].push_back(t.ms);
   }
-  for (auto& [name, v] : samples) result.pass_ms[name] = median(v);
+  for (auto& [name, v] : result.samples) result.pass_ms[name] = median(v);
+  if (!first) return;
   // Statistics in a separate frame so the queries do not perturb the timed ones.
   options.pipeline_statistics = true;
   const FrameResult stats = renderer.render(camera, options);
@@ -55,12 +59,18 @@ ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions option
   result.proxy_fragments = stats.facade_proxy_fragments;
   result.proxy_evaluations = stats.facade_proxy_evaluations;
   result.culling = stats.culling;
+}
+
+ModeResult measure(Renderer& renderer, const Camera& camera, FrameOptions options, int frames) {
+  ModeResult result;
+  sampleMode(renderer, camera, options, frames, result);
   return result;
 }
 
 nlohmann::json toJson(const ModeResult& r) {
   nlohmann::json j;
   j["passes_ms"] = r.pass_ms;
+  if (r.samples.count("color")) j["color_samples_ms"] = r.samples.at("color");
   j["color_fragment_invocations"] = r.color_invocations;
   j["color_shaded_fragments"] = r.color_shaded;
   j["covered_pixels"] = r.covered_pixels;
@@ -289,17 +299,27 @@ int runBench(const BenchArgs& args) {
       if (!camera) return kExitUnusable;
       cameras.emplace_back(name, *camera);
     }
-    std::vector<ModeResult> grammar_modes, no_proxy_modes, flat_modes;
-    for (const auto& [name, camera] : cameras)
-      grammar_modes.push_back(measure(*renderer, camera, options, args.frames));
-    // What conservative detail visibility costs: the same views without the proxy volumes.
-    FrameOptions no_proxies = options;
+    // Grammar and flat frames alternate over a few rounds, so a machine whose speed drifts
+    // during the run (a shared CPU) biases neither side of the ratio. The flat frames are the
+    // renderer without any grammar pipeline (as a user without grammars has it): on CPU devices
+    // the grammar shader's size alone changes what the others cost (see bench/README.md).
+    constexpr int kFacadeRounds = 3;
+    const int frames_per_round = std::max(1, (args.frames + kFacadeRounds - 1) / kFacadeRounds);
+    std::vector<ModeResult> grammar_modes(cameras.size()), no_proxy_modes(cameras.size()),
+        flat_modes(cameras.size());
+    FrameOptions no_proxies = options;  // what conservative detail visibility costs
     no_proxies.facade_detail_proxies = false;
-    for (const auto& [name, camera] : cameras)
-      no_proxy_modes.push_back(measure(*renderer, camera, no_proxies, args.frames));
-    renderer->setFacadeShader({});
-    for (const auto& [name, camera] : cameras)
-      flat_modes.push_back(measure(*renderer, camera, options, args.frames));
+    for (int round = 0; round < kFacadeRounds; ++round) {
+      if (round > 0 && !useFacadeGrammars(*renderer, {library_dir}, {}, grammar_diagnostics, true))
+        break;
+      for (std::size_t v = 0; v < cameras.size(); ++v) {
+        sampleMode(*renderer, cameras[v].second, options, frames_per_round, grammar_modes[v]);
+        sampleMode(*renderer, cameras[v].second, no_proxies, frames_per_round, no_proxy_modes[v]);
+      }
+      renderer->setFacadeShader({});
+      for (std::size_t v = 0; v < cameras.size(); ++v)
+        sampleMode(*renderer, cameras[v].second, options, frames_per_round, flat_modes[v]);
+    }
     for (std::size_t v = 0; v < cameras.size(); ++v) {
       const std::string& name = cameras[v].first;
       const ModeResult& grammar_mode = grammar_modes[v];

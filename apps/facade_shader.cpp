@@ -223,6 +223,8 @@ FacadeShader buildFacadeShader(const grammar::Library& library,
   shader.error = spirv.error;
   shader.cache_hit = spirv.cache_hit;
   shader.proxy_reach = facadeProxyReach(library, assets);
+  for (uint32_t c = 0; c < grammar::kBuildingClassCount; ++c)
+    shader.grammar_for_class.push_back(library.grammarForClass(static_cast<grammar::BuildingClass>(c)));
   if (spirv.ok && shader.proxy_reach.depth_m > 0) {
     const grammar::SpirvResult proxy = grammar::compileToSpirv(
         composeFacadeShaderSource(library, assets, FacadeShaderKind::Proxy),
@@ -275,7 +277,7 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
     std::fprintf(stderr, "facades: %zu grammars, %zu terminals; shader %s in %.2f s\n",
                  result.library.grammars.size(), result.library.terminals.size(),
                  shader.cache_hit ? "from cache" : "compiled", shader.seconds);
-  renderer.setFacadeShader(shader.spirv);
+  renderer.setFacadeShader(shader.spirv, shader.grammar_for_class);
   renderer.setFacadeProxyShader(shader.proxy_spirv, shader.proxy_reach.depth_m,
                                 shader.proxy_reach.lod_m);
   std::vector<const FacadeAssetMesh*> meshes;

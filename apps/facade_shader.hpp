@@ -37,6 +37,8 @@ struct FacadeShader {
   bool ok = false;
   std::vector<uint32_t> spirv;
   std::vector<uint32_t> proxy_spirv;  // empty when nothing protrudes
+  // The library's grammar per building class, for the renderer's specialized pipelines.
+  std::vector<uint32_t> grammar_for_class;
   FacadeProxyReach proxy_reach;
   std::string error;  // glslang's log or a missing embedded source
   bool cache_hit = false;

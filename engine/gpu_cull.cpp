@@ -18,7 +18,7 @@ namespace polis {
 namespace {
 
 static_assert(sizeof(gpu::CullObject) == 32);
-static_assert(sizeof(gpu::CullState) == 96);
+static_assert(sizeof(gpu::CullState) == 96 + 4 * (16 + 80));
 static_assert(sizeof(gpu::CullParams) == 128);
 constexpr uint32_t kBindings = 5;
 
@@ -79,12 +79,16 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
                  "createCullBatch: payloads must hold payload_words per object");
   ENGINE_REQUIRE(desc.command_templates.size() <= gpu::kCullMaxLods * 5,
                  "createCullBatch: at most five command words per level");
+  ENGINE_REQUIRE(desc.bins >= 1 && desc.bins <= gpu::kCullMaxBins &&
+                     (desc.bins == 1 || (desc.levels == 1 && desc.mode == gpu::kCullModeInstances)),
+                 "createCullBatch: bins must be in [1, kCullMaxBins], with one level of instances");
   CullBatch b;
   if (desc.objects.empty()) return b;
   b.object_count = static_cast<uint32_t>(desc.objects.size());
   b.payload_words = desc.payload_words;
   b.levels = desc.levels;
   b.mode = desc.mode;
+  b.bins = desc.bins;
   b.lod_distances_m = desc.lod_distances_m;
   MemoryAllocator& a = gpu.allocator;
   StagingRing& staging = gpu.staging;
@@ -166,7 +170,7 @@ void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
       constexpr float kFar = std::numeric_limits<float>::max();
       params.lod = view.lod ? glm::vec4(b->lod_distances_m[0], b->lod_distances_m[1], 0, 0)
                             : glm::vec4(kFar, kFar, 0, 0);
-      params.params = glm::uvec4(b->object_count, b->payload_words, b->levels | (b->mode << 8), phase);
+      params.params = glm::uvec4(b->object_count, b->payload_words, b->levels | (b->mode << 8) | (b->bins << 16), phase);
       vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1,
                               &b->set, 0, nullptr);
       vkCmdPushConstants(command_buffer, pipeline.layout, VK_SHADER_STAGE_COMPUTE_BIT, 0,

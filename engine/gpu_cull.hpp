@@ -7,6 +7,7 @@
 #include <vulkan/vulkan.h>
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -51,11 +52,14 @@ struct CullBatchDesc {
   VkBuffer source = VK_NULL_HANDLE;
   std::span<const uint32_t> payloads;
   VkBufferUsageFlags output_usage = VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;  // or VERTEX_BUFFER_BIT
+  // kCullModeInstances, one level, a non-indexed template: objects sorted by the bin in their
+  // lo.w (0 .. bins - 1) get a command per bin (binCommandOffset); 1: no bins.
+  uint32_t bins = 1;
 };
 
 struct CullBatch {
   uint32_t object_count = 0;  // 0: an empty batch, nothing created
-  uint32_t payload_words = 0, levels = 1, mode = 0;
+  uint32_t payload_words = 0, levels = 1, mode = 0, bins = 1;
   std::array<float, 2> lod_distances_m{};
   Buffer objects, payloads, output, state, groups, readback;
   VkBuffer source = VK_NULL_HANDLE;  // payloads.buffer or the caller's
@@ -71,6 +75,10 @@ struct CullBatch {
   static constexpr VkDeviceSize kCountOffset = 0;
   static constexpr VkDeviceSize kSingleDrawCountOffset = 12;
   static VkDeviceSize commandOffset(uint32_t level) { return 16 + VkDeviceSize(level) * 20; }
+  // In `state`: bin `bin`'s command (a VkDrawIndirectCommand), drawn with kSingleDrawCountOffset.
+  static VkDeviceSize binCommandOffset(uint32_t bin) {
+    return offsetof(gpu::CullState, bin_commands) + VkDeviceSize(bin) * 20;
+  }
 };
 
 // Uploads through gpu.staging without waiting.

@@ -42,7 +42,7 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
                              VK_SHADER_STAGE_FRAGMENT_BIT,
                              desc.fragment,
                              "main",
-                             nullptr};
+                             desc.fragment_specialization};
 
   VkPipelineVertexInputStateCreateInfo vertex_input{
       VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

@@ -18,6 +18,7 @@ struct GraphicsPipelineDesc {
   // Constants of the vertex shader fixed at pipeline creation (nullptr: none); must outlive the
   // call. Unlike push constants they leave the pipeline layout, and so set compatibility, alone.
   const VkSpecializationInfo* vertex_specialization = nullptr;
+  const VkSpecializationInfo* fragment_specialization = nullptr;  // likewise
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VertexInput vertex_input;
   VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

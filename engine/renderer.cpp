@@ -64,7 +64,7 @@ class VulkanRenderer final : public Renderer {
     frame_->replaceModule("buildings", std::move(module));
     auto facades = createFacadeModule(frame_->gpuContext());
     facades_ = facades.get();
-    if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_);
+    if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_, grammar_for_class_);
     facades_->setProxyShader(proxy_spirv_, proxy_depth_m_, proxy_lod_m_);
     applyFacadeAssets();
     frame_->replaceModule("facades", std::move(facades));
@@ -141,9 +141,11 @@ class VulkanRenderer final : public Renderer {
     if (facades_) facades_->setProxyShader(proxy_spirv_, depth_m, lod_m);
   }
 
-  void setFacadeShader(std::span<const uint32_t> fragment_spirv) override {
+  void setFacadeShader(std::span<const uint32_t> fragment_spirv,
+                       std::span<const uint32_t> grammar_for_class) override {
     facade_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
-    if (facades_) facades_->setColorShader(facade_spirv_);
+    grammar_for_class_.assign(grammar_for_class.begin(), grammar_for_class.end());
+    if (facades_) facades_->setColorShader(facade_spirv_, grammar_for_class_);
   }
 
   void setGround(const GroundScene& ground) override {
@@ -229,6 +231,7 @@ class VulkanRenderer final : public Renderer {
   StaticMeshModule* buildings_ = nullptr;  // owned by frame_
   FacadeModule* facades_ = nullptr;        // owned by frame_
   std::vector<uint32_t> facade_spirv_;     // empty: flat walls
+  std::vector<uint32_t> grammar_for_class_;
   std::vector<uint32_t> proxy_spirv_;      // empty: no detail proxy volumes
   float proxy_depth_m_ = 0, proxy_lod_m_ = 0;
   std::vector<FacadeAssetMesh> facade_assets_;  // by asset id - 1; empty mesh: absent

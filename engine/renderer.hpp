@@ -61,6 +61,9 @@ struct FrameOptions {
   // Grammar facades with detail meshes: proxy volumes also ask for protruding detail whose wall
   // is not on screen (silhouettes, the image's edge). false: only visible wall pixels ask.
   bool facade_detail_proxies = true;
+  // false: walls drawn flat this frame although a grammar shader is set (no detail either),
+  // so a benchmark can alternate grammar and flat frames without rebuilding pipelines.
+  bool facade_grammars = true;
   // The fill-limit reference of polis bench: the depth prepass of every module, then one
   // trivial full-screen shade instead of the colour pass (needs prepass); the image is grey.
   bool fill_reference = false;
@@ -188,7 +191,11 @@ class Renderer {
   // Facade colour shader for every wall: SPIR-V of a fragment shader built on
   // shaders/shared/facade_inputs.glsl (a compiled grammar library, see apps/facade_shader).
   // Empty: flat walls in their colour. Kept across beginCity(); takes effect at once.
-  virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv) = 0;
+  // grammar_for_class: the library's grammar per building class (grammar::kBuildingClassCount
+  // entries), so walls of a class are drawn with the shader specialized to their grammar;
+  // empty: every wall picks its grammar in the shader.
+  virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv,
+                               std::span<const uint32_t> grammar_for_class = {}) = 0;
   // Proxy volumes for detail that protrudes (see engine/modules/facade_module.hpp): a fragment
   // shader composed with the colour shader's grammars, the slab depth and the farthest LOD
   // distance of a protruding asset. Empty: none. Kept across beginCity().

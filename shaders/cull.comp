@@ -26,11 +26,13 @@ const uint kNotDrawn = 0xffffffffu;
 const uint kLevelBits = 10u;  // a group's per-level rank fits (<= 256)
 
 shared uint s_counts[kCullMaxLods];
+shared uint s_bins[kCullMaxBins];
 shared uint s_scan[kCullGroupSize];
 shared uvec4 s_scan4[kCullGroupSize];
 
 uint levelCount() { return p.params.z & 0xffu; }
-uint mode() { return p.params.z >> 8u; }
+uint mode() { return (p.params.z >> 8u) & 0xffu; }
+uint binCount() { return p.params.z >> 16u; }
 
 // kNotDrawn, or the distance level of object i.
 uint classify(uint i) {
@@ -55,11 +57,31 @@ uint classify(uint i) {
 void countPhase() {
   uint t = gl_LocalInvocationID.x;
   if (t < kCullMaxLods) s_counts[t] = 0u;
+  if (t < kCullMaxBins) s_bins[t] = 0u;
   barrier();
-  uint level = classify(gl_GlobalInvocationID.x);
-  if (level != kNotDrawn) atomicAdd(s_counts[level], 1u);
+  uint i = gl_GlobalInvocationID.x;
+  uint level = classify(i);
+  if (level != kNotDrawn) {
+    atomicAdd(s_counts[level], 1u);
+    if (binCount() > 1u) atomicAdd(s_bins[min(uint(objects[i].lo.w), kCullMaxBins - 1u)], 1u);
+  }
   barrier();
   if (t == 0u) groups[gl_WorkGroupID.x] = uvec4(s_counts[0], s_counts[1], s_counts[2], 0u);
+  if (t < binCount() && s_bins[t] != 0u) atomicAdd(state.bin_counts[t], s_bins[t]);
+}
+
+// Level 0's command per bin: the objects are sorted by bin and the output keeps their order,
+// so each bin's visible objects are one stretch of it.
+void writeBinCommands() {
+  uint first = 0u;
+  for (uint b = 0u; b < binCount(); ++b) {
+    uint n = state.bin_counts[b];
+    for (uint w = 0u; w < 5u; ++w) state.bin_commands[b * 5u + w] = state.commands[w];
+    state.bin_commands[b * 5u + 1u] = n;
+    state.bin_commands[b * 5u + 3u] = first;  // firstInstance of a VkDrawIndirectCommand
+    state.bin_counts[b] = 0u;  // ready for the next frame's count phase
+    first += n;
+  }
 }
 
 // One workgroup: exclusive prefix sums of the group counts, per level, in place.
@@ -89,6 +111,7 @@ void scanPhase() {
     state.counts = uvec4(total.xyz, 1u);
     if (mode() == kCullModeInstances)
       for (uint l = 0u; l < kCullMaxLods; ++l) state.commands[l * 5u + 1u] = total[l];
+    if (binCount() > 1u) writeBinCommands();
   }
 }
 

@@ -37,17 +37,19 @@ void main() {
   vec3 n = normalize(in_normal);
   setSurface(in_material == kDetailMaterialGlass ? 0.05 : in_material == kDetailMaterialMetal ? 0.35 : kDefaultRoughness,
              in_material == kDetailMaterialMetal ? 1.0 : 0.0);
+  LitSurface lit = litSurface(albedoOf(in_material), n, in_world_position);
   if (in_material == kDetailMaterialGlass) {
+    // The pane mirrors the sky over a dim room (lit windows glow), as the grammar pass's glass.
     vec3 v = normalize(frame.camera_position.xyz - in_world_position);
     vec3 r = reflect(-v, n);
     float fresnel = 0.04 + 0.96 * pow(1.0 - clamp(dot(v, n), 0.0, 1.0), 5.0);
-    vec3 sky = r.z < 0.0 ? frame.ground_colour.rgb * 0.6
-                         : mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(r.z));
-    vec3 interior = litDaylight(vec3(0.05, 0.06, 0.07), n, 0.3, 0.7) + windowEmission(in_light);
-    out_colour = vec4(tonemap(applyHaze(mix(interior, sky, fresnel * 0.9 + 0.06), in_world_position) +
-                              localLightsHazed(vec3(0.0), n, in_world_position)),
-                      1.0);
-    return;
+    lit.albedo = vec3(0.05, 0.06, 0.07);
+    lit.sun_visibility = 0.3;
+    lit.emission = windowEmission(in_light);
+    lit.mirror = fresnel * 0.9 + 0.06;
+    lit.mirror_radiance = (r.z < 0.0 ? frame.ground_colour.rgb * 0.6
+                                     : mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(r.z)));
+    lit.wet_scale = 0.0;
   }
-  out_colour = vec4(tonemap(shadeDaylight(albedoOf(in_material), n, in_world_position)), 1.0);
+  out_colour = vec4(tonemap(shadeSurface(lit)), 1.0);
 }

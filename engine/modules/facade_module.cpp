@@ -1,6 +1,8 @@
 #include "engine/modules/facade_module.hpp"
 
 #include <algorithm>
+#include <array>
+#include <map>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
@@ -24,6 +26,18 @@ constexpr uint32_t kVerticesPerProxy = 30;  // five faces of the slab in front o
 constexpr float kBoundsMarginM = 0.25f;
 constexpr uint32_t kInstanceWords = sizeof(gpu::FacadeInstance) / 4;
 static_assert(kInstanceWords <= gpu::kCullMaxPayloadWords);
+
+// Walls are drawn bin by bin in the grammar colour pass: one bin per building class (its
+// grammar's specialized pipeline), and one for walls whose frame names a grammar.
+constexpr uint32_t kClassBins = grammar::kBuildingClassCount;
+constexpr uint32_t kNamedGrammarBin = kClassBins;
+constexpr uint32_t kFacadeBins = kClassBins + 1;
+static_assert(kFacadeBins <= gpu::kCullMaxBins);
+
+uint32_t binOf(const FacadeFrame& frame) {
+  if (frame.grammar != 0) return kNamedGrammarBin;
+  return std::min(static_cast<uint32_t>(frame.attributes.building_class), kClassBins - 1);
+}
 
 struct ProxyParameters {
   float depth_m;
@@ -77,6 +91,8 @@ struct Piece {
   std::vector<WallRun> runs;
   CullBatch cull;  // one object per wall; its output: the visible walls' instances, in order
   uint32_t count = 0;
+  // Walls are sorted by bin: bin b is instances [bin_first[b], bin_first[b + 1]).
+  std::array<uint32_t, kFacadeBins + 1> bin_first{};
   std::optional<uint64_t> key;  // keyed pieces only (setPiece)
   uint64_t staged_value = 0;    // staging timeline value that completes its copy
 };
@@ -93,7 +109,7 @@ class FacadeModuleImpl final : public FacadeModule {
     info.setLayoutCount = 2;
     info.pSetLayouts = sets;
     VK_CHECK(vkCreatePipelineLayout(gpu.device.device, &info, nullptr, &layout_));
-    rebuildPipelines({});
+    buildFlatPipelines();
   }
 
   ~FacadeModuleImpl() override {
@@ -101,6 +117,7 @@ class FacadeModuleImpl final : public FacadeModule {
     for (Piece& piece : retired_) destroyPiece(piece);
     destroyBuffer(gpu_.allocator, proxy_walls_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
+    destroyGrammarPipelines();
     destroyCullPipeline(gpu_.device.device, cull_pipeline_);
     if (proxy_pipeline_) vkDestroyPipeline(gpu_.device.device, proxy_pipeline_, nullptr);
     vkDestroyPipelineLayout(gpu_.device.device, layout_, nullptr);
@@ -138,6 +155,7 @@ class FacadeModuleImpl final : public FacadeModule {
   void prepare(FrameContext& frame) override {
     collectRetired();
     proxies_this_frame_ = frame.options.facade_detail_proxies;
+    grammar_this_frame_ = frame.options.facade_grammars;
     eye_ = glm::vec3(frame.camera.position);
     frustum_ = frustumFromViewProjection(frame.uniforms.view_proj);
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
@@ -161,7 +179,9 @@ class FacadeModuleImpl final : public FacadeModule {
     counts.push_back(count);
   }
 
-  bool drawsDetail() const override { return grammar_ && detail_->hasAssets(); }
+  bool drawsDetail() const override {
+    return grammar_ && grammar_this_frame_ && detail_->hasAssets();
+  }
   void afterColor(FrameContext& frame) override {
     if (drawsDetail()) detail_->compact(frame.command_buffer);
   }
@@ -190,17 +210,25 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   Piece upload(std::span<const FacadeFrame> frames) {
+    std::vector<uint32_t> order(frames.size());
+    for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return binOf(frames[a]) < binOf(frames[b]); });
+    Piece piece;
     std::vector<gpu::FacadeInstance> instances;
     std::vector<gpu::CullObject> bounds;
     instances.reserve(frames.size());
     bounds.reserve(frames.size());
-    for (const FacadeFrame& frame : frames) {
+    for (uint32_t i : order) {
+      const FacadeFrame& frame = frames[i];
+      const uint32_t bin = binOf(frame);
+      ++piece.bin_first[bin + 1];
       instances.push_back(facadeInstance(frame));
       const glm::vec3 lo = glm::min(frame.start_base, frame.end_top) - glm::vec3(kBoundsMarginM);
       const glm::vec3 hi = glm::max(frame.start_base, frame.end_top) + glm::vec3(kBoundsMarginM);
-      bounds.push_back({glm::vec4(lo, 0), glm::vec4(hi, 0)});
+      bounds.push_back({glm::vec4(lo, static_cast<float>(bin)), glm::vec4(hi, 0)});
     }
-    Piece piece;
+    for (uint32_t b = 0; b < kFacadeBins; ++b) piece.bin_first[b + 1] += piece.bin_first[b];
     piece.count = static_cast<uint32_t>(instances.size());
     piece.walls.reserve(piece.count);
     for (const gpu::CullObject& b : bounds) piece.walls.push_back({glm::vec3(b.lo), glm::vec3(b.hi)});
@@ -230,6 +258,7 @@ class FacadeModuleImpl final : public FacadeModule {
     desc.command_templates = command;
     desc.source = piece.instances.buffer;
     desc.output_usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    desc.bins = kFacadeBins;
     piece.cull = createCullBatch(gpu_, cull_pipeline_, desc);
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
@@ -242,9 +271,12 @@ class FacadeModuleImpl final : public FacadeModule {
 
  public:
 
-  void setColorShader(std::span<const uint32_t> fragment_spirv) override {
+  void setColorShader(std::span<const uint32_t> fragment_spirv,
+                      std::span<const uint32_t> grammar_for_class) override {
     // No frame is in flight between render() calls, so the old pipelines can go now.
-    rebuildPipelines(fragment_spirv);
+    destroyGrammarPipelines();
+    grammar_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
+    grammar_for_class_.assign(grammar_for_class.begin(), grammar_for_class.end());
     grammar_ = !fragment_spirv.empty();
   }
 
@@ -291,33 +323,68 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
  private:
-  void rebuildPipelines(std::span<const uint32_t> fragment_spirv) {
-    VkDevice device = gpu_.device.device;
-    if (pipelines_.depth) destroyPassPipelines(device, pipelines_);
+  GraphicsPipelineDesc wallPipelineDesc() const {
     GraphicsPipelineDesc desc;
-    desc.vertex = createShaderModule(device, "facade.vert");
-    if (fragment_spirv.empty()) {
-      desc.fragment = createShaderModule(device, "facade_flat.frag");
-    } else {
-      VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-      info.codeSize = fragment_spirv.size_bytes();
-      info.pCode = fragment_spirv.data();
-      VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &desc.fragment));
-    }
     desc.layout = layout_;
     desc.vertex_input = facadeVertexInput();
     desc.color_format = gpu_.color_format;
     desc.depth_format = gpu_.depth_format;
+    return desc;
+  }
+
+  // The depth variant and the flat walls: always there, so any frame may draw walls flat.
+  void buildFlatPipelines() {
+    VkDevice device = gpu_.device.device;
+    GraphicsPipelineDesc desc = wallPipelineDesc();
+    desc.vertex = createShaderModule(device, "facade.vert");
+    desc.fragment = createShaderModule(device, "facade_flat.frag");
     pipelines_ = createPassPipelines(device, desc);
     vkDestroyShaderModule(device, desc.vertex, nullptr);
     vkDestroyShaderModule(device, desc.fragment, nullptr);
   }
 
+  // The grammar shader specialized to `grammar` (kFacadeAnyGrammar: unspecialized), built the
+  // first time a frame draws walls with it: a library has a few grammars, and a view or a test
+  // often needs only some.
+  const PassPipelines& grammarPipelines(uint32_t grammar) {
+    auto it = grammar_pipelines_.find(grammar);
+    if (it != grammar_pipelines_.end()) return it->second;
+    VkDevice device = gpu_.device.device;
+    GraphicsPipelineDesc desc = wallPipelineDesc();
+    desc.vertex = createShaderModule(device, "facade.vert");
+    VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+    info.codeSize = grammar_spirv_.size() * sizeof(uint32_t);
+    info.pCode = grammar_spirv_.data();
+    VK_CHECK(vkCreateShaderModule(device, &info, nullptr, &desc.fragment));
+    const VkSpecializationMapEntry entry{kFacadeGrammarConstantId, 0, sizeof(uint32_t)};
+    const VkSpecializationInfo specialization{1, &entry, sizeof(uint32_t), &grammar};
+    desc.fragment_specialization = &specialization;
+    const PassPipelines& built = grammar_pipelines_[grammar] = createPassPipelines(device, desc);
+    vkDestroyShaderModule(device, desc.vertex, nullptr);
+    vkDestroyShaderModule(device, desc.fragment, nullptr);
+    return built;
+  }
+
+  void destroyGrammarPipelines() {
+    for (auto& [grammar, pipelines] : grammar_pipelines_)
+      destroyPassPipelines(gpu_.device.device, pipelines);
+    grammar_pipelines_.clear();
+  }
+
+  // The grammar bin b's walls are drawn with.
+  uint32_t grammarOfBin(uint32_t bin) const {
+    if (bin == kNamedGrammarBin || bin >= grammar_for_class_.size()) return kFacadeAnyGrammar;
+    return grammar_for_class_[bin];
+  }
+
   void draw(PassContext& pass, bool color) {
     if (pieces_.empty()) return;
+    if (color && grammar_ && grammar_this_frame_) {
+      drawGrammarWalls(pass);
+      return;
+    }
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
-    if (color) detail_->bindForColor(pass.command_buffer, layout_);
     for (const Piece& piece : pieces_) {
       const VkDeviceSize offset = 0;
       if (culled_ && pass.viewCulled()) {
@@ -331,6 +398,39 @@ class FacadeModuleImpl final : public FacadeModule {
       vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1, &piece.instances.buffer,
                              &offset);
       vkCmdDraw(pass.command_buffer, kVerticesPerWall, piece.count, 0, 0);
+    }
+  }
+
+  // Pipeline by pipeline, each piece's bins of that grammar.
+  void drawGrammarWalls(PassContext& pass) {
+    std::vector<uint32_t> grammars;
+    for (uint32_t b = 0; b < kFacadeBins; ++b) {
+      const bool used = std::any_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) {
+        return p.bin_first[b + 1] > p.bin_first[b];
+      });
+      if (used && std::find(grammars.begin(), grammars.end(), grammarOfBin(b)) == grammars.end())
+        grammars.push_back(grammarOfBin(b));
+    }
+    const bool culled = culled_ && pass.viewCulled();
+    for (uint32_t grammar : grammars) {
+      vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                        pass.select(grammarPipelines(grammar)));
+      detail_->bindForColor(pass.command_buffer, layout_);
+      for (const Piece& piece : pieces_) {
+        const VkDeviceSize offset = 0;
+        vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
+                               culled ? &piece.cull.output.buffer : &piece.instances.buffer, &offset);
+        for (uint32_t b = 0; b < kFacadeBins; ++b) {
+          const uint32_t first = piece.bin_first[b], count = piece.bin_first[b + 1] - first;
+          if (count == 0 || grammarOfBin(b) != grammar) continue;
+          if (culled)
+            vkCmdDrawIndirectCount(pass.command_buffer, piece.cull.state.buffer,
+                                   CullBatch::binCommandOffset(b), piece.cull.state.buffer,
+                                   CullBatch::kSingleDrawCountOffset, 1, 4 * sizeof(uint32_t));
+          else
+            vkCmdDraw(pass.command_buffer, kVerticesPerWall, count, 0, first);
+        }
+      }
     }
   }
 
@@ -408,7 +508,11 @@ class FacadeModuleImpl final : public FacadeModule {
   CullPipeline cull_pipeline_;
   bool culled_ = false;  // this frame draws the cull pass's output
   bool grammar_ = false;  // the colour shader is a grammar's (it writes detail requests)
-  PassPipelines pipelines_;
+  bool grammar_this_frame_ = true;
+  std::vector<uint32_t> grammar_spirv_;
+  std::vector<uint32_t> grammar_for_class_;
+  std::map<uint32_t, PassPipelines> grammar_pipelines_;  // by specialized grammar
+  PassPipelines pipelines_;  // the depth variant and flat walls
   std::vector<Piece> pieces_;
   std::vector<Piece> retired_;  // replaced or removed, waiting for their copies
   uint64_t count_ = 0;

@@ -15,6 +15,11 @@
 
 namespace polis {
 
+// The facade colour shader's specialization constant: the grammar its walls use; unset
+// (kFacadeAnyGrammar), each wall picks its own.
+inline constexpr uint32_t kFacadeGrammarConstantId = 0;
+inline constexpr uint32_t kFacadeAnyGrammar = 0xFFFFFFFFu;
+
 // The GPU form of a frame (shaders/shared/facade_layout.h); exposed for tests.
 gpu::FacadeInstance facadeInstance(const FacadeFrame& frame);
 
@@ -28,8 +33,13 @@ class FacadeModule : public RenderModule {
   virtual void setPiece(uint64_t key, std::span<const FacadeFrame> frames) = 0;
   virtual void removePiece(uint64_t key) = 0;
   // Replaces the colour shader: SPIR-V of a fragment shader with facade_inputs.glsl's inputs
-  // and the frame set's layout. An empty span restores the flat shader.
-  virtual void setColorShader(std::span<const uint32_t> fragment_spirv) = 0;
+  // and the frame set's layout. An empty span restores the flat shader. Walls of building
+  // class c are drawn with the shader's specialization constant kFacadeGrammarConstantId set
+  // to grammar_for_class[c], so each pipeline holds one grammar's code (a GPU runs only the
+  // taken branch of a grammar switch, a CPU device runs every branch); walls whose frame names
+  // a grammar, and every wall when the table is empty, use the unspecialized shader.
+  virtual void setColorShader(std::span<const uint32_t> fragment_spirv,
+                              std::span<const uint32_t> grammar_for_class = {}) = 0;
   // Proxy volumes for protruding detail (shaders/facade_proxy.vert + a fragment shader composed
   // like the colour shader, runtime/facade_proxy.frag): the slab `depth_m` out of each wall
   // within `lod_m` of the eye. An empty span: none (detail only where its wall is visible).

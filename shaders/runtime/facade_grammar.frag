@@ -16,6 +16,11 @@
 
 layout(early_fragment_tests) in;
 
+// The grammar of every wall this pipeline draws (engine/modules/facade_module.hpp's
+// kFacadeGrammarConstantId); unset, each wall picks its own. Specialized, the other grammars'
+// code is gone from the pipeline.
+layout(constant_id = 0) const uint kSpecializedGrammar = 0xFFFFFFFFu;
+
 layout(location = 0) out vec4 out_colour;
 
 // The linear value an sRGB target stores back as exactly `byte`.
@@ -52,6 +57,7 @@ void main() {
 
   // Frames naming no grammar (0) get the one the library picks for their building class.
   uint grammar = io_ids.x == 0u ? kGrammarForClass[min(io_ids.z & 0xFFu, 9u)] : io_ids.x - 1u;
+  if (kSpecializedGrammar != 0xFFFFFFFFu) grammar = kSpecializedGrammar;
   FacadeQuery q = facadeQuery(io_facade_uv);
   FacadeHit hit = evalFacade(grammar, q);
   countFacadeEvaluation();
@@ -70,12 +76,10 @@ void main() {
     hit.local = clamp((s.uv - hit.cell_min) / max(hit.cell_size, vec2(1e-6)), 0.0, 1.0);
   }
   vec3 world_normal = s.normal_f.x * t + s.normal_f.y * vec3(0, 0, 1) + s.normal_f.z * n;
-  // Local lights see the terminal's surface; glass is shaded apart from the lights, so lamps
-  // add their reflections on it here.
+  // Local lights see the terminal's surface.
   uint light_surface = s.reveal ? kMaterialWall : kTerminalMaterial[min(hit.terminal, kFacadeTerminalCount - 1u)];
   setFacadeSurface(light_surface);
-  vec3 colour = shadeFacadeTerminal(hit, s, world_normal, io_world_position, to_eye);
-  if (light_surface == kMaterialGlass) colour += localLightsHazed(vec3(0.0), world_normal, io_world_position);
-  colour = withBakedDetail(colour, front, io_facade_uv, n, io_world_position);
-  out_colour = vec4(tonemap(colour), 1.0);
+  LitSurface surface = facadeTerminalSurface(hit, s, world_normal, io_world_position, to_eye);
+  withBakedDetail(surface, front, io_facade_uv, n);
+  out_colour = vec4(tonemap(shadeSurface(surface)), 1.0);
 }

@@ -168,30 +168,35 @@ vec3 signAlbedo(vec3 colour, vec2 local, vec2 size) {
   return mix(mix(colour, vec3(0.92), row * glyph * gap * inset), vec3(0.95), icon);
 }
 
-vec3 shadeFacadeTerminal(FacadeHit hit, SurfacePoint s, vec3 world_normal, vec3 world_position,
-                         vec3 to_eye) {
+// The surface the pixel shows, for the shader's one shadeSurface call: the reveal in the wall's
+// material (the sill, facing up, lighter stone), glass mirroring the sky over the room behind
+// it, or the terminal's own material pattern.
+LitSurface facadeTerminalSurface(FacadeHit hit, SurfacePoint s, vec3 world_normal,
+                                 vec3 world_position, vec3 to_eye) {
   uint terminal = min(hit.terminal, kFacadeTerminalCount - 1u);
   uint building_material = (io_ids.z >> 8) & 0xFFu;
-  if (s.reveal) {
-    // Reveals and sills are the wall's own material; the sill (facing up) is lighter stone.
-    uint m = wallMaterial(kMaterialWall, building_material);
-    vec3 albedo = s.normal_f.y > 0.5 ? vec3(0.62, 0.6, 0.56) : materialAlbedo(m, io_colour.rgb, s.uv);
-    return shadeDaylightOccluded(albedo, world_normal, world_position, s.sun, s.ao);
-  }
-  uint material = wallMaterial(kTerminalMaterial[terminal], building_material);
-  vec3 colour = terminalColour(terminal);
-  if (material == kMaterialGlass) {
+  uint material = wallMaterial(s.reveal ? kMaterialWall : kTerminalMaterial[terminal], building_material);
+  vec3 colour = s.reveal ? io_colour.rgb : terminalColour(terminal);
+  LitSurface lit = litSurface(vec3(0.0), world_normal, world_position);
+  lit.sun_visibility = s.sun;
+  lit.ambient_occlusion = s.ao;
+  if (!s.reveal && material == kMaterialGlass) {
     vec3 v = normalize(to_eye);
-    vec3 r = reflect(-v, normalize(world_normal));
-    float cos_theta = clamp(dot(v, normalize(world_normal)), 0.0, 1.0);
-    float fresnel = 0.04 + 0.96 * pow(1.0 - cos_theta, 5.0);
-    vec3 interior = litDaylight(colour * 0.35, world_normal, s.sun * 0.3, s.ao) +
-                    windowEmission(cellLight(terminal, hit.cell_key));
-    return applyHaze(mix(interior, skyRadiance(r) * s.ao, fresnel * 0.9 + 0.06), world_position);
+    vec3 nn = normalize(world_normal);
+    float cos_theta = clamp(dot(v, nn), 0.0, 1.0);
+    lit.albedo = colour * 0.35;
+    lit.sun_visibility = s.sun * 0.3;
+    lit.emission = windowEmission(cellLight(terminal, hit.cell_key));
+    lit.mirror = 0.04 + 0.96 * pow(1.0 - cos_theta, 5.0);
+    lit.mirror = lit.mirror * 0.9 + 0.06;
+    lit.mirror_radiance = skyRadiance(reflect(-v, nn));
+    lit.wet_scale = 0.0;
+    return lit;
   }
-  vec3 albedo = material == kMaterialSign ? signAlbedo(colour, hit.local, hit.cell_size)
-                                          : materialAlbedo(material, colour, s.uv);
-  return shadeDaylightOccluded(albedo, world_normal, world_position, s.sun, s.ao);
+  if (s.reveal && s.normal_f.y > 0.5) lit.albedo = vec3(0.62, 0.6, 0.56);
+  else lit.albedo = material == kMaterialSign ? signAlbedo(colour, hit.local, hit.cell_size)
+                                              : materialAlbedo(material, colour, s.uv);
+  return lit;
 }
 
 #endif

@@ -41,13 +41,11 @@ uint requestedAsset(FacadeHit hit) {
   return asset;
 }
 
-// The cell's instance, appended once its key claimed a slot.
+// The cell's instance, appended once its key claimed a slot. Requests past the buffer's end
+// only count (the header's count minus the capacity is what was dropped).
 void appendInstance(FacadeHit hit, uint asset) {
   uint i = atomicAdd(detail_requests.header.count, 1u);
-  if (i >= kDetailMaxInstances) {
-    atomicAdd(detail_requests.header.dropped, 1u);
-    return;
-  }
+  if (i >= kDetailMaxInstances) return;
   vec3 t = vec3(-io_normal.y, io_normal.x, 0.0);
   float y0 = hit.cell_min.y, y_scale = hit.cell_size.y;
   if (kAssetAnchor[asset] == 1u) y_scale = kAssetNominalH[asset];
@@ -67,26 +65,21 @@ void appendInstance(FacadeHit hit, uint asset) {
   detail_requests.items[i] = d;
 }
 
-// Open addressing: the cell's first visible pixel claims its home slot; the others find their
-// key there in one compare-and-swap, outside any loop (a loop around atomics costs every lane
-// on CPU devices). Only a taken home slot walks on.
+// Open addressing: the cell's first visible pixel claims a slot; the others find their key
+// in it. On CPU devices every branch of a shader runs for every lane under a mask and each
+// atomic or scattered store is a scalar loop over the lanes, so the shader has exactly one
+// compare-and-swap (in the probing loop, which ends when every lane has its answer) and one
+// append, however the request was reached.
 void insertRequest(FacadeHit hit, uint asset, uint key) {
   uint slot = key & (kDetailHashSlots - 1u);
-  uint previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
-  if (previous == key) return;
-  if (previous == 0u) {
-    appendInstance(hit, asset);
-    return;
-  }
-  for (int probe = 1; probe < 8; ++probe) {
+  bool claimed = false;
+  for (int probe = 0; probe < 8; ++probe) {
+    uint previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
+    claimed = previous == 0u;
+    if (claimed || previous == key) break;
     slot = (slot + 1u) & (kDetailHashSlots - 1u);
-    previous = atomicCompSwap(detail_hash.slots[slot], 0u, key);
-    if (previous == key) return;
-    if (previous == 0u) {
-      appendInstance(hit, asset);
-      return;
-    }
   }
+  if (claimed) appendInstance(hit, asset);
 }
 
 // For pixels shaded in isolation (the proxy volumes' ray samples).
@@ -106,17 +99,14 @@ void requestDetail(FacadeHit hit) {
 void requestDetailOncePerQuad(FacadeHit hit) {
   uint asset = gl_HelperInvocation ? 0u : requestedAsset(hit);
   uint key = asset != 0u ? detailKey(hit.cell_key) : 0u;  // keys are odd: 0 is "none"
-  // Most subgroups lie inside one cell: a single lane asks for all of them.
-  if (subgroupAllEqual(key)) {
-    if (key != 0u && subgroupElect()) insertRequest(hit, asset, key);
-    return;
-  }
   vec2 halves = vec2(float(key & 0xFFFFu), float(key >> 16));
   bool same_along_x = all(equal(dFdxFine(halves), vec2(0.0)));
   bool same_along_y = all(equal(dFdyFine(halves), vec2(0.0)));
   bool right = (int(gl_FragCoord.x) & 1) == 1, bottom = (int(gl_FragCoord.y) & 1) == 1;
   bool deferred = right ? same_along_x : (bottom && same_along_y);
-  if (key != 0u && !deferred) insertRequest(hit, asset, key);
+  // Most subgroups lie inside one cell: a single lane asks for all of them.
+  bool ask = subgroupAllEqual(key) ? subgroupElect() : !deferred;
+  if (key != 0u && ask) insertRequest(hit, asset, key);
 }
 
 #endif

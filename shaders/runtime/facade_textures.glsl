@@ -27,27 +27,34 @@ vec2 assetCoordinates(uint asset, vec2 uv, vec2 cell_min, vec2 cell_size, out ve
 
 // Beyond its LOD distance an asset's mesh is not drawn; its baked coverage paints frames,
 // doors, stone and railings over the flat terminal instead (glass and linings stay the flat
-// pass's own). Filtered with the wall point's own derivatives, so cell edges do not jump mips.
-vec3 withBakedDetail(vec3 colour, FacadeHit hit, vec2 uv, vec3 world_normal, vec3 world_position) {
+// pass's own): the covered share of the surface takes the bake's albedo, facing out of the
+// wall, in full light. Filtered with the wall point's own derivatives, so cell edges do not
+// jump mips.
+void withBakedDetail(inout LitSurface lit, FacadeHit hit, vec2 uv, vec3 wall_normal) {
   uint asset = kTerminalAsset[min(hit.terminal, kFacadeTerminalCount - 1u)];
-  if (asset == 0u || asset >= kAssetSlots || kAssetLodM[asset] <= 0.0) return colour;
-  if (distance(frame.camera_position.xyz, world_position) < kAssetLodM[asset] * kBakeOverlapShare)
-    return colour;
+  if (asset == 0u || asset >= kAssetSlots || kAssetLodM[asset] <= 0.0) return;
+  if (distance(frame.camera_position.xyz, lit.position) < kAssetLodM[asset] * kBakeOverlapShare)
+    return;
   vec2 metres;
   vec2 a = assetCoordinates(asset, uv, hit.cell_min, hit.cell_size, metres);
-  if (any(lessThan(a, vec2(0.0))) || any(greaterThan(a, vec2(1.0)))) return colour;
+  if (any(lessThan(a, vec2(0.0))) || any(greaterThan(a, vec2(1.0)))) return;
   vec2 texel = vec2(a.x, 1.0 - a.y);
   vec2 dx = dFdx(uv) / metres * vec2(1.0, -1.0), dy = dFdy(uv) / metres * vec2(1.0, -1.0);
   vec4 c = textureGrad(detail_bake, vec3(texel, float(asset)), dx, dy);
-  float covered = min(c.r + c.g + c.b + c.a, 1.0);
-  if (covered <= 0.0) return colour;
+  float total = c.r + c.g + c.b + c.a;
+  float covered = min(total, 1.0);
+  if (covered <= 0.0) return;
   vec3 albedo = (c.r * vec3(0.80, 0.79, 0.76) + c.g * vec3(0.24, 0.15, 0.09) +
-                 c.b * vec3(0.66, 0.63, 0.57) + c.a * vec3(0.16, 0.16, 0.17)) /
-                max(c.r + c.g + c.b + c.a, 1e-4);
-  setSurface(kDefaultRoughness, c.a / max(c.r + c.g + c.b + c.a, 1e-4));
-  vec3 lit = shadeDaylight(albedo, world_normal, world_position) +
-             localLightsHazed(albedo, world_normal, world_position);
-  return mix(colour, lit, covered);
+                 c.b * vec3(0.66, 0.63, 0.57) + c.a * vec3(0.16, 0.16, 0.17)) / max(total, 1e-4);
+  lit.albedo = mix(lit.albedo, albedo, covered);
+  lit.normal = mix(normalize(lit.normal), wall_normal, covered);
+  lit.sun_visibility = mix(lit.sun_visibility, 1.0, covered);
+  lit.ambient_occlusion = mix(lit.ambient_occlusion, 1.0, covered);
+  lit.emission *= 1.0 - covered;
+  lit.mirror *= 1.0 - covered;
+  lit.wet_scale = mix(lit.wet_scale, 1.0, covered);
+  setSurface(mix(g_surface_roughness, kDefaultRoughness, covered),
+             mix(g_surface_metalness, c.a / max(total, 1e-4), covered));
 }
 
 // The shop kind's pictogram (white, city/shop_icon_atlas) in a square at the sign's left end;

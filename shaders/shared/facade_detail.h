@@ -54,9 +54,9 @@ struct DetailInstance {
 };
 
 struct DetailRequestHeader {
-  uint count;    // requests written (may exceed kDetailMaxInstances: those were dropped)
-  uint dropped;
+  uint count;  // requests made; those past kDetailMaxInstances were dropped
   uint unused0;
+  uint unused2;
   uint unused1;
 };
 

@@ -159,23 +159,70 @@ vec3 litDaylight(vec3 albedo, vec3 normal, float sun_visibility, float ambient_o
 #include "wet_surface.glsl"
 #include "snow_cover.glsl"
 
-// sun_visibility: what the caller knows shadows the sun (a window's recess); the cascaded
-// shadow maps are applied here, so every module's sun term is shadowed alike.
+// A surface point as the one shading call of a shader sees it. sun_visibility: what the
+// caller knows shadows the sun (a window's recess; the cascaded shadow maps are applied in
+// shadeSurface, so every module's sun term is shadowed alike); ambient_occlusion: the share of
+// sky and ground light reaching it; emission: its own light (a lit window); mirror: the share
+// of `mirror_radiance` it reflects instead of its diffuse light (glass: Fresnel), local lights'
+// highlights stay on top; wet_scale: 1 for porous surfaces, 0 for those rain leaves as they are.
+struct LitSurface {
+  vec3 albedo;
+  vec3 normal;
+  vec3 position;
+  float sun_visibility;
+  float ambient_occlusion;
+  vec3 emission;
+  float mirror;
+  vec3 mirror_radiance;
+  float wet_scale;
+};
+
+LitSurface litSurface(vec3 albedo, vec3 normal, vec3 world_position) {
+  LitSurface s;
+  s.albedo = albedo;
+  s.normal = normal;
+  s.position = world_position;
+  s.sun_visibility = 1.0;
+  s.ambient_occlusion = 1.0;
+  s.emission = vec3(0.0);
+  s.mirror = 0.0;
+  s.mirror_radiance = vec3(0.0);
+  s.wet_scale = 1.0;
+  return s;
+}
+
+// The one place a surface's light is summed: sun with shadows, sky and ground, snow and rain
+// on it, local lights, haze. A shader calls it once per pixel: CPU devices run every branch of
+// a shader for every pixel under a mask, so a call per branch would pay for the shadow taps
+// and the light loop once per branch.
+vec3 shadeSurface(LitSurface s) {
+  vec3 n = normalize(s.normal);
+  vec3 albedo = s.albedo;
+  if (frame.weather.y > 0.0) albedo = snowCovered(albedo, n, s.position, frame.weather.y);
+  float sun = s.sun_visibility;
+  if (sun > 0.0 && dot(s.normal, frame.sun_direction.xyz) > 0.0) sun *= sunShadow(s.position, s.normal);
+  float wetness = min(frame.weather.x, 1.0) * s.wet_scale;
+  WetFilm film = wetFilm(albedo, n, s.position, wetness);
+  vec3 local = localLights(film.albedo, n, s.position);
+  vec3 lit = litDaylight(film.albedo, n, sun, s.ambient_occlusion) + s.emission + local;
+  if (wetness > 0.0)
+    lit = wetReflections(lit, n, s.position, sun, s.ambient_occlusion, wetness, film.puddle);
+  // mix(a + local, b, m) + local * m: the mirror replaces the diffuse light, not the lamps'
+  // highlights on it.
+  lit = mix(lit, s.mirror_radiance * s.ambient_occlusion, s.mirror) + local * s.mirror;
+  return applyHaze(lit, s.position);
+}
+
 vec3 shadeDaylightOccluded(vec3 albedo, vec3 normal, vec3 world_position, float sun_visibility,
                            float ambient_occlusion) {
-  if (frame.weather.y > 0.0) albedo = snowCovered(albedo, normalize(normal), world_position, frame.weather.y);
-  if (sun_visibility > 0.0 && dot(normal, frame.sun_direction.xyz) > 0.0)
-    sun_visibility *= sunShadow(world_position, normal);
-  if (frame.weather.x > 0.0)
-    return shadeWetDaylight(albedo, normal, world_position, sun_visibility, ambient_occlusion,
-                            min(frame.weather.x, 1.0));
-  vec3 lit = litDaylight(albedo, normal, sun_visibility, ambient_occlusion) +
-             localLights(albedo, normal, world_position);
-  return applyHaze(lit, world_position);
+  LitSurface s = litSurface(albedo, normal, world_position);
+  s.sun_visibility = sun_visibility;
+  s.ambient_occlusion = ambient_occlusion;
+  return shadeSurface(s);
 }
 
 vec3 shadeDaylight(vec3 albedo, vec3 normal, vec3 world_position) {
-  return shadeDaylightOccluded(albedo, normal, world_position, 1.0, 1.0);
+  return shadeSurface(litSurface(albedo, normal, world_position));
 }
 
 #endif

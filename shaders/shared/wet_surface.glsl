@@ -1,6 +1,6 @@
 // Wet surfaces after rain (frame.weather.x, environment/weather.hpp): included by lighting.glsl
-// after litDaylight and localLights, used by shadeDaylightOccluded only while the wetness is
-// above 0, so dry frames run the dry code unchanged. After Lagarde's "Water drop" notes: a water
+// after litDaylight and localLights; shadeSurface applies the film only while the wetness is
+// above 0, so dry frames light exactly as without it. After Lagarde's "Water drop" notes: a water
 // film darkens porous albedo (light is trapped by total internal reflection in the wet pores),
 // makes the surface smoother (sharper, stronger highlights), and on flat ground collects in
 // puddles that are a mirror of the sky.
@@ -50,19 +50,32 @@ vec3 wetSkyRadiance(vec3 r) {
   return mix(frame.haze_colour.rgb, frame.sky_colour.rgb * 1.4, sqrt(clamp(r.z, 0.0, 1.0)));
 }
 
-vec3 shadeWetDaylight(vec3 albedo, vec3 normal, vec3 p, float sun_visibility,
-                      float ambient_occlusion, float wetness) {
-  vec3 n = normalize(normal);
-  vec3 v = normalize(frame.camera_position.xyz - p);
-  float puddle = puddleAmount(p, n, wetness);
-  vec3 wet_albedo = albedo * mix(1.0, kWetAlbedoScale, wetness);
-  wet_albedo *= mix(1.0, kPuddleAlbedoScale / kWetAlbedoScale, puddle);
-  float roughness = mix(g_surface_roughness * mix(1.0, kWetRoughnessScale, wetness), kPuddleRoughness, puddle);
+// The water film on a surface: its albedo under the film, and the puddle share. Sets the
+// surface's roughness for the lights that follow (smoother when wet). Wetness 0 leaves both.
+struct WetFilm {
+  vec3 albedo;
+  float puddle;
+};
+WetFilm wetFilm(vec3 albedo, vec3 n, vec3 p, float wetness) {
+  WetFilm film;
+  film.albedo = albedo;
+  film.puddle = 0.0;
+  if (wetness <= 0.0) return film;
+  film.puddle = puddleAmount(p, n, wetness);
+  film.albedo = albedo * mix(1.0, kWetAlbedoScale, wetness);
+  film.albedo *= mix(1.0, kPuddleAlbedoScale / kWetAlbedoScale, film.puddle);
+  float roughness = mix(g_surface_roughness * mix(1.0, kWetRoughnessScale, wetness), kPuddleRoughness,
+                        film.puddle);
   g_surface_roughness = max(roughness, 0.03);
+  return film;
+}
 
-  vec3 lit = litDaylight(wet_albedo, n, sun_visibility, ambient_occlusion) +
-             localLights(wet_albedo, n, p);
-  // The sun's highlight on the water film (the dry model has none: matte surfaces).
+// What the film adds to the light `lit` of the wet surface: the sun's highlight on the water
+// (the dry model has none: matte surfaces) and the sky it mirrors, faint and blurred on wet
+// walls, sharp in puddles.
+vec3 wetReflections(vec3 lit, vec3 n, vec3 p, float sun_visibility, float ambient_occlusion,
+                    float wetness, float puddle) {
+  vec3 v = normalize(frame.camera_position.xyz - p);
   vec3 l = frame.sun_direction.xyz;
   float n_dot_l = max(dot(n, l), 0.0);
   if (n_dot_l > 0.0) {
@@ -73,12 +86,10 @@ vec3 shadeWetDaylight(vec3 albedo, vec3 normal, vec3 p, float sun_visibility,
                      smithVisibility(n_dot_v, n_dot_l, g_surface_roughness);
     lit += f * specular * kPi * frame.sun_colour.rgb * n_dot_l * sun_visibility * wetness;
   }
-  // The sky mirrored by the film: faint and blurred on wet walls, sharp in puddles.
   vec3 r = reflect(-v, n);
   float fresnel = fresnelSchlick(vec3(kWaterF0), max(dot(n, v), 0.0)).x;
   float mirror = mix(0.35 * wetness * (1.0 - g_surface_roughness), 1.0, puddle);
-  lit = mix(lit, wetSkyRadiance(r) * ambient_occlusion, clamp(fresnel * mirror, 0.0, 1.0));
-  return applyHaze(lit, p);
+  return mix(lit, wetSkyRadiance(r) * ambient_occlusion, clamp(fresnel * mirror, 0.0, 1.0));
 }
 
 #endif
