@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstring>
 #include <random>
+#include <span>
 #include <vector>
 
 #include <glm/geometric.hpp>
@@ -65,7 +66,8 @@ class GpuCullTest : public ::testing::Test {
   }
 
   // Culls `batch` for the view and returns the output words of each level, as many as counted.
-  std::vector<std::vector<uint32_t>> cull(const CullBatch& batch, const CullView& view) {
+  std::vector<std::vector<uint32_t>> cull(const CullBatch& batch, const CullView& view,
+                                          gpu::CullState* state = nullptr) {
     VkDevice device = context_->device.device;
     Buffer host = createBuffer(context_->allocator, batch.output.size,
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
@@ -83,6 +85,10 @@ class GpuCullTest : public ::testing::Test {
                            VK_ACCESS_2_TRANSFER_READ_BIT);
     const VkBufferCopy region{0, 0, batch.output.size};
     vkCmdCopyBuffer(cb, batch.output.buffer, host.buffer, 1, &region);
+    Buffer host_state = createBuffer(context_->allocator, sizeof(gpu::CullState),
+                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+    const VkBufferCopy state_region{0, 0, sizeof(gpu::CullState)};
+    vkCmdCopyBuffer(cb, batch.state.buffer, host_state.buffer, 1, &state_region);
     recordMemoryDependency(cb, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
     VK_CHECK(vkEndCommandBuffer(cb));
@@ -101,15 +107,19 @@ class GpuCullTest : public ::testing::Test {
       const uint32_t* first = words + batch.levelOffset(l) / 4;
       levels[l].assign(first, first + counts[int(l)] * batch.payload_words);
     }
+    if (state) std::memcpy(state, host_state.data, sizeof(gpu::CullState));
+    destroyBuffer(context_->allocator, host_state);
     destroyBuffer(context_->allocator, host);
     return levels;
   }
 
-  CullBatch makeBatch(const std::vector<Box>& boxes, uint32_t levels, std::array<float, 2> lod) {
+  CullBatch makeBatch(const std::vector<Box>& boxes, uint32_t levels, std::array<float, 2> lod,
+                      std::span<const uint32_t> bins = {}, uint32_t bin_count = 1) {
     std::vector<gpu::CullObject> objects;
     std::vector<uint32_t> payloads;
     for (uint32_t i = 0; i < boxes.size(); ++i) {
-      objects.push_back({glm::vec4(boxes[i].lo, 0), glm::vec4(boxes[i].hi, 0)});
+      const float bin = bins.empty() ? 0.0f : static_cast<float>(bins[i]);
+      objects.push_back({glm::vec4(boxes[i].lo, bin), glm::vec4(boxes[i].hi, 0)});
       payloads.push_back(i);
     }
     const std::vector<uint32_t> templates(levels * 5, 7u);
@@ -122,6 +132,7 @@ class GpuCullTest : public ::testing::Test {
     desc.command_templates = templates;
     desc.payloads = payloads;
     desc.output_usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+    desc.bins = bin_count;
     return createCullBatch(*gpu_, pipeline_, desc);
   }
 
@@ -208,6 +219,42 @@ TEST_F(GpuCullTest, LevelsFollowDistanceAndCountsFillTheCommands) {
   EXPECT_EQ(counts.x + counts.y + counts.z, boxes.size());
   view.lod = false;  // levels off: everything at level 0
   EXPECT_EQ(cull(batch, view)[0].size(), boxes.size());
+  destroyCullBatch(context_->allocator, context_->device.device, batch);
+}
+
+TEST_F(GpuCullTest, BinsGiveEachBinItsStretchOfTheOutput) {
+  // Objects sorted by bin, a few bins empty; over several views (the per-bin counts must start
+  // from zero each frame), every bin's command covers exactly its visible objects.
+  const std::vector<Box> boxes = randomBoxes(2000, 5);
+  constexpr uint32_t kBins = 11;
+  std::vector<uint32_t> bins(boxes.size());
+  std::mt19937 random(3);
+  for (uint32_t& b : bins) b = random() % kBins;
+  for (uint32_t& b : bins) if (b == 4 || b == 9) b = 0;
+  std::sort(bins.begin(), bins.end());
+  CullBatch batch = makeBatch(boxes, 1, {1e30f, 1e30f}, bins, kBins);
+  for (const Camera& camera : testCameras()) {
+    FrameOptions options;
+    options.width = 320;
+    options.height = 200;
+    const glm::mat4 view_proj = makeFrameUniforms(camera, options).view_proj;
+    gpu::CullState state{};
+    const std::vector<uint32_t> drawn = cull(batch, cullView(view_proj, camera.position), &state)[0];
+    uint32_t first = 0;
+    for (uint32_t b = 0; b < kBins; ++b) {
+      const uint32_t* command = state.bin_commands + b * 5;
+      const uint32_t expected =
+          static_cast<uint32_t>(std::count_if(drawn.begin(), drawn.end(), [&](uint32_t i) { return bins[i] == b; }));
+      EXPECT_EQ(command[0], 7u) << "the template's vertex count";
+      EXPECT_EQ(command[1], expected) << "bin " << b;
+      EXPECT_EQ(command[3], first) << "bin " << b << " starts after the bins before it";
+      for (uint32_t k = command[3]; k < command[3] + command[1] && k < drawn.size(); ++k)
+        EXPECT_EQ(bins[drawn[k]], b);
+      EXPECT_EQ(state.bin_counts[b], 0u) << "cleared for the next frame";
+      first += command[1];
+    }
+    EXPECT_EQ(first, drawn.size());
+  }
   destroyCullBatch(context_->allocator, context_->device.device, batch);
 }
 
