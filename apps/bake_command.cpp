@@ -13,6 +13,7 @@
 #include "apps/data_paths.hpp"
 #include "apps/session.hpp"
 #include "apps/tile_manifest.hpp"
+#include "city/shop_lights.hpp"
 #include "city/tile_file.hpp"
 
 namespace polis {
@@ -115,6 +116,14 @@ bool parseShard(const std::string& text, uint32_t& shard, uint32_t& count) {
   return true;
 }
 
+TileFilter shardTileFilter(uint32_t shard, uint32_t count) {
+  TileFilter filter;
+  if (count <= 1) return filter;
+  filter.make_tile = [=](glm::ivec2 tile) { return shardOfTile(tile, count) == shard; };
+  if (shard == 0) filter.also_build = mayHaveShopFronts;
+  return filter;
+}
+
 bool BakeCommand::parsed() const { return cmd && cmd->parsed(); }
 
 void addBakeCommand(CLI::App& app, BakeCommand& c) {
@@ -166,15 +175,21 @@ int BakeCommand::run() const {
     return kExitOk;
   }
 
-  // The final pieces, as the renderer would hold them after the tiled load.
+  // The final pieces, as the renderer would hold them after the tiled load. A shard makes only
+  // its own tiles; shard 0 also meshes the other tiles' shop buildings, since the base file's
+  // shop lights come from every shop wall of the city. Shards other than 0 write no base and
+  // so skip the city-wide content (ground, trees, furniture).
   std::map<uint64_t, CityMesh> pieces;
-  const CityTileSinks sinks{[&](uint64_t key, const CityMesh& mesh) {
-                              if (mesh.vertices.empty() && mesh.facades.empty()) pieces.erase(key);
-                              else pieces[key] = mesh;
-                            },
-                            [&](uint64_t key) { pieces.erase(key); }};
+  CityTileSinks sinks{[&](uint64_t key, const CityMesh& mesh) {
+                        if (mesh.vertices.empty() && mesh.facades.empty()) pieces.erase(key);
+                        else pieces[key] = mesh;
+                      },
+                      [&](uint64_t key) { pieces.erase(key); }};
+  sinks.filter = shardTileFilter(shard, shard_count);
+  SourceArgs load = source;
+  if (shard != 0) load.buildings_only = true;
   int exit_code = kExitOk;
-  auto session = openSession(source, exit_code, {}, sinks);
+  auto session = openSession(load, exit_code, {}, sinks);
   if (!session) return exit_code;
   manifest.origin_lat_deg = session->city.import.origin.lat_deg;
   manifest.origin_lon_deg = session->city.import.origin.lon_deg;
@@ -192,9 +207,13 @@ int BakeCommand::run() const {
     std::fprintf(stderr, "error: cannot create %s: %s\n", (dir / "tiles").string().c_str(), ec.message().c_str());
     return kExitUnusable;
   }
+  // The whole city's: this shard's tiles from their meshes, the others' from the probe of
+  // their buildings (city/building_bounds.hpp), which gives the same numbers.
+  const SkippedTiles& others = session->city.streaming.skipped;
   manifest.bounds_min = glm::vec3(std::numeric_limits<float>::max());
   manifest.bounds_max = glm::vec3(-std::numeric_limits<float>::max());
-  manifest.total_tiles = tiles.size();
+  if (others.any_bounds) manifest.bounds_min = others.bounds_min, manifest.bounds_max = others.bounds_max;
+  manifest.total_tiles = tiles.size() + others.with_geometry.size();
   uint64_t written_bytes = 0;
   for (const auto& [index, content] : tiles) {
     ManifestTile entry;
@@ -211,7 +230,6 @@ int BakeCommand::run() const {
     }
     manifest.bounds_min = glm::min(manifest.bounds_min, entry.bounds_min);
     manifest.bounds_max = glm::max(manifest.bounds_max, entry.bounds_max);
-    if (shardOfTile(content.tile, shard_count) != shard) continue;
     entry.pieces = static_cast<uint32_t>(content.pieces.size());
     entry.file = "tiles/" + std::to_string(content.tile.x) + "_" + std::to_string(content.tile.y) + ".ptile";
     const std::vector<uint8_t> bytes = encodeTileFile(content);
@@ -249,11 +267,13 @@ int BakeCommand::run() const {
   }
   if (!quiet) {
     if (session->diagnostics.count()) session->diagnostics.print(stderr);
-    std::printf("baked %zu of %zu tiles (shard %u/%u) and %s into %s: %.1f MiB in %.1f s\n",
-                manifest.tiles.size(), tiles.size(), shard, shard_count,
+    std::printf("baked %zu of %zu tiles (shard %u/%u) and %s into %s: %.1f MiB in %.1f s; "
+                "%zu buildings meshed, %zu more for the city's bounds\n",
+                manifest.tiles.size(), manifest.total_tiles, shard, shard_count,
                 shard == 0 ? "the base" : "no base", dir.string().c_str(),
                 static_cast<double>(written_bytes) / (1 << 20),
-                std::chrono::duration<double>(Clock::now() - start).count());
+                std::chrono::duration<double>(Clock::now() - start).count(),
+                session->city.streaming.fixup.buildings_meshed, others.buildings_probed);
   }
   return strict && session->diagnostics.count() ? kExitWarnings : kExitOk;
 }

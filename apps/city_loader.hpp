@@ -54,6 +54,7 @@ struct StreamTimings {
   double all_done_s = -1;  // fix-ups done, every tile final
   std::size_t batches = 0;  // tile pieces generated while the file was read
   TileFixUpStats fixup;
+  SkippedTiles skipped;  // what the tiles outside options.tile_filter would hold
   std::vector<TileStreamEvent> events;  // in the order they happened
 };
 
@@ -108,6 +109,7 @@ struct CityOptions {
   std::size_t tile_flush_buildings = kDefaultTileFlushBuildings;
   TiledCity::PieceSink on_tile_piece;       // Renderer::setCityPiece
   TiledCity::PieceRemover on_tile_removed;  // Renderer::removeCityPiece
+  TileFilter tile_filter;  // tiled load only: the tiles made (city.mesh holds only those)
 };
 
 // The stages after the parse, shared by loadCity and the tiled load.

@@ -55,6 +55,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
   city_options.tile_size_m = args.tile_size_m;
   city_options.on_tile_piece = tiles.on_piece;
   city_options.on_tile_removed = tiles.on_removed;
+  city_options.tile_filter = tiles.filter;
   for (const auto& dem : session->scene.dem) {
     DataLookup dem_lookup = findDataFile(dem, scene_dir);
     // A missing DEM is not fatal: the mosaic reports it ("dem-missing") and the scene gets
@@ -71,7 +72,9 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
   }
   session->frame = std::make_unique<LocalFrame>(session->city.import.origin);
   buildCityLights(session->city, session->osm_file.filename().string(), session->diagnostics);
-  if (session->city.mesh.buildings.empty()) {
+  // A filtered load counts the unmade tiles' buildings too: a shard without tiles of its own
+  // is still a shard of a city that has some.
+  if (session->city.mesh.buildings.empty() && session->city.streaming.skipped.with_geometry.empty()) {
     session->diagnostics.print(stderr);
     std::fprintf(stderr, "error: %s: no building could be built; nothing to render\n",
                  session->osm_file.string().c_str());

@@ -25,9 +25,12 @@ struct Session {
 // `on_building_chunk`, when set, receives the buildings in pieces while they are generated.
 // `tiles`, when its on_piece is set and args.tile_size_m > 0, receives the city tile by tile
 // while the file is still read (tile_streamer.hpp), and on_building_chunk nothing.
+// `filter` limits the tiles made (a bake's shard); the session's city.mesh then holds only
+// theirs and the also_build buildings.
 struct CityTileSinks {
   TiledCity::PieceSink on_piece;
   TiledCity::PieceRemover on_removed;
+  TileFilter filter;
 };
 std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
                                      const CityChunkSink& on_building_chunk = {},

@@ -164,7 +164,7 @@ LoadedCity loadCityTiled(const std::filesystem::path& osm, std::optional<GeoPoin
     queue.push(std::move(done));
   });
 
-  TiledCity tiled({options.tile_size_m, options.infer_roofs, osm.filename().string()});
+  TiledCity tiled({options.tile_size_m, options.infer_roofs, osm.filename().string(), options.tile_filter});
   ProvisionalTerrain provisional;
   bool terrain_built = false;
   for (Message message = queue.pop(); !message.finished; message = queue.pop()) {
@@ -175,7 +175,10 @@ LoadedCity loadCityTiled(const std::filesystem::path& osm, std::optional<GeoPoin
     }
     for (TileBatch& batch : message.tiles) {
       const uint64_t key = tilePieceKey(batch.tile, batch.batch);
-      options.on_tile_piece(key, tiled.generate(std::move(batch), provisional.terrain.get()));
+      const bool made = tiled.makes(batch.tile);
+      const CityMesh& piece = tiled.generate(std::move(batch), provisional.terrain.get());
+      if (!made) continue;
+      options.on_tile_piece(key, piece);
       log.add(TileStreamEvent::Kind::TileUploaded, key);
     }
   }
@@ -199,6 +202,7 @@ LoadedCity loadCityTiled(const std::filesystem::path& osm, std::optional<GeoPoin
       options.on_tile_removed ? options.on_tile_removed : [](uint64_t) {};
   const std::size_t batches = tiled.batchesGenerated();
   city.streaming.fixup = tiled.finish(city.import.buildings, bases, options.on_tile_piece, remove);
+  if (options.tile_filter.make_tile) city.streaming.skipped = tiled.skippedTiles();
   city.mesh = tiled.takeMesh(city.stats, diagnostics);
   log.add(TileStreamEvent::Kind::TilesFixed);
   city.buildings_seconds = secondsSince(buildings_start);

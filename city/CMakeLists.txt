@@ -28,6 +28,7 @@ add_library(polis_city STATIC
   lamp_schedule.cpp
   shop_lights.cpp
   tile_file.cpp
+  building_bounds.cpp
 )
 target_include_directories(polis_city PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_city PUBLIC polis_records polis_grammar PRIVATE CGAL::CGAL)

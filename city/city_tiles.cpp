@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 #include <limits>
 
+#include "city/building_bounds.hpp"
 #include "city/roof_inference.hpp"
 
 namespace polis {
@@ -110,13 +111,32 @@ void TiledCity::learnHeights(std::span<const HeightSample> samples,
   m_known_heights.insert(m_known_heights.end(), heights_m.begin(), heights_m.end());
 }
 
+bool TiledCity::makes(glm::ivec2 tile) const {
+  return !m_options.filter.make_tile || m_options.filter.make_tile(tile);
+}
+
 TiledCity::Batch TiledCity::build(const std::vector<BuildingRecord>& records,
-                                  std::span<const double> bases) const {
+                                  std::span<const double> bases) {
+  m_buildings_meshed += records.size();
   Batch batch;
   Diagnostics diagnostics;
   batch.mesh = buildCityOnBases(records, bases, m_options.source, diagnostics, &batch.stats);
   batch.warnings = diagnostics.all();
   return batch;
+}
+
+TiledCity::Batch TiledCity::buildTile(glm::ivec2 tile, const std::vector<BuildingRecord>& records,
+                                      std::span<const double> bases) {
+  if (makes(tile)) return build(records, bases);
+  std::vector<BuildingRecord> also;
+  std::vector<double> also_bases;
+  if (m_options.filter.also_build)
+    for (std::size_t i = 0; i < records.size(); ++i)
+      if (m_options.filter.also_build(records[i])) {
+        also.push_back(records[i]);
+        also_bases.push_back(bases[i]);
+      }
+  return also.empty() ? Batch{} : build(also, also_bases);
 }
 
 const CityMesh& TiledCity::generate(TileBatch input, const Terrain* terrain) {
@@ -134,7 +154,7 @@ const CityMesh& TiledCity::generate(TileBatch input, const Terrain* terrain) {
   const std::vector<double> bases = buildingBaseHeights(records, terrain);
 
   Tile& tile = m_tiles[cellKey(input.tile)];
-  tile.batches.push_back(build(records, bases));
+  tile.batches.push_back(buildTile(input.tile, records, bases));
   tile.bases.insert(tile.bases.end(), bases.begin(), bases.end());
   for (BuildingRecord& r : records) tile.records.push_back(std::move(r));
   ++m_batches_generated;
@@ -156,22 +176,27 @@ TileFixUpStats TiledCity::finish(const std::vector<BuildingRecord>& records,
       continue;
     }
     const glm::ivec2 tile(it->first.first, it->first.second);
-    for (uint32_t b = 0; b < it->second.batches.size(); ++b) remove(tilePieceKey(tile, b));
-    stats.pieces_removed += it->second.batches.size();
-    ++stats.removed;
+    if (makes(tile)) {
+      for (uint32_t b = 0; b < it->second.batches.size(); ++b) remove(tilePieceKey(tile, b));
+      stats.pieces_removed += it->second.batches.size();
+      ++stats.removed;
+    }
     it = m_tiles.erase(it);
   }
   for (const auto& [key, indices] : final_tiles) {
-    ++stats.tiles;
+    const glm::ivec2 coords(key.first, key.second);
+    const bool made = makes(coords);
+    ++(made ? stats.tiles : stats.skipped);
     Tile& tile = m_tiles[key];
     bool same = tile.records.size() == indices.size();
     for (std::size_t k = 0; same && k < indices.size(); ++k)
       same = tile.bases[k] == bases[indices[k]] && tile.records[k] == records[indices[k]];
     if (same) continue;
-    ++stats.regenerated;
-    const glm::ivec2 coords(key.first, key.second);
-    for (uint32_t b = 1; b < tile.batches.size(); ++b) remove(tilePieceKey(coords, b));
-    stats.pieces_removed += tile.batches.empty() ? 0 : tile.batches.size() - 1;
+    if (made) {
+      ++stats.regenerated;
+      for (uint32_t b = 1; b < tile.batches.size(); ++b) remove(tilePieceKey(coords, b));
+      stats.pieces_removed += tile.batches.empty() ? 0 : tile.batches.size() - 1;
+    }
     tile.records.clear();
     tile.bases.clear();
     for (std::size_t i : indices) {
@@ -179,10 +204,44 @@ TileFixUpStats TiledCity::finish(const std::vector<BuildingRecord>& records,
       tile.bases.push_back(bases[i]);
     }
     tile.batches.clear();
-    tile.batches.push_back(build(tile.records, tile.bases));
-    set(tilePieceKey(coords, 0), tile.batches.back().mesh);
+    tile.batches.push_back(buildTile(coords, tile.records, tile.bases));
+    if (made) set(tilePieceKey(coords, 0), tile.batches.back().mesh);
   }
+  stats.buildings_meshed = m_buildings_meshed;
   return stats;
+}
+
+SkippedTiles TiledCity::skippedTiles() const {
+  SkippedTiles out;
+  std::vector<const BuildingRecord*> records;
+  std::vector<double> bases;
+  std::vector<std::pair<glm::ivec2, std::size_t>> tiles;  // tile, its first record
+  for (const auto& [key, tile] : m_tiles) {
+    const glm::ivec2 coords(key.first, key.second);
+    if (makes(coords) || tile.records.empty()) continue;
+    tiles.emplace_back(coords, records.size());
+    for (std::size_t i = 0; i < tile.records.size(); ++i) {
+      records.push_back(&tile.records[i]);
+      bases.push_back(tile.bases[i]);
+    }
+  }
+  BuildingBoundsProbe probe(records, bases);
+  for (std::size_t t = 0; t < tiles.size(); ++t) {
+    const std::size_t end = t + 1 < tiles.size() ? tiles[t + 1].second : records.size();
+    // Usually the tile's first building already has geometry.
+    for (std::size_t i = tiles[t].second; i < end; ++i)
+      if (probe.hasGeometry(i)) {
+        out.with_geometry.push_back(tiles[t].first);
+        break;
+      }
+  }
+  if (const auto bounds = probe.bounds()) {
+    out.any_bounds = true;
+    out.bounds_min = bounds->min;
+    out.bounds_max = bounds->max;
+  }
+  out.buildings_probed = probe.meshed();
+  return out;
 }
 
 CityMesh TiledCity::takeMesh(CityBuildStats& stats, Diagnostics& diagnostics) {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 
 #include "city/city_builder.hpp"
 #include "city/height_estimator.hpp"
@@ -54,17 +55,37 @@ class TileBucketer {
   std::map<std::pair<int, int>, uint32_t> m_next_batch;
 };
 
+// Which tiles are made (a bake's shard makes its own). The others' records are processed as if
+// made (heights, roofs, bases, fix-up checks), only not meshed: a made tile is the same bytes
+// whatever the filter.
+struct TileFilter {
+  std::function<bool(glm::ivec2 tile)> make_tile;  // empty: every tile
+  // Buildings of the other tiles meshed anyway, into takeMesh's city mesh only, never handed
+  // over as pieces (the shop lights need every shop's walls).
+  std::function<bool(const BuildingRecord&)> also_build;
+};
+
 struct TiledCityOptions {
   double tile_size_m = kDefaultTileSizeM;
   bool infer_roofs = true;
   std::string source;  // file name in warnings
+  TileFilter filter;
+};
+
+struct SkippedTiles {  // the tiles a filter left unmade, as if made
+  std::vector<glm::ivec2> with_geometry;  // would have held a non-empty piece, key order
+  bool any_bounds = false;
+  glm::vec3 bounds_min{0}, bounds_max{0};  // of those pieces' meshes, exact
+  std::size_t buildings_probed = 0;        // meshed to find them (city/building_bounds.hpp)
 };
 
 struct TileFixUpStats {
-  std::size_t tiles = 0;        // tiles with buildings at the end
+  std::size_t tiles = 0;        // made tiles with buildings at the end
   std::size_t regenerated = 0;  // tiles whose records or bases changed after the parse
   std::size_t removed = 0;      // tiles left without buildings (their outlines were dropped)
   std::size_t pieces_removed = 0;
+  std::size_t skipped = 0;  // tiles outside the filter (neither made nor regenerated)
+  std::size_t buildings_meshed = 0;  // by the mesh builder, provisional and fix-ups together
 };
 
 // Consumer side; one thread.
@@ -79,13 +100,15 @@ class TiledCity {
   void learnHeights(std::span<const HeightSample> samples, std::span<const double> heights_m);
   // Generates a batch with provisional heights (tags, else neighbours known so far, else the
   // type's default), roofs inferred within the batch and bases on `terrain` (may be null).
-  // Returns the piece for tilePieceKey(batch.tile, batch.batch), valid until the next call.
+  // Returns the piece for tilePieceKey(batch.tile, batch.batch), valid until the next call;
+  // for a tile the filter does not make, only the also_build buildings (not a piece).
   const CityMesh& generate(TileBatch batch, const Terrain* terrain);
 
   // The file is read: `records` are the final buildings with heights and roofs filled as
   // loadCity fills them, `bases` their bases on the final terrain. Regenerates the tiles
   // whose records or bases differ from the provisional ones (replacing their pieces through
   // `set`, removing surplus batches through `remove`); tiles that match keep their pieces.
+  // Tiles the filter does not make never reach `set` or `remove`.
   TileFixUpStats finish(const std::vector<BuildingRecord>& records, std::span<const double> bases,
                         const PieceSink& set, const PieceRemover& remove);
 
@@ -93,6 +116,9 @@ class TiledCity {
   // sums the tiles' stats and appends their warnings. Empties this object.
   CityMesh takeMesh(CityBuildStats& stats, Diagnostics& diagnostics);
 
+  SkippedTiles skippedTiles() const;  // between finish and takeMesh
+
+  bool makes(glm::ivec2 tile) const;
   std::size_t batchesGenerated() const { return m_batches_generated; }
 
  private:
@@ -106,7 +132,10 @@ class TiledCity {
     std::vector<double> bases;
     std::vector<Batch> batches;
   };
-  Batch build(const std::vector<BuildingRecord>& records, std::span<const double> bases) const;
+  Batch build(const std::vector<BuildingRecord>& records, std::span<const double> bases);
+  // build() of a tile's records, or of its also_build ones when the filter leaves it unmade.
+  Batch buildTile(glm::ivec2 tile, const std::vector<BuildingRecord>& records,
+                  std::span<const double> bases);
 
   TiledCityOptions m_options;
   std::map<std::pair<int, int>, Tile> m_tiles;
@@ -115,6 +144,7 @@ class TiledCity {
   std::unique_ptr<HeightEstimator> m_estimator;
   std::size_t m_estimator_size = 0;  // known samples when the estimator was built
   std::size_t m_batches_generated = 0;
+  std::size_t m_buildings_meshed = 0;
 };
 
 }  // namespace polis

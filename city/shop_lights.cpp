@@ -43,6 +43,10 @@ uint64_t recordKey(OsmType type, int64_t id) {
 
 }  // namespace
 
+bool mayHaveShopFronts(const BuildingRecord& record) {
+  return record.shop_kind != 0 || !record.shops.empty();
+}
+
 void addShopLights(const CityMesh& mesh, const std::vector<BuildingRecord>& buildings,
                    const std::string& file_label, LightSet& set, Diagnostics& diagnostics,
                    ShopLightStats* stats) {

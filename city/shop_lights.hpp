@@ -24,6 +24,11 @@ struct ShopLightStats {
   std::size_t bad_hours = 0;     // opening_hours not understood: defaultShopHours(), warned
 };
 
+// Whether addShopLights can find walls of this building: only buildings with shops or a shop
+// kind get shop walls (placeEntrancesAndShops), so a partial city mesh that holds at least these
+// buildings gives the same shop lights as the whole city's.
+bool mayHaveShopFronts(const BuildingRecord& record);
+
 // Appends the lights to `set` (and their schedules to set.hours). `buildings` are the records
 // the mesh was built from (matched by OSM type and id); a wall's shop is the nearest of its
 // building's ShopRecords of the wall's kind. Unreadable opening_hours warn "bad-opening-hours"

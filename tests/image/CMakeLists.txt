@@ -73,7 +73,7 @@ gtest_discover_tests(test_image_cull PROPERTIES LABELS "image" DISCOVERY_TIMEOUT
 
 # Baked tiles: bake -> load is lossless, the image from tiles equals the direct render, damaged
 # tile files are named and left out.
-add_executable(test_image_tile_bake tile_bake_test.cpp)
+add_executable(test_image_tile_bake tile_bake_test.cpp tile_shard_test.cpp)
 target_link_libraries(test_image_tile_bake PRIVATE polis_app GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_image_tile_bake PRIVATE
   POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
