@@ -72,7 +72,8 @@ nlohmann::json toJson(const ModeResult& r) {
     j["culling"][c.name] = {{"drawn", c.drawn},
                             {"total", c.total},
                             {"by_level", {c.drawn_per_level[0], c.drawn_per_level[1],
-                                          c.drawn_per_level[2]}}};
+                                          c.drawn_per_level[2]}},
+                            {"triangles", c.indices_drawn / 3}};
   j["shading_per_covered_pixel"] =
       r.covered_pixels ? static_cast<double>(r.color_shaded) / r.covered_pixels : 0.0;
   return j;

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "apps/environment_args.hpp"
 #include "engine/shadow_options.hpp"
@@ -49,6 +50,7 @@ struct RenderArgs {
   bool cull = false;     // --cull: accepted for older scripts, culling is the default
   bool no_cull = false;  // everything drawn, no culling or LOD (FrameOptions::cull = false)
   bool no_lod = false;   // culling on, every instance at full detail (FrameOptions::lod)
+  std::vector<float> building_lod_m{600, 1500};  // FrameOptions::building_lod_distances_m
   bool flat_facades = false;  // walls in their colour, no grammar (the facade baseline)
   bool night = false;         // after dark: no sun, lit windows and shop fronts
   double hour = 21.5;         // local time of day for the lit-window share (with night)

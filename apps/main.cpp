@@ -83,7 +83,13 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("--no-cull", render.no_cull,
                        "Draw everything, without GPU culling and LOD (for comparison)")
       ->excludes("--cull");
-  render_cmd->add_flag("--no-lod", render.no_lod, "Cull, but draw trees and furniture at full detail");
+  render_cmd->add_flag("--no-lod", render.no_lod,
+                       "Cull, but draw trees, furniture and buildings at full detail");
+  render_cmd->add_option("--building-lod", render.building_lod_m,
+                         "Distances (m) from which buildings draw simplified roofs: NEAR FAR")
+      ->expected(2)
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   render_cmd->add_flag("--night", render.night,
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
   render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")

@@ -28,9 +28,13 @@ void printTimings(const FrameResult& frame) {
   for (const auto& t : frame.timings) std::fprintf(stderr, "  %s %.3f", t.name.c_str(), t.ms);
   std::fprintf(stderr, "\n");
   std::fprintf(stderr, "lights: %u on\n", frame.lights_on);
-  for (const auto& c : frame.culling)
-    std::fprintf(stderr, "culling: %s drawn %u of %u (by level %u/%u/%u)\n", c.name.c_str(),
+  for (const auto& c : frame.culling) {
+    std::fprintf(stderr, "culling: %s drawn %u of %u (by level %u/%u/%u)", c.name.c_str(),
                  c.drawn, c.total, c.drawn_per_level[0], c.drawn_per_level[1], c.drawn_per_level[2]);
+    if (c.indices_drawn > 0)
+      std::fprintf(stderr, ", %llu triangles", static_cast<unsigned long long>(c.indices_drawn / 3));
+    std::fprintf(stderr, "\n");
+  }
 }
 
 bool writeTimingsJson(const std::string& file, const FrameResult& frame, const std::string& view,
@@ -98,6 +102,8 @@ int runRender(const RenderArgs& args) {
   options.prepass = !args.no_prepass;
   options.cull = !args.no_cull;
   options.lod = !args.no_lod;
+  options.building_lod_distances_m[0] = args.building_lod_m.at(0);
+  options.building_lod_distances_m[1] = args.building_lod_m.at(1);
   options.night = args.night ? 1.0f : 0.0f;
   options.local_hour = static_cast<float>(args.hour);
   options.weekday = args.weekday;

@@ -33,6 +33,7 @@ add_library(polis_engine STATIC
   frustum.cpp
   gpu_cull.cpp
   mesh_lod.cpp
+  range_lod.cpp
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
   modules/facade_module.cpp

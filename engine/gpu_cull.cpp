@@ -1,6 +1,7 @@
 #include "engine/gpu_cull.hpp"
 
 #include <algorithm>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -18,7 +19,8 @@ namespace polis {
 namespace {
 
 static_assert(sizeof(gpu::CullObject) == 32);
-static_assert(sizeof(gpu::CullState) == 96);
+static_assert(sizeof(gpu::CullState) == 112);
+static_assert(offsetof(gpu::CullState, drawn_indices) == 96);
 static_assert(sizeof(gpu::CullParams) == 128);
 constexpr uint32_t kBindings = 5;
 
@@ -75,8 +77,10 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
                  "createCullBatch: payload_words must be in [1, kCullMaxPayloadWords]");
   ENGINE_REQUIRE(desc.levels >= 1 && desc.levels <= gpu::kCullMaxLods,
                  "createCullBatch: levels must be in [1, kCullMaxLods]");
-  ENGINE_REQUIRE(desc.source || desc.payloads.size() == desc.objects.size() * desc.payload_words,
-                 "createCullBatch: payloads must hold payload_words per object");
+  const bool commands = desc.mode == gpu::kCullModeCommands;
+  const std::size_t per_object = desc.payload_words * (commands ? desc.levels : 1);
+  ENGINE_REQUIRE(desc.source || desc.payloads.size() == desc.objects.size() * per_object,
+                 "createCullBatch: payloads must hold payload_words per object (and level: commands)");
   ENGINE_REQUIRE(desc.command_templates.size() <= gpu::kCullMaxLods * 5,
                  "createCullBatch: at most five command words per level");
   CullBatch b;
@@ -96,7 +100,7 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
     stageBufferUpload(staging, b.payloads.buffer, 0, desc.payloads.data(), desc.payloads.size_bytes());
     b.source = b.payloads.buffer;
   }
-  b.output = storage(a, b.levelOffset(b.levels), desc.output_usage);
+  b.output = storage(a, b.levelOffset(commands ? 1 : b.levels), desc.output_usage);
   b.state = storage(a, sizeof(gpu::CullState),
                     VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
   gpu::CullState initial{};
@@ -104,8 +108,8 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
   stageBufferUpload(staging, b.state.buffer, 0, &initial, sizeof(initial));
   const uint32_t group_count = (b.object_count + gpu::kCullGroupSize - 1) / gpu::kCullGroupSize;
   b.groups = storage(a, VkDeviceSize(group_count) * 16, 0);
-  b.readback = createBuffer(a, 16, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
-  std::memset(b.readback.data, 0, 16);
+  b.readback = createBuffer(a, 32, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  std::memset(b.readback.data, 0, 32);
 
   VkDevice device = gpu.device.device;
   const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
@@ -164,8 +168,9 @@ void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
     for (const CullBatch* b : batches) {
       if (b->object_count == 0) continue;
       constexpr float kFar = std::numeric_limits<float>::max();
-      params.lod = view.lod ? glm::vec4(b->lod_distances_m[0], b->lod_distances_m[1], 0, 0)
-                            : glm::vec4(kFar, kFar, 0, 0);
+      const bool given = view.lod_distances_m[0] > 0 && view.lod_distances_m[1] > 0;
+      const std::array<float, 2> lod = given ? view.lod_distances_m : b->lod_distances_m;
+      params.lod = view.lod ? glm::vec4(lod[0], lod[1], 0, 0) : glm::vec4(kFar, kFar, 0, 0);
       params.params = glm::uvec4(b->object_count, b->payload_words, b->levels | (b->mode << 8), phase);
       vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_COMPUTE, pipeline.layout, 0, 1,
                               &b->set, 0, nullptr);
@@ -186,8 +191,8 @@ void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
   for (const CullBatch* b : batches) {
     if (b->object_count == 0) continue;
-    const VkBufferCopy counts{0, 0, 16};
-    vkCmdCopyBuffer(command_buffer, b->state.buffer, b->readback.buffer, 1, &counts);
+    const VkBufferCopy counts[2] = {{0, 0, 16}, {offsetof(gpu::CullState, drawn_indices), 16, 4}};
+    vkCmdCopyBuffer(command_buffer, b->state.buffer, b->readback.buffer, 2, counts);
   }
   // The host reads the copies once the frame's fence signalled. Vertex input is in the
   // destination too although no draw reads `readback`: synchronization validation (layers
@@ -207,6 +212,13 @@ glm::uvec4 readCullCounts(const CullBatch& batch) {
   glm::uvec4 counts;
   std::memcpy(&counts, batch.readback.data, 16);
   return counts;
+}
+
+uint32_t readCullDrawnIndices(const CullBatch& batch) {
+  if (batch.object_count == 0 || batch.mode != gpu::kCullModeCommands) return 0;
+  uint32_t indices;
+  std::memcpy(&indices, static_cast<const uint8_t*>(batch.readback.data) + 16, 4);
+  return indices;
 }
 
 }  // namespace polis

@@ -48,6 +48,9 @@ struct CullBatchDesc {
   std::span<const uint32_t> command_templates;
   // Payloads: `source`, a storage buffer the caller keeps alive as long as the batch holds
   // object i at i * payload_words words, or else `payloads`, uploaded into the batch.
+  // kCullModeCommands holds one command per level and object: level l of object i at
+  // (i * levels + l) * payload_words; the output is one list of the chosen levels' commands
+  // in the objects' order, its draw count readCullCounts().x.
   VkBuffer source = VK_NULL_HANDLE;
   std::span<const uint32_t> payloads;
   VkBufferUsageFlags output_usage = VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;  // or VERTEX_BUFFER_BIT
@@ -62,7 +65,8 @@ struct CullBatch {
   VkDescriptorPool pool = VK_NULL_HANDLE;
   VkDescriptorSet set = VK_NULL_HANDLE;
 
-  // Where level `level`'s compacted payloads start in `output`, in bytes.
+  // Where level `level`'s compacted payloads start in `output`, in bytes (kCullModeInstances;
+  // commands are one list at 0).
   VkDeviceSize levelOffset(uint32_t level) const {
     return VkDeviceSize(level) * object_count * payload_words * 4;
   }
@@ -82,6 +86,8 @@ struct CullView {
   glm::vec3 eye{0};
   bool frustum = true;  // false: keep every object (levels still by distance)
   bool lod = true;      // false: every object at level 0
+  // Set (both > 0): the switch distances for every batch, in place of each batch's own.
+  std::array<float, 2> lod_distances_m{0, 0};
 };
 CullView cullView(const glm::mat4& view_proj, const glm::dvec3& eye);
 
@@ -98,7 +104,11 @@ CullView cullView(const glm::mat4& view_proj, const glm::dvec3& eye);
 void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
                 std::span<const CullBatch* const> batches, const CullView& view);
 
-// Objects drawn per level by the last recorded frame, once it finished.
+// Objects drawn per level by the last recorded frame, once it finished. kCullModeCommands: x
+// every object drawn, y and z those of them drawn at levels 1 and 2.
 glm::uvec4 readCullCounts(const CullBatch& batch);
+// kCullModeCommands: the indices the last recorded frame's drawn commands draw, once it
+// finished (0 for instances).
+uint32_t readCullDrawnIndices(const CullBatch& batch);
 
 }  // namespace polis

@@ -59,7 +59,9 @@ class VulkanRenderer final : public Renderer {
   }
 
   void beginCity() override {
-    auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag", "buildings");
+    // Roofs and floors simplified for distance (levels 1 and 2); walls are facades.
+    auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag",
+                                         "buildings", {}, {}, 3);
     buildings_ = module.get();
     frame_->replaceModule("buildings", std::move(module));
     auto facades = createFacadeModule(frame_->gpuContext());

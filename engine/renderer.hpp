@@ -51,9 +51,13 @@ struct FrameOptions {
   // drawn, at full detail, with no compute pass; FrameResult::culling then reports everything
   // drawn.
   bool cull = true;
-  // With cull: instanced meshes switch to their simplified levels by distance
-  // (InstancedMesh::lod_distances_m). false: level 0 everywhere (culling alone, for tests).
+  // With cull: instanced meshes and buildings switch to their simplified levels by distance
+  // (InstancedMesh::lod_distances_m, building_lod_distances_m). false: level 0 everywhere
+  // (culling alone, for tests).
   bool lod = true;
+  // Buildings (roofs and floors; walls are facades) draw their simplified levels 1 and 2
+  // (engine/range_lod.hpp, built at upload) beyond these distances, eye to a building's bounds.
+  float building_lod_distances_m[2] = {600, 1500};
   bool pipeline_statistics = false;  // fragment invocations per pass + shaded-fragment count
   // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
   // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
@@ -94,8 +98,10 @@ struct CullCount {
   std::string name;  // e.g. "terrain chunks"
   uint32_t drawn = 0;
   uint32_t total = 0;
-  // Drawn per distance level (instanced meshes; others draw everything at level 0).
+  // Drawn per distance level (instanced meshes and buildings; others draw everything at level 0).
   uint32_t drawn_per_level[3] = {0, 0, 0};
+  // Buildings: indices (3 per triangle) of what was drawn, at the levels drawn.
+  uint64_t indices_drawn = 0;
 };
 
 struct FrameResult {

@@ -5,6 +5,8 @@
 //   count    each workgroup counts its visible objects per distance level
 //   scan     one workgroup turns the group counts into output offsets and totals
 //   scatter  each workgroup ranks its visible objects and copies their payloads
+// Instances are compacted per level (one instanced draw per level); commands into one list
+// whatever their level, each object's command for its level (one count draw).
 // The count and scatter phases classify with the same code on the same inputs, so they agree.
 #extension GL_GOOGLE_include_directive : require
 
@@ -86,9 +88,14 @@ void scanPhase() {
   }
   if (t == kCullGroupSize - 1u) {
     uvec4 total = s_scan4[t];
-    state.counts = uvec4(total.xyz, 1u);
-    if (mode() == kCullModeInstances)
+    if (mode() == kCullModeInstances) {
+      state.counts = uvec4(total.xyz, 1u);
       for (uint l = 0u; l < kCullMaxLods; ++l) state.commands[l * 5u + 1u] = total[l];
+    } else {
+      // One list of commands: x, the draw count, is every object drawn.
+      state.counts = uvec4(total.x + total.y + total.z, total.y, total.z, 1u);
+      state.drawn_indices = 0u;  // the scatter phase sums them
+    }
   }
 }
 
@@ -106,10 +113,25 @@ void scatterPhase() {
     barrier();
   }
   if (level == kNotDrawn) return;
-  uint rank = ((s_scan[t] - mine) >> (level * kLevelBits)) & ((1u << kLevelBits) - 1u);
-  uint slot = groups[gl_WorkGroupID.x][level] + rank;
   uint stride = p.params.y;
-  uint from = i * stride, to = (level * p.params.x + slot) * stride;
+  uint before = s_scan[t] - mine;
+  uint from, to;
+  if (mode() == kCullModeInstances) {
+    uint rank = (before >> (level * kLevelBits)) & ((1u << kLevelBits) - 1u);
+    uint slot = groups[gl_WorkGroupID.x][level] + rank;
+    from = i * stride;
+    to = (level * p.params.x + slot) * stride;
+  } else {
+    // Commands of every level in one list, in the objects' order: the rank counts the visible
+    // objects before this one at any level; the source holds one command per level.
+    uint mask = (1u << kLevelBits) - 1u;
+    uint rank = (before & mask) + ((before >> kLevelBits) & mask) + (before >> (2u * kLevelBits));
+    uvec4 offsets = groups[gl_WorkGroupID.x];
+    uint slot = offsets.x + offsets.y + offsets.z + rank;
+    from = (i * levelCount() + level) * stride;
+    to = slot * stride;
+    atomicAdd(state.drawn_indices, source[from]);
+  }
   for (uint w = 0u; w < stride; ++w) output_words[to + w] = source[from + w];
 }
 

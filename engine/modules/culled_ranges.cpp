@@ -31,12 +31,14 @@ std::vector<MeshRange> coverIndexRanges(std::span<const MeshRange> ranges, uint3
 CullBatch createRangeCullBatch(GpuContext& gpu, const CullPipeline& pipeline,
                                std::span<const CityVertex> vertices,
                                std::span<const uint32_t> indices, std::span<const MeshRange> ranges,
-                               float margin_m) {
+                               float margin_m, const RangeLevels& levels) {
+  const bool leveled = levels.levels > 1 && levels.ranges.size() == ranges.size() * levels.levels;
   std::vector<gpu::CullObject> objects;
   std::vector<uint32_t> commands;
   objects.reserve(ranges.size());
-  commands.reserve(ranges.size() * 5);
-  for (const MeshRange& r : ranges) {
+  commands.reserve(ranges.size() * 5 * (leveled ? levels.levels : 1));
+  for (std::size_t k = 0; k < ranges.size(); ++k) {
+    const MeshRange& r = ranges[k];
     glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
     for (uint32_t i = r.first_index; i < r.first_index + r.index_count; ++i) {
       if (indices[i] >= vertices.size()) continue;  // the rasteriser would skip it too
@@ -46,11 +48,22 @@ CullBatch createRangeCullBatch(GpuContext& gpu, const CullPipeline& pipeline,
     // A range with no valid vertex keeps inverted bounds: never drawn, as it draws nothing.
     if (lo.x <= hi.x) lo -= glm::vec3(margin_m), hi += glm::vec3(margin_m);
     objects.push_back({glm::vec4(lo, 0), glm::vec4(hi, 0)});
-    commands.insert(commands.end(), {r.index_count, 1u, r.first_index, 0u, 0u});
+    if (!leveled) {
+      commands.insert(commands.end(), {r.index_count, 1u, r.first_index, 0u, 0u});
+      continue;
+    }
+    for (uint32_t l = 0; l < levels.levels; ++l) {
+      const MeshLodLevel& level = levels.ranges[k * levels.levels + l];
+      commands.insert(commands.end(), {level.index_count, 1u, level.first_index, 0u, 0u});
+    }
   }
   CullBatchDesc desc;
   desc.objects = objects;
   desc.payload_words = 5;
+  if (leveled) {
+    desc.levels = levels.levels;
+    desc.lod_distances_m = levels.lod_distances_m;
+  }
   desc.mode = gpu::kCullModeCommands;
   desc.payloads = commands;
   desc.output_usage = VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT;

@@ -7,6 +7,7 @@
 #include "engine/device.hpp"
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/mesh_buffers.hpp"
+#include "engine/range_lod.hpp"
 #include "engine/staging.hpp"
 
 namespace polis {
@@ -26,8 +27,9 @@ struct Piece {
 class StaticMeshModuleImpl final : public StaticMeshModule {
  public:
   StaticMeshModuleImpl(GpuContext& gpu, const char* name, const char* fragment_shader,
-                       const char* cull_label)
+                       const char* cull_label, uint32_t lod_levels)
       : gpu_(gpu), name_(name), cull_label_(cull_label),
+        lod_levels_(std::clamp<uint32_t>(lod_levels, 1, gpu::kCullMaxLods)),
         pipelines_(createCityVertexPipelines(gpu, fragment_shader)) {
     if (cull_label_) cull_pipeline_ = createCullPipeline(gpu.device.device);
   }
@@ -81,8 +83,11 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     if (!culled_) return;
     std::vector<const CullBatch*> batches;
     for (const Piece& piece : pieces_) batches.push_back(&piece.cull);
-    recordCull(frame.command_buffer, cull_pipeline_, batches,
-               cullView(frame.uniforms.view_proj, frame.camera.position));
+    CullView view = cullView(frame.uniforms.view_proj, frame.camera.position);
+    view.lod = frame.options.lod;
+    view.lod_distances_m = {frame.options.building_lod_distances_m[0],
+                            frame.options.building_lod_distances_m[1]};
+    recordCull(frame.command_buffer, cull_pipeline_, batches, view);
   }
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
@@ -92,22 +97,38 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     CullCount count{cull_label_};
     for (const Piece& piece : pieces_) {
       count.total += piece.cull.object_count;
-      count.drawn += culled_ ? readCullCounts(piece.cull).x : piece.cull.object_count;
+      // x: every range drawn, y and z: of them at levels 1 and 2.
+      const glm::uvec4 drawn = culled_ ? readCullCounts(piece.cull)
+                                       : glm::uvec4(piece.cull.object_count, 0, 0, 0);
+      count.drawn += drawn.x;
+      count.drawn_per_level[0] += drawn.x - drawn.y - drawn.z;
+      count.drawn_per_level[1] += drawn.y;
+      count.drawn_per_level[2] += drawn.z;
+      count.indices_drawn += culled_ ? readCullDrawnIndices(piece.cull) : piece.mesh.index_count;
     }
-    count.drawn_per_level[0] = count.drawn;
     counts.push_back(count);
   }
 
  private:
   Piece upload(std::optional<uint64_t> key, std::span<const CityVertex> vertices,
                std::span<const uint32_t> indices, std::span<const MeshRange> ranges) {
-    Piece piece{key, uploadMesh(gpu_, vertices, indices), {}, 0};
-    if (cull_label_) {
-      const std::vector<MeshRange> covered =
-          coverIndexRanges(ranges, static_cast<uint32_t>(indices.size()));
-      piece.cull =
-          createRangeCullBatch(gpu_, cull_pipeline_, vertices, indices, covered, kBoundsMarginM);
+    if (!cull_label_) {
+      Piece piece{key, uploadMesh(gpu_, vertices, indices), {}, 0};
+      piece.staged_value = stagingPendingValue(gpu_.staging);
+      return piece;
     }
+    const std::vector<MeshRange> covered =
+        coverIndexRanges(ranges, static_cast<uint32_t>(indices.size()));
+    // Distance levels only add indices after the piece's own (levels share its vertices);
+    // unculled frames draw indices [0, indices.size()) as before.
+    std::vector<MeshLodLevel> objects(covered.size());
+    for (std::size_t i = 0; i < covered.size(); ++i)
+      objects[i] = {covered[i].first_index, covered[i].index_count};
+    const RangeLods lods = buildRangeLods(vertices, indices, objects, lod_levels_);
+    Piece piece{key, uploadMesh(gpu_, vertices, lods.indices), {}, 0};
+    piece.mesh.index_count = static_cast<uint32_t>(indices.size());
+    piece.cull = createRangeCullBatch(gpu_, cull_pipeline_, vertices, lods.indices, covered,
+                                      kBoundsMarginM, {lods.ranges, lods.levels});
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
   }
@@ -157,6 +178,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   GpuContext& gpu_;
   const char* name_;
   const char* cull_label_;
+  uint32_t lod_levels_;  // per culled range, level 0 included
   bool culled_ = false;  // this frame draws the cull pass's output
   PassPipelines pipelines_;
   CullPipeline cull_pipeline_;
@@ -170,8 +192,10 @@ std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const 
                                                          const char* fragment_shader,
                                                          const char* cull_label,
                                                          std::span<const CityVertex> vertices,
-                                                         std::span<const uint32_t> indices) {
-  auto module = std::make_unique<StaticMeshModuleImpl>(gpu, name, fragment_shader, cull_label);
+                                                         std::span<const uint32_t> indices,
+                                                         uint32_t lod_levels) {
+  auto module =
+      std::make_unique<StaticMeshModuleImpl>(gpu, name, fragment_shader, cull_label, lod_levels);
   module->append(vertices, indices, {});
   return module;
 }

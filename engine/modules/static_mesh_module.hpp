@@ -38,11 +38,14 @@ class StaticMeshModule : public RenderModule {
 
 // `name`, `fragment_shader` and `cull_label` must be string literals (kept by pointer); a null
 // cull_label: no culling (the flat ground quad). gpu must outlive the module. An empty mesh
-// draws nothing.
+// draws nothing. With culling, lod_levels (1 to 3) > 1 gives each range simplified levels at
+// upload (engine/range_lod.hpp), drawn by distance (FrameOptions::building_lod_distances_m);
+// unculled frames and shadow maps draw level 0.
 std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
                                                          const char* fragment_shader,
                                                          const char* cull_label,
                                                          std::span<const CityVertex> vertices = {},
-                                                         std::span<const uint32_t> indices = {});
+                                                         std::span<const uint32_t> indices = {},
+                                                         uint32_t lod_levels = 1);
 
 }  // namespace polis

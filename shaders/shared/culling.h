@@ -12,9 +12,9 @@ POLIS_CONSTANT(uint, kCullGroupSize, 256)
 POLIS_CONSTANT(uint, kCullMaxLods, 3)
 // Payloads are copied word by word; the largest is a FacadeInstance.
 POLIS_CONSTANT(uint, kCullMaxPayloadWords, 20)
-// CullParams::mode: each object's payload is a VkDrawIndexedIndirectCommand drawn through the
-// count (buildings, terrain), or an instance whose level's template command gets the count as
-// its instanceCount (walls, trees).
+// CullParams::mode: each object's payload is a VkDrawIndexedIndirectCommand per level, the one
+// of its level drawn through the count (buildings, terrain), or an instance whose level's
+// template command gets the count as its instanceCount (walls, trees).
 POLIS_CONSTANT(uint, kCullModeCommands, 0)
 POLIS_CONSTANT(uint, kCullModeInstances, 1)
 POLIS_CONSTANT(uint, kCullPhaseCount, 0)
@@ -23,8 +23,10 @@ POLIS_CONSTANT(uint, kCullPhaseScatter, 2)
 
 // Bindings of the cull set (std430 storage buffers).
 POLIS_CONSTANT(uint, kCullObjectsBinding, 0)   // CullObject[object_count]
-POLIS_CONSTANT(uint, kCullSourceBinding, 1)    // payload words, object i at i * stride
-POLIS_CONSTANT(uint, kCullOutputBinding, 2)    // level l at l * object_count * stride
+// Payload words: object i at i * stride; commands: level l of object i at (i * levels + l) * stride.
+POLIS_CONSTANT(uint, kCullSourceBinding, 1)
+// Instances: level l at l * object_count * stride; commands: one list at 0.
+POLIS_CONSTANT(uint, kCullOutputBinding, 2)
 POLIS_CONSTANT(uint, kCullStateBinding, 3)     // CullState
 POLIS_CONSTANT(uint, kCullGroupsBinding, 4)    // uvec4 per workgroup: count, then offset per level
 
@@ -35,10 +37,13 @@ struct CullObject {
 };
 
 struct CullState {
-  uvec4 counts;        // xyz: objects drawn per level (x: the draw count of kCullModeCommands);
-                       // w: 1, the draw count of each level's command (kCullModeInstances)
+  uvec4 counts;        // kCullModeInstances: xyz, objects drawn per level; kCullModeCommands:
+                       // x, all objects drawn (the draw count), y and z, of them at levels 1
+                       // and 2; w: 1, the draw count of each level's command (instances)
   uint commands[20];   // kCullModeInstances: per level a 5-word command template; word 1 is
                        // the instance count the scan writes
+  uint drawn_indices;  // kCullModeCommands: the index counts of the drawn commands, summed
+  uint pad[3];
 };
 
 // Push constants (128 bytes, the guaranteed minimum).

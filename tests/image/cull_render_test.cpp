@@ -4,7 +4,12 @@
 // seen and keeps the draw order). Terrain chunks on a synthetic relief, trees' distance levels.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
+
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <gtest/gtest.h>
 
@@ -143,6 +148,86 @@ TEST(CullRender, TreesCulledAndDistantOnesSimplified) {
   ASSERT_TRUE(t);
   EXPECT_GT(t->drawn, 0u);
   EXPECT_EQ(t->drawn_per_level[2], t->drawn);
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
+}
+
+// Buildings' distance levels (engine/range_lod) on every roof shape: near, nothing changes;
+// from 2 km away, with a narrow lens so a pixel still spans about a metre, every building draws
+// level 2 with far fewer indices, and the image stays within a few pixels of full detail.
+TEST(CullRender, DistantBuildingsDrawSimplifiedRoofs) {
+  const SourceArgs source{.scene = scenePath("roof_gallery")};
+  int exit_code = 0;
+  auto session = openSession(source, exit_code);
+  ASSERT_TRUE(session) << "exit code " << exit_code;
+  auto view = resolveCamera(source, *session);
+  ASSERT_TRUE(view);
+  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*renderer, session->city);
+  const CityMesh& mesh = session->city.mesh;
+  FrameOptions options;
+  options.width = 160;
+  options.height = 120;
+  const FrameResult near_lod = renderer->render(*view, options);
+  options.lod = false;
+  const FrameResult near_full = renderer->render(*view, options);
+  EXPECT_EQ(differingPixels(near_lod, near_full), 0u) << "all buildings within 600 m";
+  const CullCount* b = find(near_lod, "buildings");
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->drawn_per_level[0], b->drawn);
+  EXPECT_EQ(b->indices_drawn, find(near_full, "buildings")->indices_drawn);
+
+  const glm::vec3 centre = 0.5f * (mesh.bounds_min + mesh.bounds_max);
+  const float extent = glm::length(glm::vec2(mesh.bounds_max - mesh.bounds_min));
+  Camera far;
+  far.heading_deg = 0;
+  far.pitch_deg = -38;
+  const double pitch = glm::radians(far.pitch_deg), distance = 2000;
+  far.position = glm::dvec3(centre) - distance * glm::dvec3(0, std::cos(pitch), std::sin(pitch));
+  far.fov_deg = glm::degrees(1.1 * extent / distance);
+  options.width = options.height = 256;
+  options.lod = true;
+  const FrameResult far_lod = renderer->render(far, options);
+  options.lod = false;
+  const FrameResult far_full = renderer->render(far, options);
+  const CullCount* simple = find(far_lod, "buildings");
+  const CullCount* full = find(far_full, "buildings");
+  ASSERT_TRUE(simple && full);
+  EXPECT_EQ(simple->drawn, full->drawn);
+  EXPECT_EQ(simple->drawn_per_level[2], simple->drawn) << "every building beyond 1500 m";
+  EXPECT_LT(simple->indices_drawn, full->indices_drawn * 0.6);
+  // Pixels of the buildings: their bounding boxes' screen rectangles (the ground covers the
+  // rest of the image).
+  const glm::mat4 view_proj = makeFrameUniforms(far, options).view_proj;
+  std::vector<bool> building_pixel(options.width * options.height, false);
+  for (const BuildingDraw& d : mesh.buildings) {
+    glm::vec2 lo(1e9f), hi(-1e9f);
+    for (int k = 0; k < 8; ++k) {
+      const glm::vec3 corner((k & 1 ? d.bounds_max : d.bounds_min).x,
+                             (k & 2 ? d.bounds_max : d.bounds_min).y,
+                             (k & 4 ? d.bounds_max : d.bounds_min).z);
+      const glm::vec4 clip = view_proj * glm::vec4(corner, 1);
+      const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+      lo = glm::min(lo, ndc), hi = glm::max(hi, ndc);
+    }
+    for (uint32_t y = 0; y < options.height; ++y)
+      for (uint32_t x = 0; x < options.width; ++x) {
+        const glm::vec2 ndc((x + 0.5f) / options.width * 2 - 1, (y + 0.5f) / options.height * 2 - 1);
+        if (glm::all(glm::greaterThanEqual(ndc, lo)) && glm::all(glm::lessThanEqual(ndc, hi)))
+          building_pixel[y * options.width + x] = true;
+      }
+  }
+  const auto buildings = static_cast<std::size_t>(std::count(building_pixel.begin(), building_pixel.end(), true));
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i + 3 < far_lod.rgba.size(); i += 4) {
+    int d = 0;
+    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(far_lod.rgba[i + c] - far_full.rgba[i + c]));
+    differing += d > 16;
+  }
+  EXPECT_GT(buildings, 2000u) << "the gallery fills part of the image";
+  EXPECT_LT(differing, buildings / 20) << "of " << buildings << " building pixels";
+  std::printf("far view: %llu -> %llu indices, %zu of %zu building pixels differ\n",
+              static_cast<unsigned long long>(full->indices_drawn),
+              static_cast<unsigned long long>(simple->indices_drawn), differing, buildings);
   EXPECT_EQ(renderer->validationMessageCount(), 0u);
 }
 

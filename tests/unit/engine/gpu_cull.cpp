@@ -95,8 +95,13 @@ class GpuCullTest : public ::testing::Test {
     VK_CHECK(vkQueueWaitIdle(context_->device.queue));
     vkFreeCommandBuffers(device, pool_, 1, &cb);
     const glm::uvec4 counts = readCullCounts(batch);
-    std::vector<std::vector<uint32_t>> levels(batch.levels);
     const auto* words = static_cast<const uint32_t*>(host.data);
+    if (batch.mode == gpu::kCullModeCommands) {  // one list, every level
+      std::vector<std::vector<uint32_t>> list{{words, words + counts.x * batch.payload_words}};
+      destroyBuffer(context_->allocator, host);
+      return list;
+    }
+    std::vector<std::vector<uint32_t>> levels(batch.levels);
     for (uint32_t l = 0; l < batch.levels; ++l) {
       const uint32_t* first = words + batch.levelOffset(l) / 4;
       levels[l].assign(first, first + counts[int(l)] * batch.payload_words);
@@ -208,6 +213,72 @@ TEST_F(GpuCullTest, LevelsFollowDistanceAndCountsFillTheCommands) {
   EXPECT_EQ(counts.x + counts.y + counts.z, boxes.size());
   view.lod = false;  // levels off: everything at level 0
   EXPECT_EQ(cull(batch, view)[0].size(), boxes.size());
+  destroyCullBatch(context_->allocator, context_->device.device, batch);
+}
+
+// Commands with distance levels (buildings): one list in the objects' order, each object's
+// command of its level, the counts per level and the drawn indices summed.
+TEST_F(GpuCullTest, CommandLevelsKeepOneOrderedList) {
+  const std::vector<Box> boxes = randomBoxes(1000, 13);
+  std::vector<gpu::CullObject> objects;
+  std::vector<uint32_t> commands;
+  for (uint32_t i = 0; i < boxes.size(); ++i) {
+    objects.push_back({glm::vec4(boxes[i].lo, 0), glm::vec4(boxes[i].hi, 0)});
+    // index count 30 - 10 * level, instance 1, first index: the object and level.
+    for (uint32_t l = 0; l < 3; ++l) commands.insert(commands.end(), {30 - 10 * l, 1, i * 4 + l, 0, 0});
+  }
+  CullBatchDesc desc;
+  desc.objects = objects;
+  desc.payload_words = 5;
+  desc.mode = gpu::kCullModeCommands;
+  desc.levels = 3;
+  desc.lod_distances_m = {80, 200};
+  desc.payloads = commands;
+  desc.output_usage = VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
+  CullBatch batch = createCullBatch(*gpu_, pipeline_, desc);
+  Camera camera;
+  camera.position = {10, -20, 30};
+  camera.heading_deg = 30;
+  camera.pitch_deg = -20;
+  camera.fov_deg = 90;
+  FrameOptions options;
+  options.width = 320;
+  options.height = 200;
+  const glm::mat4 view_proj = makeFrameUniforms(camera, options).view_proj;
+  CullView view = cullView(view_proj, camera.position);
+  const std::vector<uint32_t> list = cull(batch, view)[0];
+  const glm::uvec4 counts = readCullCounts(batch);
+  ASSERT_EQ(list.size(), counts.x * 5);
+  ASSERT_GT(counts.x, 50u);
+  uint32_t per_level[3] = {0, 0, 0}, indices = 0;
+  int previous = -1;
+  for (std::size_t c = 0; c < list.size(); c += 5) {
+    const uint32_t object = list[c + 2] / 4, level = list[c + 2] % 4;
+    ASSERT_LT(object, boxes.size());
+    ASSERT_LT(level, 3u);
+    EXPECT_GT(int(object), previous) << "output keeps the objects' order";
+    previous = int(object);
+    EXPECT_EQ(list[c], 30 - 10 * level);
+    const float d = distanceToBox(boxes[object], view.eye);
+    const float lo = level == 0 ? 0.0f : level == 1 ? 79.99f : 199.99f;
+    const float hi = level == 0 ? 80.01f : level == 1 ? 200.01f : 1e9f;
+    EXPECT_TRUE(d > lo && d < hi) << "level " << level << " at " << d << " m";
+    ++per_level[level];
+    indices += list[c];
+  }
+  for (uint32_t l = 0; l < 3; ++l) EXPECT_GT(per_level[l], 0u) << "level " << l;
+  EXPECT_EQ(counts.y, per_level[1]);
+  EXPECT_EQ(counts.z, per_level[2]);
+  EXPECT_EQ(readCullDrawnIndices(batch), indices);
+  // A view's distances replace the batch's; levels off puts everything at level 0.
+  view.lod_distances_m = {1e6f, 2e6f};
+  cull(batch, view);
+  EXPECT_EQ(readCullCounts(batch).y + readCullCounts(batch).z, 0u);
+  EXPECT_EQ(readCullCounts(batch).x, counts.x);
+  view.lod_distances_m = {0, 0};
+  view.lod = false;
+  cull(batch, view);
+  EXPECT_EQ(readCullDrawnIndices(batch), counts.x * 30);
   destroyCullBatch(context_->allocator, context_->device.device, batch);
 }
 
