@@ -32,7 +32,8 @@ void printTimings(const FrameResult& frame) {
     std::fprintf(stderr, "culling: %s drawn %u of %u (by level %u/%u/%u)", c.name.c_str(),
                  c.drawn, c.total, c.drawn_per_level[0], c.drawn_per_level[1], c.drawn_per_level[2]);
     if (c.indices_drawn > 0)
-      std::fprintf(stderr, ", %llu triangles", static_cast<unsigned long long>(c.indices_drawn / 3));
+      std::fprintf(stderr, ", %llu triangles",
+                   static_cast<unsigned long long>(c.indices_drawn / 3));
     std::fprintf(stderr, "\n");
   }
 }

@@ -80,7 +80,7 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
   const bool commands = desc.mode == gpu::kCullModeCommands;
   const std::size_t per_object = desc.payload_words * (commands ? desc.levels : 1);
   ENGINE_REQUIRE(desc.source || desc.payloads.size() == desc.objects.size() * per_object,
-                 "createCullBatch: payloads must hold payload_words per object (and level: commands)");
+                 "createCullBatch: payloads must hold payload_words per object (commands: and level)");
   ENGINE_REQUIRE(desc.command_templates.size() <= gpu::kCullMaxLods * 5,
                  "createCullBatch: at most five command words per level");
   CullBatch b;

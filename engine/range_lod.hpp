@@ -30,7 +30,9 @@ struct RangeLodOptions {
 };
 
 struct RangeLods {
-  // The input indices unchanged, then the simplified levels' indices (into the same vertices).
+  // The input indices, each object's triangles reordered within its range (those level 1
+  // keeps first: a level that only leaves out the floor is a prefix of level 0), then the
+  // simplified levels' indices (into the same vertices).
   std::vector<uint32_t> indices;
   uint32_t levels = 1;  // per object, level 0 first
   // Object r's level l at r * levels + l, into `indices`. Level 0 is the object's input range;
@@ -38,13 +40,16 @@ struct RangeLods {
   // A level never has more indices than the one before.
   std::vector<MeshLodLevel> ranges;
 
-  MeshLodLevel at(std::size_t object, uint32_t level) const { return ranges[object * levels + level]; }
+  MeshLodLevel at(std::size_t object, uint32_t level) const {
+    return ranges[object * levels + level];
+  }
 };
 
 // `levels` in [1, 3]: level 0 plus levels - 1 simplified ones. `objects` are index ranges of
-// `indices` (triangle lists into `vertices`) and must lie within it; indices naming no vertex
-// are left out of the simplified levels. Cost: linear in each object's own size (its vertices
-// are compacted before simplification), about 3 us per building of a city.
+// `indices` (triangle lists into `vertices`), must lie within it and not overlap; indices
+// naming no vertex are left out of the simplified levels. Cost: each object's own size (its
+// vertices are compacted first), about 7 us per building (Aachen's 35,527: 0.23-0.3 s of
+// one core); objects with no vertex inside their surface skip meshoptimizer.
 RangeLods buildRangeLods(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
                          std::span<const MeshLodLevel> objects, uint32_t levels = 3,
                          const RangeLodOptions& options = {});

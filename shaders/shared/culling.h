@@ -23,7 +23,8 @@ POLIS_CONSTANT(uint, kCullPhaseScatter, 2)
 
 // Bindings of the cull set (std430 storage buffers).
 POLIS_CONSTANT(uint, kCullObjectsBinding, 0)   // CullObject[object_count]
-// Payload words: object i at i * stride; commands: level l of object i at (i * levels + l) * stride.
+// Payload words: object i at i * stride; commands: level l of object i at
+// (i * levels + l) * stride.
 POLIS_CONSTANT(uint, kCullSourceBinding, 1)
 // Instances: level l at l * object_count * stride; commands: one list at 0.
 POLIS_CONSTANT(uint, kCullOutputBinding, 2)

@@ -211,16 +211,19 @@ TEST(CullRender, DistantBuildingsDrawSimplifiedRoofs) {
     }
     for (uint32_t y = 0; y < options.height; ++y)
       for (uint32_t x = 0; x < options.width; ++x) {
-        const glm::vec2 ndc((x + 0.5f) / options.width * 2 - 1, (y + 0.5f) / options.height * 2 - 1);
+        const glm::vec2 ndc((x + 0.5f) / options.width * 2 - 1,
+                            (y + 0.5f) / options.height * 2 - 1);
         if (glm::all(glm::greaterThanEqual(ndc, lo)) && glm::all(glm::lessThanEqual(ndc, hi)))
           building_pixel[y * options.width + x] = true;
       }
   }
-  const auto buildings = static_cast<std::size_t>(std::count(building_pixel.begin(), building_pixel.end(), true));
+  const auto buildings =
+      static_cast<std::size_t>(std::count(building_pixel.begin(), building_pixel.end(), true));
   std::size_t differing = 0;
   for (std::size_t i = 0; i + 3 < far_lod.rgba.size(); i += 4) {
     int d = 0;
-    for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(far_lod.rgba[i + c] - far_full.rgba[i + c]));
+    for (int c = 0; c < 3; ++c)
+      d = std::max(d, std::abs(far_lod.rgba[i + c] - far_full.rgba[i + c]));
     differing += d > 16;
   }
   EXPECT_GT(buildings, 2000u) << "the gallery fills part of the image";

@@ -225,7 +225,8 @@ TEST_F(GpuCullTest, CommandLevelsKeepOneOrderedList) {
   for (uint32_t i = 0; i < boxes.size(); ++i) {
     objects.push_back({glm::vec4(boxes[i].lo, 0), glm::vec4(boxes[i].hi, 0)});
     // index count 30 - 10 * level, instance 1, first index: the object and level.
-    for (uint32_t l = 0; l < 3; ++l) commands.insert(commands.end(), {30 - 10 * l, 1, i * 4 + l, 0, 0});
+    for (uint32_t l = 0; l < 3; ++l)
+      commands.insert(commands.end(), {30 - 10 * l, 1, i * 4 + l, 0, 0});
   }
   CullBatchDesc desc;
   desc.objects = objects;

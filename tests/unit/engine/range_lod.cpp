@@ -1,15 +1,17 @@
 // Distance levels of buildings (engine/range_lod): real roofs from the city builder get fewer
 // triangles per level, stay within the error bound seen from above, keep their outline (no
 // hole in the top view), their normals and colours; bad ranges are skipped, not fatal.
+#include "engine/range_lod.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <optional>
 
-#include <glm/geometric.hpp>
-
 #include "city/city_builder.hpp"
-#include "engine/range_lod.hpp"
 
 namespace polis {
 namespace {
@@ -43,9 +45,9 @@ Polygon lShape(glm::dvec2 at) {
 Built buildGallery() {
   Built b;
   Diagnostics diagnostics;
-  const RoofShape shapes[] = {RoofShape::Flat,   RoofShape::Gabled, RoofShape::Hipped,
+  const RoofShape shapes[] = {RoofShape::Flat,    RoofShape::Gabled,  RoofShape::Hipped,
                               RoofShape::Mansard, RoofShape::Gambrel, RoofShape::Pyramidal,
-                              RoofShape::Dome,   RoofShape::Onion,  RoofShape::Cone};
+                              RoofShape::Dome,    RoofShape::Onion,   RoofShape::Cone};
   int slot = 0;
   for (RoofShape shape : shapes) {
     for (int footprint = 0; footprint < 3; ++footprint, ++slot) {
@@ -62,8 +64,8 @@ Built buildGallery() {
       spec.roof_shape = shape;
       spec.levels = 3;
       const auto first = static_cast<uint32_t>(b.mesh.indices.size());
-      if (!appendBuilding(record, spec, static_cast<uint32_t>(b.objects.size()), b.mesh,
-                          "test", diagnostics, nullptr))
+      if (!appendBuilding(record, spec, static_cast<uint32_t>(b.objects.size()), b.mesh, "test",
+                          diagnostics, nullptr))
         continue;
       b.objects.push_back({first, static_cast<uint32_t>(b.mesh.indices.size()) - first});
       b.shapes.push_back(shape);
@@ -77,7 +79,8 @@ std::optional<float> topHeight(const CityMesh& mesh, std::span<const uint32_t> i
                                MeshLodLevel range, glm::vec2 at) {
   std::optional<float> top;
   for (uint32_t t = range.first_index; t + 2 < range.first_index + range.index_count; t += 3) {
-    const glm::vec3 a = mesh.vertices[indices[t]].position, b = mesh.vertices[indices[t + 1]].position,
+    const glm::vec3 a = mesh.vertices[indices[t]].position,
+                    b = mesh.vertices[indices[t + 1]].position,
                     c = mesh.vertices[indices[t + 2]].position;
     const float area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
     if (area <= 1e-6f) continue;  // downward or vertical
@@ -108,7 +111,8 @@ glm::vec3 closestOnTriangle(glm::vec3 p, glm::vec3 a, glm::vec3 b, glm::vec3 c) 
   const float vb = d5 * d2 - d1 * d6;
   if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
   const float va = d3 * d6 - d5 * d4;
-  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0)
+    return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
   const float denom = 1 / (va + vb + vc);
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
@@ -132,11 +136,21 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
   const RangeLods lods = buildRangeLods(b.mesh.vertices, b.mesh.indices, b.objects, 3, options);
   ASSERT_EQ(lods.levels, 3u);
   ASSERT_EQ(lods.ranges.size(), b.objects.size() * 3);
-  EXPECT_TRUE(std::equal(b.mesh.indices.begin(), b.mesh.indices.end(), lods.indices.begin()));
+  ASSERT_GE(lods.indices.size(), b.mesh.indices.size());
   std::size_t triangles[3] = {0, 0, 0}, curved[3] = {0, 0, 0};
   for (std::size_t o = 0; o < b.objects.size(); ++o) {
     EXPECT_EQ(lods.at(o, 0).first_index, b.objects[o].first_index);
     EXPECT_EQ(lods.at(o, 0).index_count, b.objects[o].index_count);
+    // Level 0 keeps every triangle, in a new order within the building's range.
+    std::vector<std::array<uint32_t, 3>> given, reordered;
+    for (uint32_t t = 0; t < b.objects[o].index_count; t += 3) {
+      const uint32_t i = b.objects[o].first_index + t;
+      given.push_back({b.mesh.indices[i], b.mesh.indices[i + 1], b.mesh.indices[i + 2]});
+      reordered.push_back({lods.indices[i], lods.indices[i + 1], lods.indices[i + 2]});
+    }
+    std::sort(given.begin(), given.end());
+    std::sort(reordered.begin(), reordered.end());
+    EXPECT_EQ(given, reordered) << "object " << o;
     // Every building loses at least its floor at level 1.
     EXPECT_LT(lods.at(o, 1).index_count, lods.at(o, 0).index_count) << "object " << o;
     glm::vec3 lo(1e9f), hi(-1e9f);
@@ -150,23 +164,29 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
       const MeshLodLevel r = lods.at(o, l);
       ASSERT_EQ(r.index_count % 3, 0u);
       ASSERT_LE(r.first_index + r.index_count, lods.indices.size());
-      if (l > 0) EXPECT_LE(r.index_count, lods.at(o, l - 1).index_count);
+      if (l > 0) {
+        EXPECT_LE(r.index_count, lods.at(o, l - 1).index_count);
+      }
       triangles[l] += r.index_count / 3;
       const RoofShape shape = b.shapes[o];
       if (shape == RoofShape::Dome || shape == RoofShape::Onion || shape == RoofShape::Cone)
         curved[l] += r.index_count / 3;
       for (uint32_t t = r.first_index; t + 2 < r.first_index + r.index_count; t += 3) {
-        const CityVertex* v[3] = {&b.mesh.vertices[lods.indices[t]], &b.mesh.vertices[lods.indices[t + 1]],
+        const CityVertex* v[3] = {&b.mesh.vertices[lods.indices[t]],
+                                  &b.mesh.vertices[lods.indices[t + 1]],
                                   &b.mesh.vertices[lods.indices[t + 2]]};
-        const glm::vec3 n = glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
+        const glm::vec3 n =
+            glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
         if (glm::length(n) < 1e-4f) continue;
         // Corners keep a normal of their own surface (a roof is not shaded like the floor);
         // on a dome's steep rim a coarse triangle leans far from its smooth vertex normals.
         for (const CityVertex* corner : v)
-          EXPECT_GT(glm::dot(corner->normal, glm::normalize(n)), 0.0f) << "object " << o << " level " << l;
+          EXPECT_GT(glm::dot(corner->normal, glm::normalize(n)), 0.0f)
+              << "object " << o << " level " << l;
       }
       if (l == 0) continue;
-      const float bound = std::min(options.max_error_share[l - 1] * extent, options.max_error_m[l - 1]);
+      const float bound =
+          std::min(options.max_error_share[l - 1] * extent, options.max_error_m[l - 1]);
       // Both surfaces (floors aside) within twice the bound of each other: meshoptimizer's
       // error estimate is not a strict bound.
       const float tolerance = 2 * bound + 0.01f;
@@ -174,12 +194,14 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
       for (uint32_t i = full.first_index; i < full.first_index + full.index_count; ++i) {
         const CityVertex& v = b.mesh.vertices[lods.indices[i]];
         if (v.normal.z < -0.99f && v.position.z < lo.z + 0.01f) continue;  // the floor
-        EXPECT_LT(distanceTo(b.mesh, lods.indices, r, v.position), tolerance) << "object " << o << " level " << l;
+        EXPECT_LT(distanceTo(b.mesh, lods.indices, r, v.position), tolerance)
+            << "object " << o << " level " << l;
       }
       for (uint32_t t = r.first_index; t + 2 < r.first_index + r.index_count; t += 3) {
         glm::vec3 centre(0);
         for (int k = 0; k < 3; ++k) centre += b.mesh.vertices[lods.indices[t + k]].position / 3.0f;
-        EXPECT_LT(distanceTo(b.mesh, lods.indices, full, centre), tolerance) << "object " << o << " level " << l;
+        EXPECT_LT(distanceTo(b.mesh, lods.indices, full, centre), tolerance)
+            << "object " << o << " level " << l;
       }
       // From above, no hole: every point well inside what the full roof covers is covered
       // (its silhouette, a dome's bulge beyond the walls, may move by the error bound).
@@ -198,6 +220,10 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
       EXPECT_GT(samples, 100) << "object " << o;
     }
   }
+  // A building whose roof did not simplify costs no indices: level 1 is a prefix of level 0.
+  const MeshLodLevel flat0 = lods.at(0, 0), flat1 = lods.at(0, 1);
+  EXPECT_EQ(flat1.first_index, flat0.first_index) << "flat roof";
+  EXPECT_EQ(lods.at(0, 2).first_index, flat0.first_index);
   // Floors are half the triangles of a flat building; curved roofs simplify further.
   EXPECT_LT(triangles[1], triangles[0] * 0.7);
   EXPECT_LT(triangles[2], triangles[1]);
@@ -210,7 +236,7 @@ TEST(RangeLod, LevelsOneAndBadRangesAreSafe) {
   const Built b = buildGallery();
   const RangeLods one = buildRangeLods(b.mesh.vertices, b.mesh.indices, b.objects, 1);
   EXPECT_EQ(one.levels, 1u);
-  EXPECT_EQ(one.indices, b.mesh.indices);
+  EXPECT_EQ(one.indices, b.mesh.indices) << "one level: nothing reordered";
   ASSERT_EQ(one.ranges.size(), b.objects.size());
   // Indices naming no vertex are left out of the simplified levels; an empty range stays empty.
   std::vector<uint32_t> indices = b.mesh.indices;
