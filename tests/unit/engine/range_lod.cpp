@@ -9,7 +9,10 @@
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <map>
 #include <optional>
+#include <set>
+#include <tuple>
 
 #include "city/city_builder.hpp"
 
@@ -129,6 +132,29 @@ float distanceTo(const CityMesh& mesh, std::span<const uint32_t> indices, MeshLo
   return best;
 }
 
+// The open edges of the range's surface, by position (vertices split for their normals
+// welded), floors left out: a roof's eaves, where it meets the walls.
+std::set<std::array<float, 6>> borderEdges(const CityMesh& mesh, std::span<const uint32_t> indices,
+                                           MeshLodLevel range, float floor_z) {
+  std::map<std::array<float, 6>, int> count;
+  for (uint32_t t = range.first_index; t + 2 < range.first_index + range.index_count; t += 3) {
+    const CityVertex* v[3] = {&mesh.vertices[indices[t]], &mesh.vertices[indices[t + 1]],
+                              &mesh.vertices[indices[t + 2]]};
+    const glm::vec3 n =
+        glm::cross(v[1]->position - v[0]->position, v[2]->position - v[0]->position);
+    if (n.z < -0.99f * glm::length(n) && v[0]->position.z < floor_z + 0.01f) continue;
+    for (int k = 0; k < 3; ++k) {
+      glm::vec3 a = v[k]->position, b = v[(k + 1) % 3]->position;
+      if (std::tie(b.x, b.y, b.z) < std::tie(a.x, a.y, a.z)) std::swap(a, b);
+      ++count[{a.x, a.y, a.z, b.x, b.y, b.z}];
+    }
+  }
+  std::set<std::array<float, 6>> border;
+  for (const auto& [edge, n] : count)
+    if (n == 1) border.insert(edge);
+  return border;
+}
+
 TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
   const Built b = buildGallery();
   ASSERT_GE(b.objects.size(), 24u);
@@ -185,6 +211,10 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
               << "object " << o << " level " << l;
       }
       if (l == 0) continue;
+      // The outline exactly: the eaves keep every vertex where the walls meet them.
+      EXPECT_EQ(borderEdges(b.mesh, lods.indices, r, lo.z),
+                borderEdges(b.mesh, lods.indices, lods.at(o, 0), lo.z))
+          << "object " << o << " level " << l;
       const float bound =
           std::min(options.max_error_share[l - 1] * extent, options.max_error_m[l - 1]);
       // Both surfaces (floors aside) within twice the bound of each other: meshoptimizer's
