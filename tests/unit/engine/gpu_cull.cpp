@@ -102,6 +102,8 @@ class GpuCullTest : public ::testing::Test {
     vkFreeCommandBuffers(device, pool_, 1, &cb);
     const glm::uvec4 counts = readCullCounts(batch);
     const auto* words = static_cast<const uint32_t*>(host.data);
+    if (state) std::memcpy(state, host_state.data, sizeof(gpu::CullState));
+    destroyBuffer(context_->allocator, host_state);
     if (batch.mode == gpu::kCullModeCommands) {  // one list, every level
       std::vector<std::vector<uint32_t>> list{{words, words + counts.x * batch.payload_words}};
       destroyBuffer(context_->allocator, host);
@@ -112,8 +114,6 @@ class GpuCullTest : public ::testing::Test {
       const uint32_t* first = words + batch.levelOffset(l) / 4;
       levels[l].assign(first, first + counts[int(l)] * batch.payload_words);
     }
-    if (state) std::memcpy(state, host_state.data, sizeof(gpu::CullState));
-    destroyBuffer(context_->allocator, host_state);
     destroyBuffer(context_->allocator, host);
     return levels;
   }
