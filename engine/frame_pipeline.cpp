@@ -312,10 +312,10 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
   const float cloud = options.atmosphere ? options.atmosphere->weather.cloud_cover : 0.0f;
   if (cascades.count > 0) {
     const uint32_t shadows_slot = beginTimestamp(command_buffer, timestamps_, "shadows");
-    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud);
+    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud, options.cull);
     endTimestamp(command_buffer, timestamps_, shadows_slot);
   } else {
-    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud);
+    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud, options.cull);
   }
 
   if (options.pipeline_statistics) {

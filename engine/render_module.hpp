@@ -14,6 +14,9 @@
 
 #include <vector>
 
+#include <glm/vec3.hpp>
+
+#include "engine/frustum.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/renderer.hpp"
 #include "shaders/shared/frame_data.h"
@@ -55,6 +58,13 @@ enum class PassKind {
 struct PassContext {
   VkCommandBuffer command_buffer;
   PassKind kind;
+  // A shadow cascade's sides (its box across the sun's direction; no near or far test, the
+  // casters reach towards the sun): pieces wholly outside cast nothing into it and are
+  // skipped. Null: draw every piece (the camera's passes, and frames without culling).
+  const Frustum* casters = nullptr;
+
+  // Whether a piece with bounds [lo, hi] may put depth into this pass.
+  bool mayDraw(glm::vec3 lo, glm::vec3 hi) const { return !casters || mayBeVisible(*casters, lo, hi); }
 
   // The camera's culled draw lists hold what the camera sees; a shadow cascade also needs the
   // casters outside the view, so its pass draws everything.

@@ -1,5 +1,7 @@
 #include "engine/shadow_maps.hpp"
 
+#include "engine/frustum.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstring>
@@ -192,7 +194,7 @@ void ShadowMaps::copyFrameBindings(VkDescriptorSet frame_set) const {
 void ShadowMaps::record(VkCommandBuffer command_buffer,
                         std::span<const std::unique_ptr<RenderModule>> modules,
                         const gpu::FrameUniforms& frame, const ShadowCascades& cascades,
-                        float softness) {
+                        float softness, bool cull_casters) {
   const uint32_t count = std::min(cascades.count, layers_);
   gpu::ShadowUniforms u{};
   for (uint32_t i = 0; i < count; ++i) {
@@ -253,6 +255,9 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
     vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_,
                             gpu::kFrameSet, 1, &cascade_sets_[i], 0, nullptr);
     PassContext pass{command_buffer, PassKind::Shadow};
+    Frustum sides = frustumFromViewProjection(cascades.cascades[i].view_proj);
+    sides.planes[4] = glm::dvec4(0, 0, 0, 1);  // casters up to the sun: no near plane
+    if (cull_casters) pass.casters = &sides;
     for (const auto& module : modules) module->depth(pass);
     vkCmdEndRendering(command_buffer);
   }

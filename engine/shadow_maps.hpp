@@ -43,10 +43,12 @@ class ShadowMaps {
   // Writes this frame's ShadowUniforms and, when cascades.count > 0, records one depth pass per
   // cascade: every module's depth() into its layer, the image left for sampling by fragment
   // shaders. Outside rendering; binds descriptor set 0, which the caller rebinds afterwards.
-  // softness: 0 clear sky .. 1 overcast (wider filter).
+  // softness: 0 clear sky .. 1 overcast (wider filter). cull_casters: modules skip pieces
+  // wholly outside a cascade's box (PassContext::casters).
   void record(VkCommandBuffer command_buffer,
               std::span<const std::unique_ptr<RenderModule>> modules,
-              const gpu::FrameUniforms& frame, const ShadowCascades& cascades, float softness);
+              const gpu::FrameUniforms& frame, const ShadowCascades& cascades, float softness,
+              bool cull_casters);
 
  private:
   void destroyMap();

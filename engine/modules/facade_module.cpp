@@ -93,6 +93,7 @@ struct Piece {
   uint32_t count = 0;
   // Walls are sorted by bin: bin b is instances [bin_first[b], bin_first[b + 1]).
   std::array<uint32_t, kFacadeBins + 1> bin_first{};
+  WallBox box;  // every wall's, for the shadow cascades' piece test
   std::optional<uint64_t> key;  // keyed pieces only (setPiece)
   uint64_t staged_value = 0;    // staging timeline value that completes its copy
 };
@@ -232,6 +233,7 @@ class FacadeModuleImpl final : public FacadeModule {
     piece.count = static_cast<uint32_t>(instances.size());
     piece.walls.reserve(piece.count);
     for (const gpu::CullObject& b : bounds) piece.walls.push_back({glm::vec3(b.lo), glm::vec3(b.hi)});
+    if (!piece.walls.empty()) piece.box = piece.walls.front();
     for (uint32_t first = 0; first < piece.count; first += kWallsPerRun) {
       WallRun run{first, std::min(kWallsPerRun, piece.count - first), piece.walls[first]};
       for (uint32_t i = first; i < first + run.count; ++i) {
@@ -239,6 +241,8 @@ class FacadeModuleImpl final : public FacadeModule {
         run.box.hi = glm::max(run.box.hi, piece.walls[i].hi);
       }
       piece.runs.push_back(run);
+      piece.box.lo = glm::min(piece.box.lo, run.box.lo);
+      piece.box.hi = glm::max(piece.box.hi, run.box.hi);
     }
     const VkDeviceSize bytes = instances.size() * sizeof(gpu::FacadeInstance);
     // Storage too: the cull pass copies the visible walls' instances out of it; the proxies'
@@ -386,6 +390,7 @@ class FacadeModuleImpl final : public FacadeModule {
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
     for (const Piece& piece : pieces_) {
+      if (!pass.mayDraw(piece.box.lo, piece.box.hi)) continue;
       const VkDeviceSize offset = 0;
       if (culled_ && pass.viewCulled()) {
         vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,

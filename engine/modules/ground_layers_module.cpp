@@ -1,5 +1,7 @@
 #include "engine/modules/ground_layers_module.hpp"
 
+#include <algorithm>
+
 #include <vector>
 
 #include "engine/device.hpp"
@@ -13,6 +15,7 @@ struct LayerDraw {
   uint32_t index_count = 0;
   float bias_constant = 0;
   float bias_slope = 0;
+  bool casts = false;  // stands above the ground (bridges): in the sun's shadow maps
 };
 
 class GroundLayersModule final : public RenderModule {
@@ -26,8 +29,8 @@ class GroundLayersModule final : public RenderModule {
     for (const GroundDraw& g : layers.draws) {
       if (g.index_count == 0) continue;
       const auto rank = static_cast<float>(draws_.size() + 1);
-      draws_.push_back(
-          {g.first_index, g.index_count, rank * kBiasConstantPerRank, rank * kBiasSlopePerRank});
+      draws_.push_back({g.first_index, g.index_count, rank * kBiasConstantPerRank,
+                        rank * kBiasSlopePerRank, g.layer == GroundLayer::Structures});
     }
   }
 
@@ -41,13 +44,19 @@ class GroundLayersModule final : public RenderModule {
   void color(PassContext& pass) override { draw(pass); }
 
  private:
-  // The same commands in every pass: EQUAL depends on it.
+  // The same commands in every camera pass: EQUAL depends on it. The sun's shadow maps get
+  // only what stands above the ground: a layer lying on the terrain shadows nothing, and the
+  // city's whole ground drawn into every cascade was a large share of the shadow passes.
   void draw(PassContext& pass) {
     if (mesh_.index_count == 0 || draws_.empty()) return;
+    const bool shadow = pass.kind == PassKind::Shadow;
+    if (shadow && std::none_of(draws_.begin(), draws_.end(), [](const LayerDraw& d) { return d.casts; }))
+      return;
     VkCommandBuffer cmd = pass.command_buffer;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.select(pipelines_));
     bindMesh(cmd, mesh_);
     for (const LayerDraw& d : draws_) {
+      if (shadow && !d.casts) continue;
       vkCmdSetDepthBias(cmd, d.bias_constant, 0.0f, d.bias_slope);
       drawIndexRange(cmd, d.first_index, d.index_count);
     }

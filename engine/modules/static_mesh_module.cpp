@@ -1,6 +1,7 @@
 #include "engine/modules/static_mesh_module.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -22,7 +23,19 @@ struct Piece {
   MeshBuffers mesh;
   CullBatch cull;             // empty without a cull label
   uint64_t staged_value = 0;  // staging timeline value that completes its copies
+  glm::vec3 lo{0}, hi{0};     // its vertices' bounds, for the shadow cascades' piece test
 };
+
+constexpr float kLevelPieceM = 0.01f;
+
+void boundVertices(Piece& piece, std::span<const CityVertex> vertices) {
+  piece.lo = glm::vec3(std::numeric_limits<float>::max());
+  piece.hi = glm::vec3(-std::numeric_limits<float>::max());
+  for (const CityVertex& v : vertices) {
+    piece.lo = glm::min(piece.lo, v.position);
+    piece.hi = glm::max(piece.hi, v.position);
+  }
+}
 
 class StaticMeshModuleImpl final : public StaticMeshModule {
  public:
@@ -115,6 +128,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     if (!cull_label_) {
       Piece piece{key, uploadMesh(gpu_, vertices, indices), {}, 0};
       piece.staged_value = stagingPendingValue(gpu_.staging);
+      boundVertices(piece, vertices);
       return piece;
     }
     const std::vector<MeshRange> covered =
@@ -130,6 +144,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     piece.cull = createRangeCullBatch(gpu_, cull_pipeline_, vertices, lods.indices, covered,
                                       kBoundsMarginM, {lods.ranges, lods.levels});
     piece.staged_value = stagingPendingValue(gpu_.staging);
+    boundVertices(piece, vertices);
     return piece;
   }
 
@@ -166,6 +181,9 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     vkCmdBindPipeline(pass.command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS,
                       pass.select(pipelines_));
     for (const Piece& piece : pieces_) {
+      if (!pass.mayDraw(piece.lo, piece.hi)) continue;
+      // A level piece (the flat ground) could only shadow what lies under it.
+      if (pass.kind == PassKind::Shadow && piece.hi.z - piece.lo.z < kLevelPieceM) continue;
       if (!culled_ || !pass.viewCulled()) {
         drawMesh(pass.command_buffer, piece.mesh);
         continue;
