@@ -25,14 +25,10 @@ namespace {
 using namespace cull_test;
 
 TEST(CullRender, BuildingsAndWallsMatchCpuReferenceAndNoCullImages) {
-  const SourceArgs source{.scene = scenePath("streets")};
-  int exit_code = 0;
-  auto session = openSession(source, exit_code);
-  ASSERT_TRUE(session) << "exit code " << exit_code;
-  const auto view = resolveCamera(source, *session);
-  ASSERT_TRUE(view);
-  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  uploadCity(*renderer, session->city);
+  std::string error;
+  auto scene = loadScene("streets", error);
+  ASSERT_TRUE(scene) << error;
+  auto& [session, view, renderer] = *scene;
   const CityMesh& mesh = session->city.mesh;
   ASSERT_GT(mesh.buildings.size(), 3u);
 
@@ -95,14 +91,10 @@ TEST(CullRender, TerrainChunksOnRelief) {
 // not. Heading 72 once lost the trees at the left edge: the house's count draw read 0 and
 // lavapipe applied that count to the later instanced draws (gpu_cull.hpp).
 TEST(CullRender, TreesCulledAndDistantOnesSimplified) {
-  const SourceArgs source{.scene = scenePath("trees")};
-  int exit_code = 0;
-  auto session = openSession(source, exit_code);
-  ASSERT_TRUE(session) << "exit code " << exit_code;
-  auto view = resolveCamera(source, *session);
-  ASSERT_TRUE(view);
-  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  uploadCity(*renderer, session->city);
+  std::string error;
+  auto scene = loadScene("trees", error);
+  ASSERT_TRUE(scene) << error;
+  auto& [session, view, renderer] = *scene;
   FrameOptions options;
   options.width = 160;
   options.height = 120;
@@ -155,14 +147,10 @@ TEST(CullRender, TreesCulledAndDistantOnesSimplified) {
 // from 2 km away, with a narrow lens so a pixel still spans about a metre, every building draws
 // level 2 with far fewer indices, and the image stays within a few pixels of full detail.
 TEST(CullRender, DistantBuildingsDrawSimplifiedRoofs) {
-  const SourceArgs source{.scene = scenePath("roof_gallery")};
-  int exit_code = 0;
-  auto session = openSession(source, exit_code);
-  ASSERT_TRUE(session) << "exit code " << exit_code;
-  auto view = resolveCamera(source, *session);
-  ASSERT_TRUE(view);
-  auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  uploadCity(*renderer, session->city);
+  std::string error;
+  auto scene = loadScene("roof_gallery", error);
+  ASSERT_TRUE(scene) << error;
+  auto& [session, view, renderer] = *scene;
   const CityMesh& mesh = session->city.mesh;
   FrameOptions options;
   options.width = 160;

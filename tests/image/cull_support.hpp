@@ -1,14 +1,18 @@
 #pragma once
-// Helpers of the culling image tests: the CPU frustum reference for bounds, the turned
-// cameras, and pixel comparison of culled against unculled frames.
+// Helpers of the culling image tests: a scene loaded onto a validating renderer, the CPU
+// frustum reference for bounds, the turned cameras, and pixel comparison of culled against
+// unculled frames.
 #include <algorithm>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 #include <glm/common.hpp>
 
+#include "apps/session.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/frustum.hpp"
 #include "engine/renderer.hpp"
@@ -21,6 +25,33 @@ constexpr float kShrinkM = 0.01f;
 
 inline std::string scenePath(const std::string& name) {
   return (std::filesystem::path(POLIS_TEST_DATA_DIR) / "scenes" / (name + ".toml")).string();
+}
+
+// A test scene opened, its view resolved and its city uploaded to a renderer with validation.
+struct LoadedScene {
+  std::unique_ptr<Session> session;
+  std::optional<Camera> view;
+  std::unique_ptr<Renderer> renderer;
+};
+
+// Empty, with `error` saying why, when the scene does not open or has no view.
+inline std::optional<LoadedScene> loadScene(const std::string& name, std::string& error) {
+  const SourceArgs source{.scene = scenePath(name)};
+  int exit_code = 0;
+  LoadedScene scene;
+  scene.session = openSession(source, exit_code);
+  if (!scene.session) {
+    error = name + ": exit code " + std::to_string(exit_code);
+    return std::nullopt;
+  }
+  scene.view = resolveCamera(source, *scene.session);
+  if (!scene.view) {
+    error = name + ": no view";
+    return std::nullopt;
+  }
+  scene.renderer = Renderer::create({.validate = true, .gpu_name = {}});
+  uploadCity(*scene.renderer, scene.session->city);
+  return scene;
 }
 
 inline const CullCount* find(const FrameResult& frame, const std::string& name) {
