@@ -67,7 +67,6 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   rasterization.cullMode = desc.cull_mode;
   rasterization.frontFace = desc.front_face;
   rasterization.lineWidth = 1.0f;
-  rasterization.depthBiasEnable = desc.depth_bias ? VK_TRUE : VK_FALSE;
 
   VkPipelineMultisampleStateCreateInfo multisample{
       VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
@@ -99,10 +98,9 @@ VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& d
   blend.attachmentCount = has_color ? 1 : 0;
   blend.pAttachments = &blend_attachment;
 
-  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR,
-                                           VK_DYNAMIC_STATE_DEPTH_BIAS};
+  const VkDynamicState dynamic_states[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
   VkPipelineDynamicStateCreateInfo dynamic{VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO};
-  dynamic.dynamicStateCount = desc.depth_bias ? 3 : 2;
+  dynamic.dynamicStateCount = 2;
   dynamic.pDynamicStates = dynamic_states;
 
   VkPipelineRenderingCreateInfo rendering{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};

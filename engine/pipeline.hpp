@@ -32,12 +32,12 @@ struct GraphicsPipelineDesc {
   bool color_write = true;
   // Premultiplied-style "over" blending (src alpha, 1 - src alpha): rain, particles.
   bool alpha_blend = false;
-  // Depth bias enabled, its factors dynamic: set with vkCmdSetDepthBias before each draw.
-  // Positive factors move geometry towards the camera (reversed-Z).
-  bool depth_bias = false;
 };
 
-// Viewport and scissor are dynamic state (and depth bias with desc.depth_bias). Blending off;
+// Viewport and scissor are dynamic state. No depth bias: CPU devices (llvmpipe) key their
+// triangle-setup code on the bias factors and keep only 64 such variants, each eviction
+// draining the whole device, so draws ordered by distinct biases made every frame recompile
+// (ground_layers_module.hpp orders its layers in the vertex shader instead). Blending off;
 // colour write mask RGBA.
 VkPipeline createGraphicsPipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
@@ -50,8 +50,7 @@ struct PassPipelines {
 };
 
 // desc.fragment and desc.color_format describe the colour variants; depth/compare fields are
-// set per variant. desc.depth_bias applies to all three alike, so that with the same bias
-// values set, the colour pass reproduces the prepass depth exactly.
+// set per variant.
 PassPipelines createPassPipelines(VkDevice device, GraphicsPipelineDesc desc);
 void destroyPassPipelines(VkDevice device, PassPipelines& pipelines);
 

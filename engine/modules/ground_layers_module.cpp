@@ -13,8 +13,7 @@ namespace {
 struct LayerDraw {
   uint32_t first_index = 0;
   uint32_t index_count = 0;
-  float bias_constant = 0;
-  float bias_slope = 0;
+  uint32_t rank = 0;
   bool casts = false;  // stands above the ground (bridges): in the sun's shadow maps
 };
 
@@ -22,15 +21,14 @@ class GroundLayersModule final : public RenderModule {
  public:
   GroundLayersModule(GpuContext& gpu, const GroundMesh& layers)
       : gpu_(gpu),
-        pipelines_(createCityVertexPipelines(gpu, "mesh.frag", /*depth_bias=*/true)),
+        pipelines_(createCityVertexPipelines(gpu, "mesh.frag", {kBiasConstantPerRank, kBiasSlopePerRank})),
         mesh_(uploadMesh(gpu, layers.vertices, layers.indices)) {
     // Ranks follow the mesh's draw order (layer, then material: bottom to top). Only the
     // order matters, so materials a scene lacks take no rank and the top bias stays small.
     for (const GroundDraw& g : layers.draws) {
       if (g.index_count == 0) continue;
-      const auto rank = static_cast<float>(draws_.size() + 1);
-      draws_.push_back({g.first_index, g.index_count, rank * kBiasConstantPerRank,
-                        rank * kBiasSlopePerRank, g.layer == GroundLayer::Structures});
+      const auto rank = static_cast<uint32_t>(draws_.size() + 1);
+      draws_.push_back({g.first_index, g.index_count, rank, g.layer == GroundLayer::Structures});
     }
   }
 
@@ -57,8 +55,8 @@ class GroundLayersModule final : public RenderModule {
     bindMesh(cmd, mesh_);
     for (const LayerDraw& d : draws_) {
       if (shadow && !d.casts) continue;
-      vkCmdSetDepthBias(cmd, d.bias_constant, 0.0f, d.bias_slope);
-      drawIndexRange(cmd, d.first_index, d.index_count);
+      // The lift orders layers for the camera's EQUAL test; a shadow map needs none.
+      drawIndexRange(cmd, d.first_index, d.index_count, shadow ? 0 : d.rank);
     }
   }
 

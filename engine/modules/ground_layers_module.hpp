@@ -6,11 +6,17 @@
 // lowest area lies exactly on the ground, area kinds are 0.5 mm apart, and far away at grazing
 // angles the depth of two nearly coplanar triangles differs by less than the rasteriser's
 // snapping error. So each GroundDraw (one layer and material; the mesh sorts them bottom to
-// top) gets its rank r = 1, 2, ... as depth bias: constant r * kBiasConstantPerRank plus
-// r * kBiasSlopePerRank times the triangle's depth slope, towards the camera. The bias is
-// dynamic state set before each draw, identically in the depth prepass and the colour pass,
-// so the colour pass's EQUAL test sees exactly the depth the prepass wrote and still shades
-// each pixel once. The terrain and the flat ground quad draw without bias (rank 0).
+// top) gets its rank r = 1, 2, ... as the draw's instance number, and mesh.vert lifts it
+// towards the camera by what a depth bias of constant r * kBiasConstantPerRank and slope
+// r * kBiasSlopePerRank would (the slope from the vertex's normal). The same vertex shader
+// runs in the depth prepass and the colour pass, so the colour pass's EQUAL test sees exactly
+// the depth the prepass wrote and still shades each pixel once. The terrain and the flat
+// ground quad draw unlifted (rank 0).
+//
+// Not the rasteriser's own depth bias: llvmpipe compiles triangle-setup code per set of bias
+// factors and keeps 64 such variants; ~30 ranks in two passes overflowed it, and every frame
+// then recompiled them, draining the device at each eviction (the whole frame ran ~2x slower).
+
 #include <memory>
 
 #include "city/ground_layers.hpp"
@@ -18,11 +24,11 @@
 
 namespace polis {
 
-// Constant bias per rank, in units of the depth format's resolution at the triangle (float
+// Constant lift per rank, in units of the depth format's resolution at the vertex (float
 // depth: 2^(exponent - 23)): a relative depth step of ~5e-7 per rank, 1.4 cm at 1 km for the
 // top rank of a city's ~30 draws, which no wall or roof can notice.
 inline constexpr float kBiasConstantPerRank = 4.0f;
-// Slope-scaled bias per rank, in pixels' worth of the triangle's depth change: above the
+// Slope-scaled lift per rank, in pixels' worth of the triangle's depth change: above the
 // sub-pixel snapping error (1/256 px) that separates two coplanar triangles' depths; the top
 // rank moves by well under a pixel's worth of depth, so ground never shows through the foot
 // of a wall.

@@ -1,5 +1,7 @@
 #include "engine/modules/mesh_buffers.hpp"
 
+#include <cstddef>
+
 #include "engine/device.hpp"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
@@ -35,8 +37,10 @@ void bindMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
   vkCmdBindIndexBuffer(command_buffer, mesh.indices.buffer, 0, VK_INDEX_TYPE_UINT32);
 }
 
-void drawIndexRange(VkCommandBuffer command_buffer, uint32_t first_index, uint32_t index_count) {
-  if (index_count > 0) vkCmdDrawIndexed(command_buffer, index_count, 1, first_index, 0, 0);
+void drawIndexRange(VkCommandBuffer command_buffer, uint32_t first_index, uint32_t index_count,
+                    uint32_t first_instance) {
+  if (index_count > 0)
+    vkCmdDrawIndexed(command_buffer, index_count, 1, first_index, 0, first_instance);
 }
 
 void drawMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
@@ -46,7 +50,7 @@ void drawMesh(VkCommandBuffer command_buffer, const MeshBuffers& mesh) {
 }
 
 PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_shader,
-                                        bool depth_bias) {
+                                        RankLift lift) {
   VkDevice device = gpu.device.device;
   GraphicsPipelineDesc desc;
   desc.vertex = createShaderModule(device, "mesh.vert");
@@ -55,7 +59,11 @@ PassPipelines createCityVertexPipelines(GpuContext& gpu, const char* fragment_sh
   desc.vertex_input = cityVertexInput();
   desc.color_format = gpu.color_format;
   desc.depth_format = gpu.depth_format;
-  desc.depth_bias = depth_bias;
+  const VkSpecializationMapEntry entries[] = {
+      {0, offsetof(RankLift, constant_per_rank), sizeof(float)},
+      {1, offsetof(RankLift, slope_per_rank), sizeof(float)}};
+  const VkSpecializationInfo specialization{2, entries, sizeof(RankLift), &lift};
+  desc.vertex_specialization = &specialization;
   PassPipelines pipelines = createPassPipelines(device, desc);
   // Pipelines keep what they need; the modules are only inputs to creation.
   vkDestroyShaderModule(device, desc.vertex, nullptr);
