@@ -300,32 +300,46 @@ int runBench(const BenchArgs& args) {
       if (!camera) return kExitUnusable;
       cameras.emplace_back(name, *camera);
     }
-    // Grammar and flat frames alternate over a few rounds, so a machine whose speed drifts
-    // during the run (a shared CPU) biases neither side of the ratio. The flat frames are the
-    // renderer without any grammar pipeline (as a user without grammars has it): on CPU devices
-    // the grammar shader's size alone changes what the others cost (see bench/README.md).
-    constexpr int kFacadeRounds = 3;
-    const int frames_per_round = std::max(1, (args.frames + kFacadeRounds - 1) / kFacadeRounds);
+    // Grammar and flat frames alternate frame by frame (flat: the same renderer drawing its
+    // walls without the grammar), so a machine whose speed drifts during the run (a shared CPU)
+    // biases neither side of the ratio; each pair's ratio is kept too. Afterwards the flat
+    // frames are measured once more with no grammar pipeline at all, as a user without grammars
+    // has the renderer: on CPU devices shader variants are compiled and cached per context, so
+    // this shows whether the grammar's presence alone changes what the other draws cost.
     std::vector<ModeResult> grammar_modes(cameras.size()), no_proxy_modes(cameras.size()),
-        flat_modes(cameras.size());
+        flat_modes(cameras.size()), flat_alone_modes(cameras.size());
+    std::vector<std::vector<double>> pair_ratios(cameras.size());
     FrameOptions no_proxies = options;  // what conservative detail visibility costs
     no_proxies.facade_detail_proxies = false;
-    for (int round = 0; round < kFacadeRounds; ++round) {
-      if (round > 0 && !useFacadeGrammars(*renderer, {library_dir}, {}, grammar_diagnostics, true))
-        break;
-      for (std::size_t v = 0; v < cameras.size(); ++v) {
-        sampleMode(*renderer, cameras[v].second, options, frames_per_round, grammar_modes[v]);
-        sampleMode(*renderer, cameras[v].second, no_proxies, frames_per_round, no_proxy_modes[v]);
+    FrameOptions flat = options;
+    flat.facade_grammars = false;
+    for (std::size_t v = 0; v < cameras.size(); ++v) {
+      const Camera& camera = cameras[v].second;
+      sampleMode(*renderer, camera, options, 0, grammar_modes[v]);
+      sampleMode(*renderer, camera, no_proxies, 0, no_proxy_modes[v]);
+      sampleMode(*renderer, camera, flat, 0, flat_modes[v]);
+      for (int i = 0; i < args.frames; ++i) {
+        sampleMode(*renderer, camera, options, 1, grammar_modes[v], false);
+        sampleMode(*renderer, camera, flat, 1, flat_modes[v], false);
+        sampleMode(*renderer, camera, no_proxies, 1, no_proxy_modes[v], false);
+        const auto& g = grammar_modes[v].samples["color"];
+        const auto& f = flat_modes[v].samples["color"];
+        if (!g.empty() && !f.empty() && f.back() > 0) pair_ratios[v].push_back(g.back() / f.back());
       }
-      renderer->setFacadeShader({});
-      for (std::size_t v = 0; v < cameras.size(); ++v)
-        sampleMode(*renderer, cameras[v].second, options, frames_per_round, flat_modes[v]);
     }
+    renderer->setFacadeShader({});
+    for (std::size_t v = 0; v < cameras.size(); ++v)
+      sampleMode(*renderer, cameras[v].second, options, args.frames, flat_alone_modes[v]);
     for (std::size_t v = 0; v < cameras.size(); ++v) {
       const std::string& name = cameras[v].first;
       const ModeResult& grammar_mode = grammar_modes[v];
       const ModeResult& flat_mode = flat_modes[v];
       const ModeResult& no_proxy_mode = no_proxy_modes[v];
+      const ModeResult& flat_alone_mode = flat_alone_modes[v];
+      const double color_flat_alone =
+          flat_alone_mode.pass_ms.count("color") ? flat_alone_mode.pass_ms.at("color") : 0;
+      std::vector<double> ratios = pair_ratios[v];
+      const double pair_ratio = ratios.empty() ? 0 : median(ratios);
       const double color_no_proxy =
           no_proxy_mode.pass_ms.count("color") ? no_proxy_mode.pass_ms.at("color") : 0;
       const double color_grammar = grammar_mode.pass_ms.count("color") ? grammar_mode.pass_ms.at("color") : 0;
@@ -337,6 +351,11 @@ int runBench(const BenchArgs& args) {
           {"grammar", toJson(grammar_mode)},
           {"flat", toJson(flat_mode)},
           {"color_ratio_grammar_vs_flat", color_flat > 0 ? color_grammar / color_flat : 0},
+          {"color_ratio_pairs", pair_ratios[v]},
+          {"color_ratio_pairs_median", pair_ratio},
+          {"flat_without_grammar_pipelines", toJson(flat_alone_mode)},
+          {"color_ratio_grammar_vs_flat_without_grammar_pipelines",
+           color_flat_alone > 0 ? color_grammar / color_flat_alone : 0},
           {"visible_wall_pixels", flat_mode.facade_evaluations},
           {"grammar_evaluations", grammar_mode.facade_evaluations},
           {"evaluations_per_wall_pixel", per_pixel},
@@ -359,11 +378,11 @@ int runBench(const BenchArgs& args) {
                    grammar_mode.detail_instances, no_proxy_mode.detail_instances, color_grammar,
                    color_no_proxy);
       std::fprintf(stderr,
-                   "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx); %llu "
-                   "evaluations for %llu visible wall pixels (%.2f each); %u detail meshes drawn "
-                   "of %.0f in the city\n",
+                   "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx, pairs %.2fx; "
+                   "%.2f ms flat without grammar pipelines); %llu evaluations for %llu visible "
+                   "wall pixels (%.2f each); %u detail meshes drawn of %.0f in the city\n",
                    name.c_str(), color_grammar, color_flat,
-                   color_flat > 0 ? color_grammar / color_flat : 0,
+                   color_flat > 0 ? color_grammar / color_flat : 0, pair_ratio, color_flat_alone,
                    static_cast<unsigned long long>(grammar_mode.facade_evaluations),
                    static_cast<unsigned long long>(flat_mode.facade_evaluations), per_pixel,
                    grammar_mode.detail_instances, budget.asset_cells);

@@ -11,6 +11,7 @@ TimestampQueries createTimestampQueries(const Device& device, uint32_t max_passe
   queries.period_ns = device.properties.limits.timestampPeriod;
   const uint32_t bits = device.timestamp_valid_bits;
   queries.valid_mask = bits >= 64 ? ~0ull : (bits == 0 ? 0 : (1ull << bits) - 1);
+  queries.settle = device.properties.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU;
   if (!queries.valid_mask) return queries;
 
   VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
@@ -30,22 +31,37 @@ void resetTimestamps(VkCommandBuffer command_buffer, TimestampQueries& queries) 
   if (queries.pool) vkCmdResetQueryPool(command_buffer, queries.pool, 0, 2 * queries.max_passes);
 }
 
+namespace {
+
+void writeTimestamp(VkCommandBuffer command_buffer, const TimestampQueries& queries,
+                    uint32_t query) {
+  vkCmdWriteTimestamp2(command_buffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries.pool, query);
+  if (!queries.settle) return;
+  // lavapipe flushes its binned commands at every barrier: the timestamp's own batch goes to
+  // the rasterizer threads now instead of with the next pass's draws.
+  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
+  barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
+  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+  dependency.memoryBarrierCount = 1;
+  dependency.pMemoryBarriers = &barrier;
+  vkCmdPipelineBarrier2(command_buffer, &dependency);
+}
+
+}  // namespace
+
 uint32_t beginTimestamp(VkCommandBuffer command_buffer, TimestampQueries& queries,
                         const char* name) {
   ENGINE_REQUIRE(queries.names.size() < queries.max_passes,
                  "beginTimestamp: more passes than max_passes");
   const uint32_t slot = static_cast<uint32_t>(queries.names.size());
   queries.names.emplace_back(name);
-  if (queries.pool)
-    vkCmdWriteTimestamp2(command_buffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries.pool,
-                         2 * slot);
+  if (queries.pool) writeTimestamp(command_buffer, queries, 2 * slot);
   return slot;
 }
 
 void endTimestamp(VkCommandBuffer command_buffer, TimestampQueries& queries, uint32_t slot) {
-  if (queries.pool)
-    vkCmdWriteTimestamp2(command_buffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, queries.pool,
-                         2 * slot + 1);
+  if (queries.pool) writeTimestamp(command_buffer, queries, 2 * slot + 1);
 }
 
 std::vector<PassTiming> readTimestamps(VkDevice device, const TimestampQueries& queries) {
