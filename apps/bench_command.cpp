@@ -340,6 +340,16 @@ int runBench(const BenchArgs& args) {
           flat_alone_mode.pass_ms.count("color") ? flat_alone_mode.pass_ms.at("color") : 0;
       std::vector<double> ratios = pair_ratios[v];
       const double pair_ratio = ratios.empty() ? 0 : median(ratios);
+      // A shared CPU only ever slows a frame down: the fastest frame of each mode is the
+      // closest to what the pass itself costs.
+      const auto fastest = [](const ModeResult& m) {
+        const auto it = m.samples.find("color");
+        return it == m.samples.end() || it->second.empty()
+                   ? 0.0
+                   : *std::min_element(it->second.begin(), it->second.end());
+      };
+      const double best_ratio =
+          fastest(flat_mode) > 0 ? fastest(grammar_mode) / fastest(flat_mode) : 0;
       const double color_no_proxy =
           no_proxy_mode.pass_ms.count("color") ? no_proxy_mode.pass_ms.at("color") : 0;
       const double color_grammar = grammar_mode.pass_ms.count("color") ? grammar_mode.pass_ms.at("color") : 0;
@@ -353,6 +363,7 @@ int runBench(const BenchArgs& args) {
           {"color_ratio_grammar_vs_flat", color_flat > 0 ? color_grammar / color_flat : 0},
           {"color_ratio_pairs", pair_ratios[v]},
           {"color_ratio_pairs_median", pair_ratio},
+          {"color_ratio_fastest_frames", best_ratio},
           {"flat_without_grammar_pipelines", toJson(flat_alone_mode)},
           {"color_ratio_grammar_vs_flat_without_grammar_pipelines",
            color_flat_alone > 0 ? color_grammar / color_flat_alone : 0},
@@ -378,11 +389,13 @@ int runBench(const BenchArgs& args) {
                    grammar_mode.detail_instances, no_proxy_mode.detail_instances, color_grammar,
                    color_no_proxy);
       std::fprintf(stderr,
-                   "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx, pairs %.2fx; "
-                   "%.2f ms flat without grammar pipelines); %llu evaluations for %llu visible "
-                   "wall pixels (%.2f each); %u detail meshes drawn of %.0f in the city\n",
+                   "view %-9s facades: color %.2f ms grammar vs %.2f ms flat (%.2fx, pairs %.2fx, "
+                   "fastest frames %.2fx; %.2f ms flat without grammar pipelines); %llu "
+                   "evaluations for %llu visible wall pixels (%.2f each); %u detail meshes drawn "
+                   "of %.0f in the city\n",
                    name.c_str(), color_grammar, color_flat,
-                   color_flat > 0 ? color_grammar / color_flat : 0, pair_ratio, color_flat_alone,
+                   color_flat > 0 ? color_grammar / color_flat : 0, pair_ratio, best_ratio,
+                   color_flat_alone,
                    static_cast<unsigned long long>(grammar_mode.facade_evaluations),
                    static_cast<unsigned long long>(flat_mode.facade_evaluations), per_pixel,
                    grammar_mode.detail_instances, budget.asset_cells);

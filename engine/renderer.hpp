@@ -135,7 +135,8 @@ struct GroundScene {
   // Terrain chunks (a DEM's relief); nullptr or empty: the flat quad under the city.
   const std::vector<TerrainChunk>* terrain = nullptr;
   // Ground layers draped on that ground: areas, water, roads, paths, markings, bridges;
-  // nullptr: none. Each GroundDraw is drawn with its own depth bias, rising in draw order.
+  // nullptr: none. Each GroundDraw is lifted towards the camera by its rank in draw order
+  // (ground_layers_module.hpp).
   const GroundMesh* layers = nullptr;
 };
 

@@ -190,7 +190,7 @@ TEST(ImageRender, StreetsBirdsEye) {
   expectGolden("streets_birdseye", r);
 }
 
-// The prepass promise with ground layers in view: their depth bias is the same in the depth
+// The prepass promise with ground layers in view: their rank lift is the same in the depth
 // and colour pipelines, so EQUAL still matches and each covered pixel is shaded once, at eye
 // height (grazing angles over every layer) and from above.
 TEST(ImageRender, StreetsPrepassShadesEachCoveredPixelOnce) {
@@ -204,10 +204,10 @@ TEST(ImageRender, StreetsPrepassShadesEachCoveredPixelOnce) {
     std::printf("streets %s 256x192: colour-pass shading per covered pixel %.3f with prepass, "
                 "%.3f without\n", view, factor_with, factor_without);
     EXPECT_LE(factor_with, 1.05) << view;
-    EXPECT_GE(factor_with, 0.99) << view << ": EQUAL lost pixels (bias differs between passes?)";
+    EXPECT_GE(factor_with, 0.99) << view << ": EQUAL lost pixels (lift differs between passes?)";
     EXPECT_GT(factor_without, factor_with) << view;
     EXPECT_EQ(c.validation_messages, 0u) << view;
-    // Same picture either way: the bias orders the layers alike with and without a prepass.
+    // Same picture either way: the lift orders the layers alike with and without a prepass.
     ASSERT_EQ(c.with.rgba.size(), c.without.rgba.size());
     std::size_t differing = 0;
     for (std::size_t i = 0; i < c.with.rgba.size(); ++i)

@@ -1,8 +1,8 @@
 // Ground layers on terrain through the renderer: a land-use layer lying exactly on the terrain
 // and a park 0.5 mm above it, triangulated unlike the terrain and each other, seen at eye
-// height out to 3 km. The per-draw depth bias must make the upper layer win everywhere
-// (no terrain or lower layer speckling through), identically with and without the prepass,
-// shading each covered pixel once, with no validation messages.
+// height out to 3 km. The per-draw rank lift (a depth bias computed in mesh.vert) must make
+// the upper layer win everywhere (no terrain or lower layer speckling through), identically
+// with and without the prepass, shading each covered pixel once, with no validation messages.
 #include <gtest/gtest.h>
 
 #include <string>
@@ -123,7 +123,7 @@ TEST_F(GroundLayersOnTerrain, UpperLayersWinAtEveryDistance) {
   EXPECT_EQ(renderer_->validationMessageCount(), 0u);
 }
 
-TEST_F(GroundLayersOnTerrain, BiasIsTheSameInBothPassesSoEachPixelIsShadedOnce) {
+TEST_F(GroundLayersOnTerrain, LiftIsTheSameInBothPassesSoEachPixelIsShadedOnce) {
   const FrameResult with = render(0, true);
   const FrameResult without = render(0, false);
   ASSERT_GT(with.covered_pixels, 5000u);
