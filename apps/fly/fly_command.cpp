@@ -165,13 +165,15 @@ int runFly(const FlyArgs& args) {
                  args.size.c_str());
     return kExitUnusable;
   }
-  std::optional<std::pair<uint32_t, uint32_t>> resize_to;
+  // {0, 0}: no resize pending.
+  std::pair<uint32_t, uint32_t> resize_to{0, 0};
   if (!args.resize_to.empty()) {
-    resize_to = parseSize(args.resize_to);
-    if (!resize_to || args.frames < 2) {
+    const auto size = parseSize(args.resize_to);
+    if (!size || args.frames < 2) {
       std::fprintf(stderr, "error: --resize-to wants WxH in [16, 16384] and --frames 2 or more\n");
       return kExitUnusable;
     }
+    resize_to = *size;
   }
   std::optional<CameraPath> path;
   if (!args.path.empty()) {
@@ -295,9 +297,9 @@ int runFly(const FlyArgs& args) {
   int result = kExitOk;
   const auto loop_began = Clock::now();
   for (std::size_t frame = 0; !glfwWindowShouldClose(window.window);) {
-    if (resize_to && frame == std::size_t(args.frames / 2)) {
-      glfwSetWindowSize(window.window, int(resize_to->first), int(resize_to->second));
-      resize_to.reset();
+    if (resize_to.first > 0 && frame == std::size_t(args.frames / 2)) {
+      glfwSetWindowSize(window.window, int(resize_to.first), int(resize_to.second));
+      resize_to = {0, 0};
     }
     glfwPollEvents();
     glfwGetFramebufferSize(window.window, &fb_width, &fb_height);

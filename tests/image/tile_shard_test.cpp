@@ -61,7 +61,9 @@ TEST(TileShard, ShardsTogetherAreTheUnshardedBakeFileForFile) {
     const auto expected = readManifest(whole / "manifest.json", error);
     ASSERT_TRUE(expected) << error;
     // trees.toml is one tile (its base file is the point); the others spread over the shards.
-    if (std::string(scene) != "trees.toml") ASSERT_GE(expected->total_tiles, kShards);
+    if (std::string(scene) != "trees.toml") {
+      ASSERT_GE(expected->total_tiles, kShards);
+    }
     const auto a = bakedFiles(whole), b = bakedFiles(parts);
     EXPECT_EQ(a.size(), b.size());
     for (const auto& [name, bytes] : a) {

@@ -116,7 +116,9 @@ TEST_F(RenderBox, ReportsPassTimingsAndResizes) {
   EXPECT_EQ(frame.timings[3].name, "color");
   EXPECT_EQ(frame.timings[4].name, "total");
   for (const PassTiming& timing : frame.timings) {
-    if (timing.name != "clusters") EXPECT_GT(timing.ms, 0.0) << timing.name;
+    if (timing.name != "clusters") {
+      EXPECT_GT(timing.ms, 0.0) << timing.name;
+    }
     EXPECT_GE(timing.ms, 0.0) << timing.name;
     std::printf("%s: %.3f ms\n", timing.name.c_str(), timing.ms);
   }
