@@ -1,5 +1,6 @@
 #include "engine/timestamps.hpp"
 
+#include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/vk_check.hpp"
 
@@ -39,13 +40,8 @@ void writeTimestamp(VkCommandBuffer command_buffer, const TimestampQueries& quer
   if (!queries.settle) return;
   // lavapipe flushes its binned commands at every barrier: the timestamp's own batch goes to
   // the rasterizer threads now instead of with the next pass's draws.
-  VkMemoryBarrier2 barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-  barrier.srcStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  barrier.dstStageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
-  VkDependencyInfo dependency{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-  dependency.memoryBarrierCount = 1;
-  dependency.pMemoryBarriers = &barrier;
-  vkCmdPipelineBarrier2(command_buffer, &dependency);
+  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                         VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0);
 }
 
 }  // namespace
