@@ -35,19 +35,20 @@ struct ModeResult {
   uint64_t proxy_fragments = 0;     // detail proxy volumes: fragments and grammar evaluations
   uint64_t proxy_evaluations = 0;
   std::vector<CullCount> culling;  // drawn of total per module (GPU culling)
+  bool has_statistics = false;     // the fields above were read
 };
 
 // Adds `frames` timed frames of one mode to `result` (medians over all its frames so far);
 // the first call also reads the statistics.
 void sampleMode(Renderer& renderer, const Camera& camera, FrameOptions options, int frames,
                 ModeResult& result, bool warm_up = true) {
-  const bool first = result.samples.empty();
   if (warm_up) renderer.render(camera, options);  // pipeline caches, first-touch of memory
   for (int i = 0; i < frames; ++i) {
     for (const auto& t : renderer.render(camera, options).timings) result.samples[t.name].push_back(t.ms);
   }
   for (auto& [name, v] : result.samples) result.pass_ms[name] = median(v);
-  if (!first) return;
+  if (result.has_statistics) return;
+  result.has_statistics = true;
   // Statistics in a separate frame so the queries do not perturb the timed ones.
   options.pipeline_statistics = true;
   const FrameResult stats = renderer.render(camera, options);
@@ -338,8 +339,7 @@ int runBench(const BenchArgs& args) {
       const ModeResult& flat_alone_mode = flat_alone_modes[v];
       const double color_flat_alone =
           flat_alone_mode.pass_ms.count("color") ? flat_alone_mode.pass_ms.at("color") : 0;
-      std::vector<double> ratios = pair_ratios[v];
-      const double pair_ratio = ratios.empty() ? 0 : median(ratios);
+      const double pair_ratio = median(pair_ratios[v]);
       // A shared CPU only ever slows a frame down: the fastest frame of each mode is the
       // closest to what the pass itself costs.
       const auto fastest = [](const ModeResult& m) {
