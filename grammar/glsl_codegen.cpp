@@ -2,6 +2,7 @@
 // operation order; change both together.
 #include "grammar/glsl_codegen.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace polis::grammar {
@@ -79,7 +80,79 @@ class Emitter {
  public:
   Emitter(const GrammarIr& ir, std::string& out) : m_ir(ir), m_out(out) {}
 
+  // One function per node, each calling its children's: the evaluation is a tree of nested
+  // branches that every node runs at most once. CPU devices run every branch of a shader for
+  // every lane under a mask, so the loop over a switch of all nodes (the fallback, for a
+  // grammar whose expansion would be too large) cost the grammar's whole size per step.
   void function() {
+    if (!inlinable()) {
+      loopFunction();
+      return;
+    }
+    std::vector<bool> emitted(m_ir.nodes.size(), false);
+    nodeFunctions(m_ir.root, emitted);
+    m_out += "FacadeHit evalFacade_" + m_ir.name + "(FacadeQuery q) {\n"
+             "  return " + nodeName(m_ir.root) +
+             "(q, clamp(q.uv, vec2(0.0), q.size), vec2(0.0), q.size, 0.0, 1.0, 0.0, 1u);\n}\n\n";
+  }
+
+ private:
+  // Nodes a full expansion of the tree may hold before the loop form is used instead.
+  static constexpr uint64_t kMaxInlinedNodes = 4096;
+
+  // Acyclic (the compiler's checks guarantee it; this guards the recursion below) and small
+  // enough when every shared node is expanded at each of its uses.
+  bool inlinable() const {
+    std::vector<uint64_t> size(m_ir.nodes.size(), 0);
+    std::vector<uint8_t> state(m_ir.nodes.size(), 0);  // 0 new, 1 on the path, 2 done
+    bool ok = true;
+    const auto expand = [&](const auto& self, NodeId id) -> uint64_t {
+      if (!ok) return 0;
+      uint8_t& st = state[id.value];
+      if (st == 1) {
+        ok = false;
+        return 0;
+      }
+      if (st == 2) return size[id.value];
+      st = 1;
+      uint64_t total = 1;
+      for (const auto& part : m_ir.node(id).parts) total += self(self, part.child);
+      st = 2;
+      size[id.value] = std::min(total, kMaxInlinedNodes + 1);
+      return size[id.value];
+    };
+    return expand(expand, m_ir.root) <= kMaxInlinedNodes && ok;
+  }
+
+  std::string nodeName(NodeId id) const { return "fgN_" + m_ir.name + "_" + std::to_string(id.value); }
+
+  // A child is called with the state its parent's body left.
+  std::string nodeCall(NodeId id) const { return nodeName(id) + "(q, p, cmin, csize, fIdx, fCnt, emain, key)"; }
+
+  // Children first, so every function is declared before its callers.
+  void nodeFunctions(NodeId id, std::vector<bool>& emitted) {
+    if (emitted[id.value]) return;
+    emitted[id.value] = true;
+    const Node& n = m_ir.node(id);
+    for (const auto& part : n.parts) nodeFunctions(part.child, emitted);
+    m_out += "FacadeHit " + nodeName(id) +
+             "(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {";
+    if (!n.rule.empty()) m_out += "  // " + n.rule;
+    m_out += "\n";
+    if (n.kind != NodeKind::Terminal) line("uint node = 0xFFFFFFFFu;");
+    nodeBody(n, id);
+    if (n.kind != NodeKind::Terminal) {
+      std::vector<uint32_t> children;
+      for (const auto& part : n.parts)
+        if (std::find(children.begin(), children.end(), part.child.value) == children.end())
+          children.push_back(part.child.value);
+      for (uint32_t c : children) line("if (node == " + u(c) + ") return " + nodeCall(NodeId{c}) + ";");
+      line("return fgHit(0u, cmin, csize, key, p);");
+    }
+    m_out += "}\n";
+  }
+
+  void loopFunction() {
     m_out += "FacadeHit evalFacade_" + m_ir.name + "(FacadeQuery q) {\n"
              "  vec2 p = clamp(q.uv, vec2(0.0), q.size);\n"
              "  vec2 cmin = vec2(0.0); vec2 csize = q.size;\n"
@@ -92,7 +165,6 @@ class Emitter {
              "    }\n  }\n  return fgHit(0u, cmin, csize, key, p);\n}\n\n";
   }
 
- private:
   std::string expr(ExprId id) const {
     const ExprNode& e = m_ir.expr(id);
     auto A = [&] { return expr(e.a); };
@@ -152,6 +224,13 @@ class Emitter {
     m_out += "    case " + u(id.value) + ": {";
     if (!n.rule.empty()) m_out += "  // " + n.rule;
     m_out += "\n";
+    nodeBody(n, id);
+    if (n.kind != NodeKind::Terminal) line("break;");
+    m_out += "    }\n";
+  }
+
+  // Sets `node` to the child taken (the terminal returns its hit).
+  void nodeBody(const Node& n, NodeId id) {
     switch (n.kind) {
       case NodeKind::Terminal: line("return fgHit(" + u(n.terminal.value) + ", cmin, csize, key, p);"); break;
       case NodeKind::If:
@@ -162,8 +241,6 @@ class Emitter {
       case NodeKind::Entrances: entrances(n); break;
       case NodeKind::Choose: choose(n, id); break;
     }
-    if (n.kind != NodeKind::Terminal) line("break;");
-    m_out += "    }\n";
   }
 
   void split(const Node& n) {

@@ -4,6 +4,8 @@
 
 #include <unistd.h>
 
+#include <fstream>
+
 #include "golden.hpp"
 #include "grammar/glsl_codegen.hpp"
 #include "grammar/spirv_compiler.hpp"
@@ -67,6 +69,35 @@ TEST(Codegen, ShippedLibraryCompilesWithGlslang) {
   EXPECT_FALSE(r.cache_hit);
   EXPECT_GT(r.words.size(), 1000u);
   EXPECT_EQ(r.words[0], 0x07230203u);
+}
+
+// The shipped grammars are nested branches, one function per node; a grammar whose shared
+// rules would expand past the inlining limit keeps the loop over a switch, and both compile.
+TEST(Codegen, TreeFormUnlessTheExpansionIsTooLarge) {
+  const auto shipped = loadLibrary({std::filesystem::path(POLIS_SOURCE_DIR) / "grammar" / "library"});
+  ASSERT_TRUE(shipped.ok) << formatDiagnostics(shipped.diagnostics);
+  const std::string tree = generateGlsl(shipped.library);
+  EXPECT_EQ(tree.find("fStep"), std::string::npos);
+  EXPECT_NE(tree.find("FacadeHit fgN_residential_"), std::string::npos);
+
+  // Every rule uses the next one twice: 2^14 nodes once expanded.
+  std::string text = "grammar doubling for residential {\n  Facade -> split(x) { ~1: R1 | ~1: R1 }\n";
+  for (int i = 1; i < 13; ++i) {
+    const std::string next = "R" + std::to_string(i + 1);
+    text += "  R" + std::to_string(i) + " -> split(" + (i % 2 ? "y" : "x") + ") { ~1: " + next + " | ~1: " + next + " }\n";
+  }
+  text += "  R13 -> Wall\n  terminal Wall { material wall; }\n}\n";
+  const auto dir = tempDir("codegen-doubling");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "doubling.fgr") << text;
+  const auto doubling = loadLibrary({dir / "doubling.fgr"});
+  ASSERT_TRUE(doubling.ok) << formatDiagnostics(doubling.diagnostics);
+  const std::string loop = generateGlsl(doubling.library);
+  EXPECT_NE(loop.find("fStep"), std::string::npos);
+  EXPECT_EQ(loop.find("fgN_doubling_"), std::string::npos);
+  const auto r = compileToSpirv(fragmentShader(loop), ShaderStage::Fragment, {});
+  EXPECT_TRUE(r.ok) << r.error;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Codegen, IncludedTwiceIsHarmless) {

@@ -72,80 +72,34 @@ FacadeHit fgHit(uint t, vec2 cmin, vec2 csize, uint key, vec2 p) {
   return h;
 }
 
-FacadeHit evalFacade_small(FacadeQuery q) {
-  vec2 p = clamp(q.uv, vec2(0.0), q.size);
-  vec2 cmin = vec2(0.0); vec2 csize = q.size;
-  float fIdx = 0.0; float fCnt = 1.0; float emain = 0.0; uint key = 1u;
-  uint node = 5u;
-  for (int fStep = 0; fStep < 64; ++fStep) {
-    switch (node) {
-    case 0u: {  // Wall
-      return fgHit(1u, cmin, csize, key, p);
-    }
-    case 1u: {  // Plinth
+FacadeHit fgN_small_1(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Plinth
       return fgHit(2u, cmin, csize, key, p);
-    }
-    case 2u: {  // Cornice
-      return fgHit(3u, cmin, csize, key, p);
-    }
-    case 3u: {  // Window
-      return fgHit(4u, cmin, csize, key, p);
-    }
-    case 4u: {  // Door
+}
+FacadeHit fgN_small_4(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Door
       return fgHit(5u, cmin, csize, key, p);
-    }
-    case 5u: {  // Facade
-      float e = csize.y; float c0 = cmin.y; float pa = p.y;
-      float s0 = max(0.5, 0.0);
-      float s1 = max(1.0, 0.0);
-      float s2 = max(0.300000012, 0.0);
-      float a = 0.0; a += s0; a += s2;
-      float w = 0.0; w += s1;
-      float fa = 1.0;
-      if (a > e) fa = e / a;
-      float fr = max(e - a, 0.0);
-      float rn = 0.0; float cp = 0.0; float ru = 0.0;
-      ru = w > 0.0 ? fr / w : 0.0;
-      if (w == 0.0 && a > 0.0) fa = e / a;
-      float pos = c0; float sp = c0; float sz = 0.0; float lp = c0; float lz = 0.0; int sel = -1; int lst = -1; float z;
-      z = s0 * fa;
-      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 0; sp = pos; sz = z; } else { lst = 0; lp = pos; lz = z; } }
-      pos += z;
-      z = s1 * ru;
-      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 1; sp = pos; sz = z; } else { lst = 1; lp = pos; lz = z; } }
-      pos += z;
-      z = s2 * fa;
-      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 2; sp = pos; sz = z; } else { lst = 2; lp = pos; lz = z; } }
-      pos += z;
-      if (sel < 0) { if (lst >= 0) { sel = lst; sp = lp; sz = lz; } else { sel = 0; sp = c0; sz = 0.0; } }
-      switch (sel) {
-      case 0: cmin.y = sp; csize.y = sz; fIdx = 0.0; fCnt = 3.0; key = fgChildKey(key, 0u); node = 1u; break;
-      case 1: cmin.y = sp; csize.y = sz; fIdx = 1.0; fCnt = 3.0; key = fgChildKey(key, 65536u); node = 6u; break;
-      case 2: cmin.y = sp; csize.y = sz; fIdx = 2.0; fCnt = 3.0; key = fgChildKey(key, 131072u); node = 2u; break;
-      }
-      break;
-    }
-    case 6u: {  // Floors
-      float e = csize.y; float c0 = cmin.y; float pa = p.y;
-      float s = max((q.size.y / max(q.levels, 1.0)), 0.01);
-      float rn = max(1.0, floor(e / s + 0.5)); float cs = e / rn;
-      float k = cs > 0.0 ? clamp(floor((pa - c0) / cs), 0.0, rn - 1.0) : 0.0;
-      cmin.y = c0 + k * cs; csize.y = cs; fIdx = k; fCnt = rn; key = fgChildKey(key, min(uint(k), 65535u));
-      node = 7u;
-      break;
-    }
-    case 7u: {  // Floor
-      node = (fIdx == 0.0 ? 1.0 : 0.0) != 0.0 ? 8u : 9u;
-      break;
-    }
-    case 8u: {
-      float smin; float ssize; float sidx; float scnt; float smain; uint slot;
-      bool door = fgEntrances(q, cmin.x, cmin.x + csize.x, max(1.20000005, 0.01), p.x, smin, ssize, sidx, scnt, smain, slot);
-      cmin.x = smin; csize.x = ssize; fIdx = sidx; fCnt = scnt; emain = smain; key = fgChildKey(key, slot);
-      node = door ? 4u : 9u;
-      break;
-    }
-    case 9u: {  // Bays
+}
+FacadeHit fgN_small_0(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Wall
+      return fgHit(1u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_3(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Window
+      return fgHit(4u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_10(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Bay
+      uint node = 0xFFFFFFFFu;
+      float w0 = max(0.800000012, 0.0);
+      float w1 = max(0.200000003, 0.0);
+      float tot = 0.0; tot += w0; tot += w1;
+      uint h = fgPcg(q.seed ^ fgPcg(10u ^ fgPcg(key)));
+      float t = float(h >> 8u) * (1.0 / 16777216.0);
+      float acc = 0.0; bool done = false; node = 0u;
+      acc += w0; if (!done && t < acc) { node = 3u; done = true; }
+      acc += w1; if (!done && t < acc) { node = 0u; done = true; }
+      if (node == 3u) return fgN_small_3(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 0u) return fgN_small_0(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_9(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Bays
+      uint node = 0xFFFFFFFFu;
       float e = csize.x; float c0 = cmin.x; float pa = p.x;
       float s0 = max(1.0, 0.0);
       float s1 = max(2.5, 0.01);
@@ -175,23 +129,78 @@ FacadeHit evalFacade_small(FacadeQuery q) {
       case 1: { float k = cp > 0.0 ? clamp(floor((pa - sp) / cp), 0.0, max(rn - 1.0, 0.0)) : 0.0; cmin.x = sp + k * cp; csize.x = cp; fIdx = k; fCnt = rn; key = fgChildKey(key, 65536u | min(uint(k), 65535u)); node = 10u; break; }
       case 2: cmin.x = sp; csize.x = sz; fIdx = 2.0; fCnt = 3.0; key = fgChildKey(key, 131072u); node = 0u; break;
       }
-      break;
-    }
-    case 10u: {  // Bay
-      float w0 = max(0.800000012, 0.0);
-      float w1 = max(0.200000003, 0.0);
-      float tot = 0.0; tot += w0; tot += w1;
-      uint h = fgPcg(q.seed ^ fgPcg(10u ^ fgPcg(key)));
-      float t = float(h >> 8u) * (1.0 / 16777216.0);
-      float acc = 0.0; bool done = false; node = 0u;
-      acc += w0; if (!done && t < acc) { node = 3u; done = true; }
-      acc += w1; if (!done && t < acc) { node = 0u; done = true; }
-      break;
-    }
-    default: return fgHit(0u, cmin, csize, key, p);
-    }
-  }
-  return fgHit(0u, cmin, csize, key, p);
+      if (node == 0u) return fgN_small_0(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 10u) return fgN_small_10(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_8(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {
+      uint node = 0xFFFFFFFFu;
+      float smin; float ssize; float sidx; float scnt; float smain; uint slot;
+      bool door = fgEntrances(q, cmin.x, cmin.x + csize.x, max(1.20000005, 0.01), p.x, smin, ssize, sidx, scnt, smain, slot);
+      cmin.x = smin; csize.x = ssize; fIdx = sidx; fCnt = scnt; emain = smain; key = fgChildKey(key, slot);
+      node = door ? 4u : 9u;
+      if (node == 4u) return fgN_small_4(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 9u) return fgN_small_9(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_7(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Floor
+      uint node = 0xFFFFFFFFu;
+      node = (fIdx == 0.0 ? 1.0 : 0.0) != 0.0 ? 8u : 9u;
+      if (node == 8u) return fgN_small_8(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 9u) return fgN_small_9(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_6(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Floors
+      uint node = 0xFFFFFFFFu;
+      float e = csize.y; float c0 = cmin.y; float pa = p.y;
+      float s = max((q.size.y / max(q.levels, 1.0)), 0.01);
+      float rn = max(1.0, floor(e / s + 0.5)); float cs = e / rn;
+      float k = cs > 0.0 ? clamp(floor((pa - c0) / cs), 0.0, rn - 1.0) : 0.0;
+      cmin.y = c0 + k * cs; csize.y = cs; fIdx = k; fCnt = rn; key = fgChildKey(key, min(uint(k), 65535u));
+      node = 7u;
+      if (node == 7u) return fgN_small_7(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_2(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Cornice
+      return fgHit(3u, cmin, csize, key, p);
+}
+FacadeHit fgN_small_5(FacadeQuery q, vec2 p, vec2 cmin, vec2 csize, float fIdx, float fCnt, float emain, uint key) {  // Facade
+      uint node = 0xFFFFFFFFu;
+      float e = csize.y; float c0 = cmin.y; float pa = p.y;
+      float s0 = max(0.5, 0.0);
+      float s1 = max(1.0, 0.0);
+      float s2 = max(0.300000012, 0.0);
+      float a = 0.0; a += s0; a += s2;
+      float w = 0.0; w += s1;
+      float fa = 1.0;
+      if (a > e) fa = e / a;
+      float fr = max(e - a, 0.0);
+      float rn = 0.0; float cp = 0.0; float ru = 0.0;
+      ru = w > 0.0 ? fr / w : 0.0;
+      if (w == 0.0 && a > 0.0) fa = e / a;
+      float pos = c0; float sp = c0; float sz = 0.0; float lp = c0; float lz = 0.0; int sel = -1; int lst = -1; float z;
+      z = s0 * fa;
+      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 0; sp = pos; sz = z; } else { lst = 0; lp = pos; lz = z; } }
+      pos += z;
+      z = s1 * ru;
+      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 1; sp = pos; sz = z; } else { lst = 1; lp = pos; lz = z; } }
+      pos += z;
+      z = s2 * fa;
+      if (sel < 0 && z > 0.0) { if (pa < pos + z) { sel = 2; sp = pos; sz = z; } else { lst = 2; lp = pos; lz = z; } }
+      pos += z;
+      if (sel < 0) { if (lst >= 0) { sel = lst; sp = lp; sz = lz; } else { sel = 0; sp = c0; sz = 0.0; } }
+      switch (sel) {
+      case 0: cmin.y = sp; csize.y = sz; fIdx = 0.0; fCnt = 3.0; key = fgChildKey(key, 0u); node = 1u; break;
+      case 1: cmin.y = sp; csize.y = sz; fIdx = 1.0; fCnt = 3.0; key = fgChildKey(key, 65536u); node = 6u; break;
+      case 2: cmin.y = sp; csize.y = sz; fIdx = 2.0; fCnt = 3.0; key = fgChildKey(key, 131072u); node = 2u; break;
+      }
+      if (node == 1u) return fgN_small_1(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 6u) return fgN_small_6(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      if (node == 2u) return fgN_small_2(q, p, cmin, csize, fIdx, fCnt, emain, key);
+      return fgHit(0u, cmin, csize, key, p);
+}
+FacadeHit evalFacade_small(FacadeQuery q) {
+  return fgN_small_5(q, clamp(q.uv, vec2(0.0), q.size), vec2(0.0), q.size, 0.0, 1.0, 0.0, 1u);
 }
 
 FacadeHit evalFacade(uint grammar, FacadeQuery q) {
