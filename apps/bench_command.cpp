@@ -289,8 +289,8 @@ int runBench(const BenchArgs& args) {
                  static_cast<unsigned long long>(budget.walls), budget.grammar_bytes / 1048576.0,
                  budget.asset_library_bytes / 1048576.0, budget.explicit_bytes / 1048576.0,
                  budget.asset_cells, ratio);
-    // Every view with the grammars first, then every view flat: the library, its shader and
-    // its assets are set up once, not once per view.
+    // The library, its shader and its assets are set up once for all views; the pipelines
+    // without grammars only after every view's alternating frames.
     options.prepass = true;
     std::vector<std::pair<std::string, Camera>> cameras;
     for (const auto& view : views) {
