@@ -21,7 +21,7 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 
 # Targets follow folders; dependencies point one way:
-# apps -> engine, city -> importers, grammar -> (libraries); engine -> environment (sun, sky, weather)
+# apps -> scene -> engine, city -> importers, grammar -> (libraries); engine -> environment
 add_subdirectory(importers)
 add_subdirectory(grammar)
 add_subdirectory(city)
@@ -29,8 +29,12 @@ add_subdirectory(environment)
 if(POLIS_WITH_VULKAN)
   add_subdirectory(shaders)
   add_subdirectory(engine)
+  add_subdirectory(scene)
   add_subdirectory(apps)
 endif()
+
+include(cmake/layering.cmake)
+polis_check_layering()
 
 if(POLIS_BUILD_TESTS)
   enable_testing()

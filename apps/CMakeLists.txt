@@ -1,4 +1,5 @@
-# The `polis` command. polis_app holds everything but main() so image tests drive the same code.
+# The `polis` commands: arguments in, scene/ and engine/ called, output written. polis_app
+# holds everything but main() so image tests drive the same code.
 # pkg-config rather than OpenImageIO's CMake package: Debian's exports an include path into
 # OpenCV that only exists when libopencv-dev happens to be installed.
 find_package(PkgConfig REQUIRED)
@@ -9,40 +10,22 @@ find_package(nlohmann_json REQUIRED)
 
 add_library(polis_app STATIC
   bench_command.cpp
-  city_lights.cpp
-  city_loader.cpp
   light_bench.cpp
   flight_bench.cpp
   bench_plot.cpp
-  data_paths.cpp
   eval_command.cpp
   image_output.cpp
-  memory_usage.cpp
   render_command.cpp
-  scene.cpp
-  solid_model.cpp
-  session.cpp
-  stage_report.cpp
-  tile_streamer.cpp
-  tree_models.cpp
   environment_args.cpp
-  furniture_models.cpp
   grammar_command.cpp
-  facade_shader.cpp
-  facade_budget.cpp
   assets_command.cpp
   asset_preview.cpp
-  gpu_city.cpp
   bake_command.cpp
-  baked_city.cpp
-  tile_loader.cpp
-  tile_reader.cpp
-  tile_manifest.cpp
 )
 target_include_directories(polis_app PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(polis_app PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(polis_app
-  PUBLIC polis_engine polis_grammar polis_city polis_importers PkgConfig::OIIO
+  PUBLIC polis_scene PkgConfig::OIIO
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(polis main.cpp)

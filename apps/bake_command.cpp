@@ -10,9 +10,9 @@
 
 #include <glm/common.hpp>
 
-#include "apps/data_paths.hpp"
-#include "apps/session.hpp"
-#include "apps/tile_manifest.hpp"
+#include "scene/data_paths.hpp"
+#include "scene/session.hpp"
+#include "scene/tile_manifest.hpp"
 #include "city/shop_lights.hpp"
 #include "city/tile_file.hpp"
 

@@ -1,7 +1,7 @@
 #pragma once
 // `polis bake --scene FILE --out DIR [--tile-size 250] [--shard I/N]`: the city generated as
 // polis render makes it and written as baked tile files (city/tile_file.hpp) with a manifest
-// (apps/tile_manifest.hpp), separate from the source data. With --shard I/N only the tiles
+// (scene/tile_manifest.hpp), separate from the source data. With --shard I/N only the tiles
 // whose index hashes to shard I are generated and written (and the base file by shard 0), so
 // any batch scheduler can bake a region on N machines into one directory, each doing about 1/N
 // of the building meshes; the loader unions the shards' manifests. Every shard still reads the

@@ -8,11 +8,12 @@
 
 #include "apps/commands.hpp"
 #include "apps/environment_args.hpp"
-#include "apps/facade_budget.hpp"
+#include "scene/city_inputs.hpp"
+#include "scene/facade_budget.hpp"
 #include "apps/flight_bench.hpp"
-#include "apps/facade_shader.hpp"
+#include "scene/facade_shader.hpp"
 #include "apps/light_bench.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 
 namespace polis {
 
@@ -175,10 +176,10 @@ int runBench(const BenchArgs& args) {
 
   auto renderer = Renderer::create({args.device.validate, args.device.gpu});
   const auto t0 = std::chrono::steady_clock::now();
-  renderer->setCity(session->city.mesh);
+  setCity(*renderer, session->city.mesh);
   renderer->finishUploads();
   const auto t1 = std::chrono::steady_clock::now();
-  renderer->setGround({&session->city.terrain_chunks, &session->city.ground});
+  setCityGround(*renderer, session->city.terrain_chunks, &session->city.ground);
   uploadInstances(*renderer, session->city);
   renderer->finishUploads();
   const auto t2 = std::chrono::steady_clock::now();

@@ -6,7 +6,7 @@
 #include <random>
 
 #include "apps/commands.hpp"
-#include "apps/data_paths.hpp"
+#include "scene/data_paths.hpp"
 #include "city/building_spec.hpp"
 #include "city/height_estimator.hpp"
 #include "importers/osm_import.hpp"
@@ -45,7 +45,7 @@ int runEvalHeights(const EvalHeightsArgs& args) {
   Diagnostics diagnostics;
   OsmImportResult import;
   try {
-    import = importOsmBuildings(*lookup.found, {}, diagnostics);
+    import = importOsm(*lookup.found, {}, diagnostics);
   } catch (const OsmImportError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return kExitUnusable;

@@ -9,7 +9,7 @@
 #include <map>
 
 #include "apps/bench_plot.hpp"
-#include "apps/facade_shader.hpp"
+#include "scene/facade_shader.hpp"
 
 namespace polis {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "apps/commands.hpp"
 #include "apps/fly/camera_path.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 
 namespace polis {
 

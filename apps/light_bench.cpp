@@ -7,7 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "apps/city_lights.hpp"
+#include "scene/city_lights.hpp"
+#include "scene/city_inputs.hpp"
 #include "engine/camera.hpp"
 
 namespace polis {
@@ -73,7 +74,7 @@ nlohmann::json runLightSweep(Renderer& renderer, const LoadedCity& city, const C
     std::vector<LightSource> lights(on.begin(), on.begin() + std::min<std::size_t>(count, on.size()));
     const std::size_t from_city = lights.size();
     for (std::size_t i = 0; lights.size() < count; ++i) lights.push_back(synthetic[i]);
-    renderer.setLights({}, lights);
+    setCityLights(renderer, {}, lights);
 
     FrameOptions frame = base;
     frame.lights = LightMode::Clustered;
@@ -123,7 +124,7 @@ nlohmann::json runLightSweep(Renderer& renderer, const LoadedCity& city, const C
     }
     report["runs"].push_back(entry);
   }
-  renderer.setLights(city.lights);
+  setCityLights(renderer, city.lights);
   return report;
 }
 

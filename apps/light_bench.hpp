@@ -2,12 +2,12 @@
 // polis bench --light-sweep: frame time against the number of local lights (0, 1k, 10k, 50k)
 // at night, clustered Forward+ and brute force in the same run, the cluster build timed apart.
 // The city's lights nearest the camera come first; synthetic ones around the view make up any
-// shortfall (apps/city_lights.hpp).
+// shortfall (scene/city_lights.hpp).
 #include <cstdint>
 
 #include <nlohmann/json.hpp>
 
-#include "apps/city_loader.hpp"
+#include "scene/city_loader.hpp"
 #include "engine/renderer.hpp"
 
 namespace polis {

@@ -3,12 +3,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "apps/baked_city.hpp"
+#include "scene/baked_city.hpp"
 #include "apps/commands.hpp"
-#include "apps/gpu_city.hpp"
+#include "scene/gpu_city.hpp"
 #include "apps/image_output.hpp"
-#include "apps/session.hpp"
-#include "apps/stage_report.hpp"
+#include "scene/session.hpp"
+#include "scene/stage_report.hpp"
 
 namespace polis {
 

@@ -4,7 +4,7 @@ find_package(CGAL REQUIRED)
 add_library(polis_city STATIC
   building_spec.cpp
   city_builder.cpp
-  facade_attributes.cpp
+  wall_attributes.cpp
   window_lights.cpp
   height_estimator.cpp
   roof_inference.cpp
@@ -56,7 +56,7 @@ target_sources(polis_city PRIVATE
   ground_layers.cpp
 )
 target_link_libraries(polis_city PRIVATE ${POLYCLIPPING_LIBRARY})
-target_sources(polis_city PRIVATE city_tiles.cpp)  # tile streaming (apps/tile_streamer)
+target_sources(polis_city PRIVATE city_tiles.cpp)  # tile streaming (scene/tile_streamer)
 # Facade detail assets (assets/facade/) and the shop sign icon atlas, generated on the CPU.
 target_sources(polis_city PRIVATE
   facade_asset_builder.cpp

@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <limits>
 
-#include "city/facade_attributes.hpp"
+#include "city/wall_attributes.hpp"
 #include "city/footprint.hpp"
 #include "city/roof_geometry.hpp"
 #include "city/terrain.hpp"

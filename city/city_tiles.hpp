@@ -1,5 +1,5 @@
 #pragma once
-// A city generated tile by tile while its OSM file is still being read (apps/tile_streamer).
+// A city generated tile by tile while its OSM file is still being read (scene/tile_streamer).
 // Tiles are squares of the local frame; a building belongs to the tile holding its outline's
 // centroid. Tiles are first generated provisionally from what is known so far, then, once the
 // file is read, compared with the final records and regenerated only where they changed, so

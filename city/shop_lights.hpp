@@ -1,6 +1,6 @@
 #pragma once
 // Shop fronts and their signs as lights: every ground-floor wall that carries a shop kind
-// (city/facade_attributes.hpp) gets warm light in front of its shop window and a light in the
+// (city/wall_attributes.hpp) gets warm light in front of its shop window and a light in the
 // sign's colour above it, switched by the shop's opening_hours (city/opening_hours.hpp).
 #include <cstddef>
 #include <string>

@@ -40,7 +40,7 @@ struct TileContent {
   std::vector<TilePiece> pieces;  // batch order
 };
 
-// Instanced models as loaded for the city (apps/tree_models, apps/furniture_models), by kind.
+// Instanced models as loaded for the city (scene/tree_models, scene/furniture_models), by kind.
 struct BakedModel {
   std::vector<CityVertex> vertices;
   std::vector<uint32_t> indices;

@@ -1,5 +1,6 @@
 # Vulkan engine: core (device, memory, resources, staging, queries, pipelines), the frame
-# pipeline and the render modules. Depends on city/ only for the CityMesh interface.
+# pipeline and the render modules. It owns its input types (engine/input/) and knows no city:
+# scene/ translates the city model into them (cmake/layering.cmake checks it).
 find_package(Vulkan REQUIRED)
 
 add_library(polis_engine STATIC
@@ -24,6 +25,7 @@ add_library(polis_engine STATIC
   shadow_maps.cpp
   light_clusters.cpp
   vulkan_context.cpp
+  module_registry.cpp
   renderer.cpp
   modules/mesh_buffers.cpp
   modules/static_mesh_module.cpp
@@ -43,13 +45,15 @@ add_library(polis_engine STATIC
   atmosphere_uniforms.cpp
   modules/uniform_block.cpp
   modules/lamp_glow_module.cpp
+  modules/atmosphere_module.cpp
   modules/sky_module.cpp
+  modules/precipitation_module.cpp
   swapchain.cpp
   window_surface.cpp
 )
 target_include_directories(polis_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(polis_engine
-  PUBLIC polis_city polis_environment Vulkan::Vulkan glm::glm
+  PUBLIC polis_environment Vulkan::Vulkan glm::glm
   PRIVATE polis_shaders)
 # `VkFooInfo info{VK_STRUCTURE_TYPE_FOO_INFO};` (sType set, the rest zero) is the idiom for
 # Vulkan structs; -Wextra's missing-field-initializers would flag every one of them.

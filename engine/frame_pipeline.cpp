@@ -212,14 +212,32 @@ FramePipeline::~FramePipeline() {
 }
 
 void FramePipeline::addModule(std::unique_ptr<RenderModule> module) {
-  modules_.push_back(std::move(module));
+  const std::string_view name = module->name();
+  setModule(engineModule(name), std::move(module));
 }
 
 void FramePipeline::replaceModule(std::string_view name, std::unique_ptr<RenderModule> module) {
+  setModule(engineModule(name), std::move(module));
+}
+
+RenderModule* FramePipeline::findModule(std::string_view name) {
   auto it = std::find_if(modules_.begin(), modules_.end(),
                          [&](const auto& m) { return name == m->name(); });
+  return it == modules_.end() ? nullptr : it->get();
+}
+
+void FramePipeline::setModule(const ModuleRegistration& registration,
+                              std::unique_ptr<RenderModule> module) {
+  auto it = std::find_if(modules_.begin(), modules_.end(),
+                         [&](const auto& m) { return registration.name == m->name(); });
   if (it == modules_.end()) {
-    if (module) modules_.push_back(std::move(module));
+    if (!module) return;
+    // After every module of a lower or equal draw order: equal orders keep their arrival.
+    auto at = std::find_if(modules_.begin(), modules_.end(), [&](const auto& m) {
+      return drawOrderOf(*m) > registration.draw_order;
+    });
+    orders_[std::string(registration.name)] = registration.draw_order;
+    modules_.insert(at, std::move(module));
     return;
   }
   // The old module's buffers may still be the destination of staged copies.
@@ -228,6 +246,11 @@ void FramePipeline::replaceModule(std::string_view name, std::unique_ptr<RenderM
     *it = std::move(module);
   else
     modules_.erase(it);
+}
+
+int FramePipeline::drawOrderOf(const RenderModule& module) const {
+  const auto found = orders_.find(module.name());
+  return found != orders_.end() ? found->second : engineModule(module.name()).draw_order;
 }
 
 void FramePipeline::clearModules() {
@@ -274,16 +297,23 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
   vkCmdSetScissor(command_buffer, 0, 1, &scissor);
 
   PassContext pass{command_buffer, kind};
+  const auto in = [](const std::unique_ptr<RenderModule>& module, uint32_t bit) {
+    return (module->passes() & bit) != 0;
+  };
   if (depth_only) {
-    for (auto& module : modules_) module->depth(pass);
+    for (auto& module : modules_)
+      if (in(module, kPassDepth)) module->depth(pass);
   } else if (kind == PassKind::Detail) {
-    for (auto& module : modules_) module->detail(pass);
+    for (auto& module : modules_)
+      if (in(module, kPassDetail)) module->detail(pass);
   } else if (fill_reference_frame_) {
     vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, fill_reference_pipeline_);
     vkCmdDraw(command_buffer, 3, 1, 0, 0);
   } else {
-    for (auto& module : modules_) module->color(pass);
-    for (auto& module : modules_) module->transparent(pass);
+    for (auto& module : modules_)
+      if (in(module, kPassColor)) module->color(pass);
+    for (auto& module : modules_)
+      if (in(module, kPassTransparent)) module->transparent(pass);
   }
   vkCmdEndRendering(command_buffer);
 }
@@ -358,7 +388,7 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
 
   const bool detail = !fill_reference_frame_ &&
                       std::any_of(modules_.begin(), modules_.end(),
-                                  [](const auto& m) { return m->drawsDetail(); });
+                                  [](const auto& m) { return (m->passes() & kPassDetail) != 0; });
   if (detail) {
     const uint32_t detail_slot = beginTimestamp(command_buffer, timestamps_, "detail");
     // Requests the colour shaders wrote -> the compaction compute.
@@ -366,7 +396,8 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
                            VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                            VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                            VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    for (auto& module : modules_) module->afterColor(frame);
+    for (auto& module : modules_)
+      if (module->passes() & kPassAfterColor) module->afterColor(frame);
     // Compacted draws and instances -> indirect draws; the colour pass's attachments -> the
     // detail pass, which loads them.
     recordMemoryDependency(

@@ -4,10 +4,13 @@
 // so one set of per-frame resources suffices and modules may be replaced between frames.
 #include <vulkan/vulkan.h>
 
+#include <map>
 #include <memory>
+#include <string>
 #include <string_view>
 #include <vector>
 
+#include "engine/module_registry.hpp"
 #include "engine/render_module.hpp"
 #include "engine/light_clusters.hpp"
 #include "engine/render_targets.hpp"
@@ -29,12 +32,14 @@ class FramePipeline {
   // The targets of the last render() (empty before the first).
   const RenderTargets& targets() const { return targets_; }
 
-  // Modules draw in the order added (opaque modules: nearer-first order saves work without a
-  // prepass). No frame is in flight between render() calls, so replacing them is safe.
+  // Modules draw in their registered draw order (engine/module_registry.hpp). No frame is in
+  // flight between render() calls, so replacing them is safe.
+  // Places or replaces the module of registration.name; a null `module` removes it.
+  void setModule(const ModuleRegistration& registration, std::unique_ptr<RenderModule> module);
+  // The same for the engine's own modules, registered by name (module_registry.cpp).
   void addModule(std::unique_ptr<RenderModule> module);
-  // Replaces the module called `name` (RenderModule::name) in its place in the order; appends
-  // when there is none; a null `module` removes it.
   void replaceModule(std::string_view name, std::unique_ptr<RenderModule> module);
+  RenderModule* findModule(std::string_view name);
   void clearModules();
   // Local lights (engine/light_clusters.hpp): the city's, switched per frame, and extras
   // always on.
@@ -75,7 +80,10 @@ class FramePipeline {
   VkPipeline fill_reference_pipeline_ = VK_NULL_HANDLE;
   bool fill_reference_frame_ = false;
 
-  std::vector<std::unique_ptr<RenderModule>> modules_;
+  int drawOrderOf(const RenderModule& module) const;
+
+  std::vector<std::unique_ptr<RenderModule>> modules_;  // sorted by draw order
+  std::map<std::string, int, std::less<>> orders_;      // by name, as registered
   std::unique_ptr<LightClusters> lights_;
   std::unique_ptr<ShadowMaps> shadows_;
 };

@@ -20,7 +20,7 @@ constexpr uint32_t kMaxClusters = 1u << 20;  // 16x9x24 is 3,456; a limit agains
 
 }  // namespace
 
-gpu::GpuLight toGpuLight(const LightSource& light) {
+gpu::GpuLight toGpuLight(const Light& light) {
   gpu::GpuLight g{};
   g.position_range = glm::vec4(light.position, std::max(light.range_m, 0.01f));
   const bool spot = light.spot_outer_deg < 90.0f;
@@ -83,12 +83,13 @@ void LightClusters::destroyClusterBuffers() {
   if (indices_readback_.buffer) destroyBuffer(allocator_, indices_readback_);
 }
 
-void LightClusters::setLights(const LightSet& lights) {
-  set_ = lights;
+void LightClusters::setLights(std::span<const Light> lights, LightSwitch on) {
+  scene_lights_.assign(lights.begin(), lights.end());
+  on_ = std::move(on);
   selection_valid_ = false;
 }
 
-void LightClusters::setExtraLights(std::span<const LightSource> lights) {
+void LightClusters::setExtraLights(std::span<const Light> lights) {
   extra_.assign(lights.begin(), lights.end());
   selection_valid_ = false;
 }
@@ -98,14 +99,14 @@ uint32_t LightClusters::select(float night, float local_hour, int weekday) {
     return uint32_t(selected_.size());
   selected_.clear();
   glow_selected_.clear();
-  auto take = [&](const LightSource& light) {
+  auto take = [&](const Light& light) {
     selected_.push_back(toGpuLight(light));
     if (light.glow_radius_m > 0)
       glow_selected_.push_back({glm::vec4(light.position, light.glow_radius_m), glm::vec4(light.colour, 1.0f)});
   };
-  for (const LightSource& light : set_.lights)
-    if (lightIsOn(set_, light, night, local_hour, weekday)) take(light);
-  for (const LightSource& light : extra_) take(light);
+  for (std::size_t i = 0; i < scene_lights_.size(); ++i)
+    if (!on_ || on_(i, night, local_hour, weekday)) take(scene_lights_[i]);
+  for (const Light& light : extra_) take(light);
   if (glow_selected_.size() > glow_capacity_) {
     destroyBuffer(allocator_, glows_);  // no frame in flight between renders
     glow_capacity_ = std::max(glow_selected_.size(), glow_capacity_ * 2);

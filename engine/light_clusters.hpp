@@ -9,7 +9,7 @@
 #include <span>
 #include <vector>
 
-#include "city/light_sources.hpp"
+#include "engine/input/lights.hpp"
 #include "engine/light_options.hpp"
 #include "engine/resources.hpp"
 #include "shaders/shared/lamp_glow.h"
@@ -21,7 +21,7 @@ struct Device;
 struct MemoryAllocator;
 
 // One light as the shaders read it (cosines of the spot angles, colour times intensity).
-gpu::GpuLight toGpuLight(const LightSource& light);
+gpu::GpuLight toGpuLight(const Light& light);
 
 class LightClusters {
  public:
@@ -32,10 +32,10 @@ class LightClusters {
   LightClusters(const LightClusters&) = delete;
   LightClusters& operator=(const LightClusters&) = delete;
 
-  // The city's lights; copied. Which are on is decided per frame by select().
-  void setLights(const LightSet& lights);
+  // The scene's lights, copied, and the rule select() asks which are on (no rule: all on).
+  void setLights(std::span<const Light> lights, LightSwitch on);
   // Extra lights that are always on (benchmarks, tests); replaces the previous extras.
-  void setExtraLights(std::span<const LightSource> lights);
+  void setExtraLights(std::span<const Light> lights);
   // Uploads the lights on at this darkness, hour and weekday (skipped when nothing changed);
   // returns how many. May reallocate the light buffer: call before updateDescriptors().
   uint32_t select(float night, float local_hour, int weekday);
@@ -52,7 +52,7 @@ class LightClusters {
   void recordReadback(VkCommandBuffer command_buffer);
   ClusterReadback readback() const;  // after the frame completed
 
-  // The selected lights that are seen glowing (LightSource::glow_radius_m > 0), as
+  // The selected lights that are seen glowing (Light::glow_radius_m > 0), as
   // gpu::LampGlow instances in a host-visible vertex buffer.
   VkBuffer glowBuffer() const { return glows_.buffer; }
   uint32_t glowCount() const { return uint32_t(glow_selected_.size()); }
@@ -65,8 +65,9 @@ class LightClusters {
   VkPipelineLayout layout_;
   VkPipeline pipeline_ = VK_NULL_HANDLE;
 
-  LightSet set_;
-  std::vector<LightSource> extra_;
+  std::vector<Light> scene_lights_;
+  LightSwitch on_;
+  std::vector<Light> extra_;
   std::vector<gpu::GpuLight> selected_;
   bool selection_valid_ = false;
   float last_night_ = -1, last_hour_ = -1;

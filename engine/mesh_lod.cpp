@@ -6,7 +6,7 @@
 
 namespace polis {
 
-MeshLods buildMeshLods(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+MeshLods buildMeshLods(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                        const MeshLodOptions& options) {
   MeshLods lods;
   if (vertices.empty() || indices.size() < 3) return lods;
@@ -17,7 +17,7 @@ MeshLods buildMeshLods(std::span<const CityVertex> vertices, std::span<const uin
   std::vector<uint32_t> welded(indices.size());
   meshopt_generateShadowIndexBuffer(welded.data(), indices.data(), indices.size(),
                                     &vertices[0].position, vertices.size(), sizeof(glm::vec3),
-                                    sizeof(CityVertex));
+                                    sizeof(MeshVertex));
   std::vector<uint32_t> previous = welded;
   for (std::size_t level = 0; level < options.triangle_ratio.size(); ++level) {
     const std::size_t target =
@@ -26,11 +26,11 @@ MeshLods buildMeshLods(std::span<const CityVertex> vertices, std::span<const uin
     float error = 0;
     std::size_t count = meshopt_simplify(simplified.data(), previous.data(), previous.size(),
                                          &vertices[0].position.x, vertices.size(),
-                                         sizeof(CityVertex), target, options.max_error[level], 0,
+                                         sizeof(MeshVertex), target, options.max_error[level], 0,
                                          &error);
     if (count > target * 3 / 2) {
       count = meshopt_simplifySloppy(simplified.data(), previous.data(), previous.size(),
-                                     &vertices[0].position.x, vertices.size(), sizeof(CityVertex),
+                                     &vertices[0].position.x, vertices.size(), sizeof(MeshVertex),
                                      target, options.max_error[level], &error);
     }
     // Sloppy simplification can collapse a small mesh to nothing: keep the previous level.

@@ -2,13 +2,13 @@
 // Distance levels of a mesh (meshoptimizer simplification at load): level 0 is the mesh as
 // given, each further level a simplified index list over the same vertices, so all levels
 // share one vertex buffer and differ only in the index range they draw. General over
-// CityVertex meshes: trees and furniture now, reconstructed meshes later.
+// MeshVertex meshes: trees and furniture now, reconstructed meshes later.
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/mesh.hpp"
 
 namespace polis {
 
@@ -34,7 +34,7 @@ struct MeshLodOptions {
 // attributes, and falls back to meshopt_simplifySloppy when the topology-preserving pass stalls
 // above 1.5x its target. A level never has more triangles than the one before. `indices` must
 // be a triangle list into `vertices`.
-MeshLods buildMeshLods(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+MeshLods buildMeshLods(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                        const MeshLodOptions& options = {});
 
 }  // namespace polis

@@ -26,7 +26,7 @@ struct Compact {
   std::vector<uint32_t> member_first, members;
 };
 
-bool compact(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+bool compact(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
              MeshLodLevel object, Compact& c) {
   std::vector<uint32_t> local;
   local.reserve(object.index_count);
@@ -109,7 +109,7 @@ uint32_t keptFirst(const Compact& c, const std::vector<bool>& kept, MeshLodLevel
 // Back from welded to real vertices: each corner takes, of the vertices at its position, the
 // one whose normal best matches the triangle's, so flat-shaded roof planes keep their own
 // normals and colours (a gable keeps the wall colour) and smooth domes their smooth normals.
-void appendResolved(std::span<const CityVertex> vertices, const Compact& c,
+void appendResolved(std::span<const MeshVertex> vertices, const Compact& c,
                     std::span<const uint32_t> welded, std::vector<uint32_t>& out) {
   for (std::size_t t = 0; t + 2 < welded.size(); t += 3) {
     const glm::vec3 a = c.positions[welded[t]], b = c.positions[welded[t + 1]],
@@ -159,7 +159,7 @@ bool hasInteriorVertex(std::span<const uint32_t> welded, std::size_t vertex_coun
 
 }  // namespace
 
-RangeLods buildRangeLods(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+RangeLods buildRangeLods(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                          std::span<const MeshLodLevel> objects, uint32_t levels,
                          const RangeLodOptions& options) {
   assert(levels >= 1 && levels <= 3);

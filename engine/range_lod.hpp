@@ -5,13 +5,13 @@
 // simplifies one closed model towards a triangle share, this keeps each object's open border
 // exactly (meshopt_SimplifyLockBorder): a roof's eaves meet the walls drawn from FacadeFrames
 // bit for bit, so a simplified roof never opens a gap visible from above. General over
-// CityVertex meshes: roofs now, reconstructed meshes later.
+// MeshVertex meshes: roofs now, reconstructed meshes later.
 #include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/mesh.hpp"
 #include "engine/mesh_lod.hpp"
 
 namespace polis {
@@ -50,7 +50,7 @@ struct RangeLods {
 // naming no vertex are left out of the simplified levels. Cost: each object's own size (its
 // vertices are compacted first), about 7 us per building (Aachen's 35,527: 0.23-0.3 s of
 // one core); objects with no vertex inside their surface skip meshoptimizer.
-RangeLods buildRangeLods(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+RangeLods buildRangeLods(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                          std::span<const MeshLodLevel> objects, uint32_t levels = 3,
                          const RangeLodOptions& options = {});
 

@@ -1,10 +1,16 @@
 #pragma once
-// The one interface every kind of geometry implements. The frame pipeline calls, per frame:
+// The one interface every kind of geometry implements. The frame pipeline calls, per frame,
+// each module in draw order (engine/module_registry.hpp), for the passes it declares
+// (passes()):
 //   prepare(frame)      outside rendering: uploads, culling dispatches, per-frame data
-//   depth(pass)         depth only (the prepass, and each sun shadow cascade: PassKind::Shadow,
-//                       the frame set's view_proj then the cascade's, from the sun)
+//   depth(pass)         depth only (kPassDepth: the prepass; kPassShadow: each sun shadow
+//                       cascade, PassKind::Shadow, the frame set's view_proj then the cascade's)
 //   color(pass)         shading; after a prepass with depth EQUAL and writes off
 //   transparent(pass)   after every module's color(): glass, rain, particles
+//   afterColor(frame)   kPassAfterColor: outside rendering once every colour() is recorded
+//                       (compute over what the colour shaders wrote)
+//   detail(pass)        kPassDetail: a graphics pass of its own after that, colour and depth
+//                       loaded; the module brings its own pipelines
 // Modules bind their own pipelines and buffers; the frame set (set 0, FrameUniforms) is bound
 // by the frame pipeline before depth/color/transparent, so every module's pipeline layout
 // must start with GpuContext::frame_set_layout. Colour fragment shaders declare
@@ -51,7 +57,7 @@ enum class PassKind {
                       // pipelines, drawn from the sun, never the camera-culled lists
   ColorAfterPrepass,  // depth loaded, test EQUAL, no writes
   ColorOnly,          // no prepass ran: depth test GREATER with writes
-  Detail,             // after colour and afterColor(): colour and depth loaded; the module
+  Detail,             // kPassDetail, after afterColor(): colour and depth loaded; the module
                       // brings its own depth and colour pipelines (facade detail meshes)
 };
 
@@ -86,10 +92,24 @@ struct PassContext {
   }
 };
 
+// The passes a module takes part in (RenderModule::passes()).
+enum PassBits : uint32_t {
+  kPassDepth = 1u << 0,
+  kPassShadow = 1u << 1,
+  kPassColor = 1u << 2,
+  kPassTransparent = 1u << 3,
+  kPassAfterColor = 1u << 4,
+  kPassDetail = 1u << 5,
+};
+inline constexpr uint32_t kOpaquePasses = kPassDepth | kPassShadow | kPassColor | kPassTransparent;
+
 class RenderModule {
  public:
   virtual ~RenderModule() = default;
   virtual const char* name() const = 0;
+  // The passes this frame calls the module in (PassBits); may change between frames. The
+  // after-colour stage and the detail pass run only when some module declares them.
+  virtual uint32_t passes() const { return kOpaquePasses; }
   // Default: static geometry has nothing to do per frame.
   virtual void prepare(FrameContext& frame) {}
   virtual void depth(PassContext& pass) = 0;
@@ -98,10 +118,6 @@ class RenderModule {
   // After the frame finished on the GPU: modules that cull add what they drew of how many
   // (read back from the cull pass); ends in FrameResult::culling.
   virtual void reportCulling(std::vector<CullCount>& counts) const {}
-  // Geometry that exists only where the colour pass found it visible (Krecklau et al. 2013):
-  // afterColor() runs outside rendering once every colour() is recorded (compute compaction
-  // of requests the colour shaders wrote), detail() in a pass of its own after it.
-  virtual bool drawsDetail() const { return false; }
   virtual void afterColor(FrameContext& frame) {}
   virtual void detail(PassContext& pass) {}
 };

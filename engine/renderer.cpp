@@ -2,18 +2,18 @@
 #include "engine/renderer.hpp"
 
 #include <limits>
+#include <optional>
 #include <span>
 #include <vector>
 
 #include <glm/common.hpp>
 
-#include "city/ground_layers.hpp"
-#include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/staging.hpp"
 #include "engine/modules/ground_layers_module.hpp"
 #include "engine/modules/ground_module.hpp"
 #include "engine/modules/lamp_glow_module.hpp"
+#include "engine/modules/precipitation_module.hpp"
 #include "engine/modules/sky_module.hpp"
 #include "engine/modules/facade_module.hpp"
 #include "engine/modules/instanced_module.hpp"
@@ -44,8 +44,9 @@ class VulkanRenderer final : public Renderer {
 
   std::string deviceName() const override { return context_->device.properties.deviceName; }
 
-  void setLights(const LightSet& lights, std::span<const LightSource> extra) override {
-    frame_->lights().setLights(lights);
+  void setLights(std::span<const Light> lights, LightSwitch on,
+                 std::span<const Light> extra) override {
+    frame_->lights().setLights(lights, std::move(on));
     frame_->lights().setExtraLights(extra);
   }
 
@@ -53,12 +54,12 @@ class VulkanRenderer final : public Renderer {
 
   // Modules by name, each in its place: buildings before the ground (without a prepass they
   // occlude much of it), then the terrain or the flat quad, then the layers on top of it.
-  void setCity(const CityMesh& mesh) override {
-    beginCity();
-    appendCity(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
+  void setBuildings(const BuildingsInput& buildings) override {
+    beginBuildings();
+    appendBuildings(buildings);
   }
 
-  void beginCity() override {
+  void beginBuildings() override {
     // Roofs and floors simplified for distance (levels 1 and 2); walls are facades.
     auto module = createStaticMeshModule(frame_->gpuContext(), "buildings", "mesh.frag",
                                          "buildings", {}, {}, 3);
@@ -66,8 +67,9 @@ class VulkanRenderer final : public Renderer {
     frame_->replaceModule("buildings", std::move(module));
     auto facades = createFacadeModule(frame_->gpuContext());
     facades_ = facades.get();
-    if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_, grammar_for_class_);
+    if (!facade_spirv_.empty()) facades_->setColorShader(facade_spirv_, grammar_for_bin_);
     facades_->setProxyShader(proxy_spirv_, proxy_depth_m_, proxy_lod_m_);
+    if (sign_atlas_) facades_->setSignAtlas(*sign_atlas_);
     applyFacadeAssets();
     frame_->replaceModule("facades", std::move(facades));
     city_min_ = glm::vec3(std::numeric_limits<float>::max());
@@ -75,18 +77,17 @@ class VulkanRenderer final : public Renderer {
     ground_stale_ = true;
   }
 
-  uint64_t setCityPiece(uint64_t key, const CityMesh& mesh) override {
-    if (!buildings_) beginCity();
+  uint64_t setBuildingsPiece(uint64_t key, const BuildingsInput& buildings) override {
+    if (!buildings_) beginBuildings();
     const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
     const VkDeviceSize before = context_->allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)];
-    buildings_->setPiece(key, mesh.vertices, mesh.indices,
-                         buildingRanges(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, 0}));
-    facades_->setPiece(key, mesh.facades);
-    growCityBounds(mesh, {0, mesh.vertices.size(), 0, mesh.indices.size(), 0, mesh.facades.size()});
+    buildings_->setPiece(key, buildings.mesh.vertices, buildings.mesh.indices, buildings.mesh.objects);
+    facades_->setPiece(key, buildings.walls);
+    growBounds(buildings);
     return context_->allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)] - before;
   }
 
-  void removeCityPiece(uint64_t key) override {
+  void removeBuildingsPiece(uint64_t key) override {
     if (!buildings_) return;
     buildings_->removePiece(key);
     facades_->removePiece(key);
@@ -102,32 +103,29 @@ class VulkanRenderer final : public Renderer {
     return report;
   }
 
-  void appendCity(const CityMesh& mesh, const CityMeshRange& range) override {
-    if (!buildings_) beginCity();
+  void appendBuildings(const BuildingsInput& buildings) override {
+    if (!buildings_) beginBuildings();
     const MemoryKindScope kind(context_->allocator, MemoryKind::Buildings);
-    const std::span<const CityVertex> vertices(mesh.vertices.data() + range.first_vertex,
-                                               range.vertex_count);
-    // Each piece is its own vertex buffer, so its indices are rebased onto it.
-    std::vector<uint32_t> indices(range.index_count);
-    const auto base = static_cast<uint32_t>(range.first_vertex);
-    for (std::size_t i = 0; i < range.index_count; ++i)
-      indices[i] = mesh.indices[range.first_index + i] - base;
-    buildings_->append(vertices, indices, buildingRanges(mesh, range));
-    facades_->append(std::span<const FacadeFrame>(mesh.facades.data() + range.first_facade,
-                                                  range.facade_count));
-    growCityBounds(mesh, range);
+    buildings_->append(buildings.mesh.vertices, buildings.mesh.indices, buildings.mesh.objects);
+    facades_->append(buildings.walls);
+    growBounds(buildings);
   }
 
-  void setFacadeAssets(std::span<const FacadeAssetMesh* const> assets) override {
+  void setFacadeAssets(std::span<const DetailMesh* const> assets) override {
     facade_assets_.clear();
-    for (const FacadeAssetMesh* a : assets) facade_assets_.push_back(a ? *a : FacadeAssetMesh{});
+    for (const DetailMesh* a : assets) facade_assets_.push_back(a ? *a : DetailMesh{});
     applyFacadeAssets();
+  }
+
+  void setFacadeSignAtlas(const ImageRgba8& atlas) override {
+    sign_atlas_ = atlas;
+    if (facades_) facades_->setSignAtlas(atlas);
   }
 
   void applyFacadeAssets() {
     if (!facades_) return;
-    std::vector<const FacadeAssetMesh*> meshes;
-    for (const FacadeAssetMesh& m : facade_assets_) meshes.push_back(m.indices.empty() ? nullptr : &m);
+    std::vector<const DetailMesh*> meshes;
+    for (const DetailMesh& m : facade_assets_) meshes.push_back(m.indices.empty() ? nullptr : &m);
     facades_->setDetailAssets(meshes);
   }
 
@@ -144,15 +142,15 @@ class VulkanRenderer final : public Renderer {
   }
 
   void setFacadeShader(std::span<const uint32_t> fragment_spirv,
-                       std::span<const uint32_t> grammar_for_class) override {
+                       std::span<const uint32_t> grammar_for_bin) override {
     facade_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
-    grammar_for_class_.assign(grammar_for_class.begin(), grammar_for_class.end());
-    if (facades_) facades_->setColorShader(facade_spirv_, grammar_for_class_);
+    grammar_for_bin_.assign(grammar_for_bin.begin(), grammar_for_bin.end());
+    if (facades_) facades_->setColorShader(facade_spirv_, grammar_for_bin_);
   }
 
-  void setGround(const GroundScene& ground) override {
+  void setGround(const GroundInput& ground) override {
     GpuContext& gpu = frame_->gpuContext();
-    has_terrain_ = ground.terrain && !ground.terrain->empty();
+    has_terrain_ = ground.terrain != nullptr;
     has_layers_ = ground.layers && !ground.layers->indices.empty();
     if (has_layers_) {
       layers_min_ = ground.layers->bounds_min;
@@ -187,33 +185,38 @@ class VulkanRenderer final : public Renderer {
     return result;
   }
 
+  RenderModule* findModule(std::string_view name) override { return frame_->findModule(name); }
+
+  RenderModule& addModule(const ModuleRegistration& registration,
+                          std::unique_ptr<RenderModule> module) override {
+    RenderModule& placed = *module;
+    frame_->setModule(registration, std::move(module));
+    return placed;
+  }
+
+  void removeModule(std::string_view name) override {
+    frame_->setModule(engineModule(name), nullptr);
+  }
+
+  GpuContext& gpuContext() override { return frame_->gpuContext(); }
+
   uint32_t validationMessageCount() const override { return context_->validation_messages.load(); }
   VulkanContext& vulkanContext() override { return *context_; }
   const RenderTargets& renderTargets() const override { return frame_->targets(); }
 
  private:
-  // Each building's indices, relative to `range` (a piece): the objects the GPU culls.
-  static std::vector<MeshRange> buildingRanges(const CityMesh& mesh, const CityMeshRange& range) {
-    std::vector<MeshRange> ranges;
-    const std::size_t end = range.first_index + range.index_count;
-    for (const BuildingDraw& b : mesh.buildings) {
-      if (b.index_count == 0 || b.first_index < range.first_index || b.first_index >= end) continue;
-      ranges.push_back({static_cast<uint32_t>(b.first_index - range.first_index), b.index_count});
+  // The flat quad grows with the buildings; a replaced tile never shrinks it (its buildings
+  // are the same footprints at other heights), so the quad depends only on what was ever
+  // uploaded.
+  void growBounds(const BuildingsInput& buildings) {
+    for (const MeshVertex& v : buildings.mesh.vertices) {
+      city_min_ = glm::min(city_min_, v.position);
+      city_max_ = glm::max(city_max_, v.position);
     }
-    return ranges;
-  }
-
-  // The flat quad grows with the city; a replaced tile never shrinks it (its buildings are the
-  // same footprints at other heights), so the quad depends only on what was ever uploaded.
-  void growCityBounds(const CityMesh& mesh, const CityMeshRange& range) {
-    for (std::size_t v = range.first_vertex; v < range.first_vertex + range.vertex_count; ++v) {
-      city_min_ = glm::min(city_min_, mesh.vertices[v].position);
-      city_max_ = glm::max(city_max_, mesh.vertices[v].position);
-    }
-    for (std::size_t f = range.first_facade; f < range.first_facade + range.facade_count; ++f) {
-      const FacadeFrame& frame = mesh.facades[f];
-      city_min_ = glm::min(city_min_, glm::min(frame.start_base, frame.end_top));
-      city_max_ = glm::max(city_max_, glm::max(frame.start_base, frame.end_top));
+    for (const gpu::FacadeInstance& wall : buildings.walls.walls) {
+      const glm::vec3 start_base(wall.start), end_top(wall.end.x, wall.end.y, wall.start.w);
+      city_min_ = glm::min(city_min_, glm::min(start_base, end_top));
+      city_max_ = glm::max(city_max_, glm::max(start_base, end_top));
     }
     ground_stale_ = true;
   }
@@ -233,10 +236,11 @@ class VulkanRenderer final : public Renderer {
   StaticMeshModule* buildings_ = nullptr;  // owned by frame_
   FacadeModule* facades_ = nullptr;        // owned by frame_
   std::vector<uint32_t> facade_spirv_;     // empty: flat walls
-  std::vector<uint32_t> grammar_for_class_;
+  std::vector<uint32_t> grammar_for_bin_;
+  std::optional<ImageRgba8> sign_atlas_;
   std::vector<uint32_t> proxy_spirv_;      // empty: no detail proxy volumes
   float proxy_depth_m_ = 0, proxy_lod_m_ = 0;
-  std::vector<FacadeAssetMesh> facade_assets_;  // by asset id - 1; empty mesh: absent
+  std::vector<DetailMesh> facade_assets_;  // by asset id - 1; empty mesh: absent
   bool ground_stale_ = false;
   bool has_terrain_ = false;
   bool has_layers_ = false;

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/mesh.hpp"
 #include "shaders/shared/facade_layout.h"
 #include "shaders/shared/frame_data.h"
 #include "shaders/shared/instance_layout.h"
@@ -43,22 +43,22 @@ static_assert(offsetof(gpu::FacadeInstance, ids) == 48);
 static_assert(offsetof(gpu::FacadeInstance, entrances) == 64);
 static_assert(offsetof(gpu::InstanceData, shape) == 16);
 
-static_assert(sizeof(CityVertex) == 48);
-static_assert(sizeof(CityVertex) == gpu::kVertexStride);
-static_assert(offsetof(CityVertex, position) == gpu::kVertexPositionOffset);
-static_assert(offsetof(CityVertex, normal) == gpu::kVertexNormalOffset);
-static_assert(offsetof(CityVertex, colour) == gpu::kVertexColourOffset);
-static_assert(offsetof(CityVertex, facade_uv) == gpu::kVertexFacadeUvOffset);
-static_assert(offsetof(CityVertex, building) == gpu::kVertexBuildingOffset);
+static_assert(sizeof(MeshVertex) == 48);
+static_assert(sizeof(MeshVertex) == gpu::kVertexStride);
+static_assert(offsetof(MeshVertex, position) == gpu::kVertexPositionOffset);
+static_assert(offsetof(MeshVertex, normal) == gpu::kVertexNormalOffset);
+static_assert(offsetof(MeshVertex, colour) == gpu::kVertexColourOffset);
+static_assert(offsetof(MeshVertex, uv) == gpu::kVertexFacadeUvOffset);
+static_assert(offsetof(MeshVertex, object) == gpu::kVertexBuildingOffset);
 
 struct VertexInput {
   std::vector<VkVertexInputBindingDescription> bindings;
   std::vector<VkVertexInputAttributeDescription> attributes;
 };
 
-// CityVertex in binding 0, locations as in vertex_layout.h.
+// MeshVertex in binding 0, locations as in vertex_layout.h.
 VertexInput cityVertexInput();
-// CityVertex position, normal and colour at binding 0 plus gpu::InstanceData at
+// MeshVertex position, normal and colour at binding 0 plus gpu::InstanceData at
 // gpu::kInstanceBinding, stepped per instance (shaders/instanced.vert).
 VertexInput instancedVertexInput();
 

@@ -258,7 +258,8 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
     Frustum sides = frustumFromViewProjection(cascades.cascades[i].view_proj);
     sides.planes[4] = glm::dvec4(0, 0, 0, 1);  // casters up to the sun: no near plane
     if (cull_casters) pass.casters = &sides;
-    for (const auto& module : modules) module->depth(pass);
+    for (const auto& module : modules)
+      if (module->passes() & kPassShadow) module->depth(pass);
     vkCmdEndRendering(command_buffer);
   }
   recordImageBarrier(

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/diagnostics.hpp"
+#include "grammar/compile_diagnostics.hpp"
 #include "grammar/ir.hpp"
 
 namespace polis::grammar::ast {

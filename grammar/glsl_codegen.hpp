@@ -13,7 +13,9 @@
 //   kTerminalDepth[], kTerminalAsset[], kTerminalFlags[] (terminal_info.hpp bits).
 //
 // uv and size are facade metres (u along the wall, v up from its base); the other fields
-// mirror FacadeAttributes. The code is a bounded loop over a switch: no recursion.
+// mirror FacadeAttributes. Each node is a function calling its children's (the grammar is a
+// DAG, so nothing recurses and each node runs at most once per pixel); a grammar whose shared
+// rules would expand past 4,096 nodes is emitted as a bounded loop over a switch instead.
 #include <string>
 
 #include "grammar/library.hpp"

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "grammar/diagnostics.hpp"
+#include "grammar/compile_diagnostics.hpp"
 
 namespace polis::grammar {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "grammar/diagnostics.hpp"
+#include "grammar/compile_diagnostics.hpp"
 #include "grammar/facade_attributes.hpp"
 #include "grammar/ir.hpp"
 #include "grammar/terminal_info.hpp"

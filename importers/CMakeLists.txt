@@ -16,7 +16,9 @@ add_library(polis_importers STATIC
   building_parts.cpp
   osm_tags.cpp
   osm_building_handler.cpp
+  tag_reading.cpp
   street_tags.cpp
+  area_tags.cpp
   osm_street_handler.cpp
   osm_tree_handler.cpp
   osm_furniture_handler.cpp
@@ -29,7 +31,7 @@ target_link_libraries(polis_importers
   PUBLIC polis_records
   PRIVATE ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB)
 # Shop kinds (grammar/shop_kinds.hpp) decide which shop=* / amenity=* tags make a shop front.
-target_link_libraries(polis_importers PRIVATE polis_grammar)
+target_link_libraries(polis_importers PRIVATE polis_facade_vocabulary)
 
 # DEMs (SRTM .hgt, GeoTIFF, ASCII grid) through GDAL; GDAL stays private to importers/.
 find_package(GDAL CONFIG REQUIRED)
@@ -51,4 +53,4 @@ target_link_libraries(polis_importers PRIVATE TinyGLTF::TinyGLTF)
 # Vertex materials are grammar::Material ids, checked against grammar/terminal_info.hpp.
 find_package(tomlplusplus REQUIRED)
 target_sources(polis_importers PRIVATE facade_asset_gltf.cpp facade_assets.cpp)
-target_link_libraries(polis_importers PRIVATE tomlplusplus::tomlplusplus polis_grammar)
+target_link_libraries(polis_importers PRIVATE tomlplusplus::tomlplusplus)

@@ -186,7 +186,7 @@ class BuildingStreamer : public osmium::handler::Handler {
 
 }  // namespace
 
-OsmImportResult importOsmBuildings(const std::filesystem::path& file,
+OsmImportResult importOsm(const std::filesystem::path& file,
                                    const OsmImportOptions& options, Diagnostics& diagnostics) {
   const auto start = std::chrono::steady_clock::now();
   std::error_code ec;

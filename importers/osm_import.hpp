@@ -80,7 +80,7 @@ struct OsmImportResult {
 // implausible-tag for width > 100 m or lanes > 20, missing-nodes and bad-geometry for ways
 // with absent nodes or fewer than 2 distinct locations, which are skipped).
 // Throws OsmImportError for a missing file, an unknown format or unreadable header.
-OsmImportResult importOsmBuildings(const std::filesystem::path& file,
+OsmImportResult importOsm(const std::filesystem::path& file,
                                    const OsmImportOptions& options, Diagnostics& diagnostics);
 
 // Human-readable summary: buildings, parts, roofs by shape, warnings by kind.

@@ -1,6 +1,6 @@
 #pragma once
 // Building records handed over while the OSM file is still being read (tile streaming,
-// apps/tile_streamer.hpp). The second pass reads nodes, then ways: once the first building
+// scene/tile_streamer.hpp). The second pass reads nodes, then ways: once the first building
 // way arrives every node location is known, and each decoded block's buildings can be built.
 #include <functional>
 #include <span>

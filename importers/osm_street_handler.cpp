@@ -7,6 +7,7 @@
 #include <osmium/osm/location.hpp>
 
 #include "importers/footprint_geometry.hpp"
+#include "importers/area_tags.hpp"
 #include "importers/street_tags.hpp"
 
 namespace polis {

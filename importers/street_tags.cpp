@@ -7,6 +7,7 @@
 #include <limits>
 #include <utility>
 
+#include "importers/tag_reading.hpp"
 #include "importers/tag_values.hpp"
 
 namespace polis {
@@ -30,14 +31,6 @@ std::string lower(std::string_view s) {
   std::string out(s);
   for (char& c : out) c = (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c;
   return out;
-}
-
-bool is(const char* value, const char* expected) {
-  return value && std::strcmp(value, expected) == 0;
-}
-
-bool oneOf(std::string_view value, std::initializer_list<std::string_view> options) {
-  return std::find(options.begin(), options.end(), value) != options.end();
 }
 
 // Legal speed limits by zone, km/h. Covers the neighbours of the data we test with; other
@@ -127,24 +120,6 @@ std::optional<int> readLanes(const osmium::TagList& tags, const char* key, const
     return std::nullopt;
   }
   return count;
-}
-
-std::optional<double> readWidth(const osmium::TagList& tags, const char* key,
-                                const std::string& where, Diagnostics& diagnostics) {
-  const char* value = tags.get_value_by_key(key);
-  if (!value) return std::nullopt;
-  const auto width = parseLength(value);
-  if (!width) {
-    diagnostics.warn("bad-tag", where,
-                     std::string(key) + "=\"" + value + "\" is not a length; default used");
-    return std::nullopt;
-  }
-  if (*width <= 0 || *width > kMaxStreetWidthM) {
-    diagnostics.warn("implausible-tag", where,
-                     std::string(key) + "=" + value + " is outside (0, 100] m; default used");
-    return std::nullopt;
-  }
-  return width;
 }
 
 std::vector<std::string> splitLanes(const char* value) {
@@ -501,115 +476,5 @@ CrossingKind crossingKindOf(const osmium::TagList& tags) {
   return CrossingKind::Zebra;
 }
 
-std::optional<AreaKind> areaKindOf(const osmium::TagList& tags, bool multipolygon) {
-  const char* building = tags.get_value_by_key("building");
-  if (building && !is(building, "no")) return std::nullopt;
-  if (const char* layer = tags.get_value_by_key("layer"); layer && layer[0] == '-') {
-    return std::nullopt;  // underground
-  }
-  const std::string highway = tags.get_value_by_key("highway", "");
-  if (!highway.empty() && (multipolygon || is(tags.get_value_by_key("area"), "yes"))) {
-    if (oneOf(highway, {"pedestrian", "footway", "path", "cycleway", "steps"})) {
-      return AreaKind::Pedestrian;
-    }
-    bool link = false;
-    const auto road_class = roadClassOf(highway, link);
-    if (road_class && isVehicleRoad(*road_class)) return AreaKind::RoadArea;
-    if (highway == "platform") return AreaKind::Pedestrian;
-  }
-  if (const char* area_highway = tags.get_value_by_key("area:highway")) {
-    if (oneOf(area_highway, {"pedestrian", "footway", "path", "cycleway", "steps", "platform"})) {
-      return AreaKind::Pedestrian;
-    }
-    bool link = false;
-    const auto road_class = roadClassOf(area_highway, link);
-    if (road_class && isVehicleRoad(*road_class)) return AreaKind::RoadArea;
-  }
-  if (is(tags.get_value_by_key("amenity"), "parking")) {
-    const std::string parking = tags.get_value_by_key("parking", "surface");
-    if (oneOf(parking, {"underground", "multi-storey", "rooftop"})) return std::nullopt;
-    return AreaKind::Parking;
-  }
-  const std::string natural = tags.get_value_by_key("natural", "");
-  const std::string waterway = tags.get_value_by_key("waterway", "");
-  const std::string landuse = tags.get_value_by_key("landuse", "");
-  if (natural == "water" || oneOf(waterway, {"riverbank", "dock"}) ||
-      oneOf(landuse, {"basin", "reservoir"}) || tags.has_key("water")) {
-    return AreaKind::Water;
-  }
-  const std::string leisure = tags.get_value_by_key("leisure", "");
-  if (oneOf(leisure, {"park", "playground", "dog_park", "recreation_ground"})) {
-    return AreaKind::Park;
-  }
-  if (oneOf(leisure, {"garden", "golf_course", "common"})) return AreaKind::Grass;
-  if (oneOf(leisure, {"pitch", "track"})) return AreaKind::Pitch;
-  if (natural == "wood") return AreaKind::Forest;
-  if (oneOf(natural, {"grassland", "wetland"})) return AreaKind::Meadow;
-  if (oneOf(natural, {"scrub", "heath"})) return AreaKind::Scrub;
-  if (oneOf(natural, {"sand", "beach"})) return AreaKind::Sand;
-  if (oneOf(natural, {"bare_rock", "scree", "shingle"})) return AreaKind::Bare;
-  static constexpr std::pair<std::string_view, AreaKind> kLanduse[] = {
-      {"residential", AreaKind::Residential},
-      {"commercial", AreaKind::Commercial},
-      {"retail", AreaKind::Commercial},
-      {"industrial", AreaKind::Industrial},
-      {"railway", AreaKind::Railway},
-      {"farmland", AreaKind::Farmland},
-      {"farmyard", AreaKind::Farmland},
-      {"orchard", AreaKind::Farmland},
-      {"vineyard", AreaKind::Farmland},
-      {"plant_nursery", AreaKind::Farmland},
-      {"meadow", AreaKind::Meadow},
-      {"grass", AreaKind::Grass},
-      {"village_green", AreaKind::Grass},
-      {"flowerbed", AreaKind::Grass},
-      {"recreation_ground", AreaKind::Park},
-      {"cemetery", AreaKind::Cemetery},
-      {"allotments", AreaKind::Allotments},
-      {"forest", AreaKind::Forest},
-      {"construction", AreaKind::Bare},
-      {"brownfield", AreaKind::Bare},
-      {"greenfield", AreaKind::Meadow},
-      {"landfill", AreaKind::Bare},
-      {"quarry", AreaKind::Bare},
-  };
-  for (const auto& [value, kind] : kLanduse) {
-    if (value == landuse) return kind;
-  }
-  if (is(tags.get_value_by_key("amenity"), "grave_yard")) return AreaKind::Cemetery;
-  return std::nullopt;
-}
-
-std::optional<WaterwayKind> waterwayKindOf(std::string_view waterway) {
-  if (waterway == "river") return WaterwayKind::River;
-  if (waterway == "stream" || waterway == "brook") return WaterwayKind::Stream;
-  if (waterway == "canal") return WaterwayKind::Canal;
-  if (waterway == "ditch") return WaterwayKind::Ditch;
-  if (waterway == "drain") return WaterwayKind::Drain;
-  return std::nullopt;
-}
-
-double defaultWaterwayWidthM(WaterwayKind kind) {
-  switch (kind) {
-    case WaterwayKind::River:
-      return 12.0;
-    case WaterwayKind::Canal:
-      return 10.0;
-    case WaterwayKind::Stream:
-      return 2.5;
-    default:
-      return 1.5;
-  }
-}
-
-void applyWaterwayTags(const osmium::TagList& tags, WaterwayRecord& waterway,
-                       const std::string& where, Diagnostics& diagnostics) {
-  waterway.kind =
-      waterwayKindOf(tags.get_value_by_key("waterway", "")).value_or(WaterwayKind::Stream);
-  waterway.width_m =
-      readWidth(tags, "width", where, diagnostics).value_or(defaultWaterwayWidthM(waterway.kind));
-  const char* tunnel = tags.get_value_by_key("tunnel");
-  waterway.tunnel = tunnel && !is(tunnel, "no");
-}
 
 }  // namespace polis

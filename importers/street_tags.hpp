@@ -1,13 +1,12 @@
 #pragma once
-// OSM street, land use and waterway tags -> record fields: the rules for widths, lanes,
-// oneway, speed limits and area kinds. The string parsers are pure (unit-tested directly);
-// the TagList functions are internal to the OSM importer.
+// OSM street tags -> record fields: the rules for classes, widths, lanes, oneway, speed limits
+// and crossings (land use and waterways: area_tags.hpp). The string parsers are pure
+// (unit-tested directly); the TagList functions are internal to the OSM importer.
 #include <optional>
 #include <osmium/osm/tag.hpp>
 #include <string>
 #include <string_view>
 
-#include "importers/area_record.hpp"
 #include "importers/diagnostics.hpp"
 #include "importers/street_record.hpp"
 
@@ -53,19 +52,5 @@ void applyStreetTags(const osmium::TagList& tags, StreetWay& way, const std::str
 
 // Crossing kind from crossing=* / crossing_ref=*; Zebra when neither says otherwise.
 CrossingKind crossingKindOf(const osmium::TagList& tags);
-
-// Ground kind of a closed way or multipolygon (see AreaKind for the tag table); nullopt for
-// anything not drawn on the ground (buildings, underground or multi-storey parking, ...).
-// A closed highway way is a surface only with area=yes (else it is a loop); a multipolygon
-// relation (`multipolygon` true) always is.
-std::optional<AreaKind> areaKindOf(const osmium::TagList& tags, bool multipolygon);
-
-// waterway=* value -> kind; nullopt for non-lines (riverbank, dam, weir, lock_gate, ...).
-std::optional<WaterwayKind> waterwayKindOf(std::string_view waterway);
-// River 12, canal 10, stream 2.5, ditch and drain 1.5 m.
-double defaultWaterwayWidthM(WaterwayKind kind);
-// Fills kind, width and tunnel of a waterway line whose kind waterwayKindOf accepted.
-void applyWaterwayTags(const osmium::TagList& tags, WaterwayRecord& waterway,
-                       const std::string& where, Diagnostics& diagnostics);
 
 }  // namespace polis

@@ -27,6 +27,7 @@ polis_unit_tests(grammar polis_grammar)
 polis_unit_tests(environment polis_environment)
 if(POLIS_WITH_VULKAN)
   polis_unit_tests(engine polis_engine)
+  polis_unit_tests(scene polis_scene)
   add_subdirectory(image)
   add_subdirectory(viewer)
   # `polis grammar check`: the shipped library is valid (exit 0), a broken file is not (exit 2).

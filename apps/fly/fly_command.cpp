@@ -9,12 +9,12 @@
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
 
-#include "apps/baked_city.hpp"
-#include "apps/facade_shader.hpp"
+#include "scene/baked_city.hpp"
+#include "scene/facade_shader.hpp"
 #include "apps/fly/camera_path.hpp"
 #include "apps/fly/fly_controls.hpp"
 #include "apps/fly/fly_ui.hpp"
-#include "apps/gpu_city.hpp"
+#include "scene/gpu_city.hpp"
 #include "apps/image_output.hpp"
 #include "engine/vulkan_context.hpp"
 #include "engine/window_surface.hpp"

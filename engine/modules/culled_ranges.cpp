@@ -29,7 +29,7 @@ std::vector<MeshRange> coverIndexRanges(std::span<const MeshRange> ranges, uint3
 }
 
 CullBatch createRangeCullBatch(GpuContext& gpu, const CullPipeline& pipeline,
-                               std::span<const CityVertex> vertices,
+                               std::span<const MeshVertex> vertices,
                                std::span<const uint32_t> indices, std::span<const MeshRange> ranges,
                                float margin_m, const RangeLevels& levels) {
   const bool leveled = levels.levels > 1 && levels.ranges.size() == ranges.size() * levels.levels;

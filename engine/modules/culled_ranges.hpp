@@ -8,16 +8,11 @@
 #include <span>
 #include <vector>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/mesh.hpp"
 #include "engine/gpu_cull.hpp"
 #include "engine/mesh_lod.hpp"
 
 namespace polis {
-
-struct MeshRange {
-  uint32_t first_index = 0;
-  uint32_t index_count = 0;
-};
 
 // `ranges` clipped to [0, index_count) and sorted, with every index no range covers put into
 // ranges of its own, so drawing them all draws every index exactly as one draw would. An empty
@@ -36,7 +31,7 @@ struct RangeLevels {
 // One object per range, bounded by the vertices its indices use (level 0's), grown by
 // margin_m.
 CullBatch createRangeCullBatch(GpuContext& gpu, const CullPipeline& pipeline,
-                               std::span<const CityVertex> vertices,
+                               std::span<const MeshVertex> vertices,
                                std::span<const uint32_t> indices, std::span<const MeshRange> ranges,
                                float margin_m, const RangeLevels& levels = {});
 

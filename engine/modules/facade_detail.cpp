@@ -8,21 +8,13 @@
 #include "engine/pipeline.hpp"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
-#include "grammar/terminal_info.hpp"
 #include "shaders/shared/facade_detail.h"
 
 namespace polis {
 namespace {
 
-using grammar::Material;
-static_assert(gpu::kDetailMaterialWall == uint32_t(Material::Wall));
-static_assert(gpu::kDetailMaterialStone == uint32_t(Material::Stone));
-static_assert(gpu::kDetailMaterialGlass == uint32_t(Material::Glass));
-static_assert(gpu::kDetailMaterialFrame == uint32_t(Material::Frame));
-static_assert(gpu::kDetailMaterialDoor == uint32_t(Material::Door));
-static_assert(gpu::kDetailMaterialSign == uint32_t(Material::Sign));
 static_assert(sizeof(gpu::DetailInstance) == 48);
-static_assert(sizeof(FacadeAssetVertex) == 28);
+static_assert(sizeof(DetailVertex) == 28);
 
 constexpr uint32_t kCommandWords = 5;  // VkDrawIndexedIndirectCommand
 // The draw count the compaction writes after the commands.
@@ -186,12 +178,12 @@ void FacadeDetail::createPipelines() {
   GraphicsPipelineDesc desc;
   desc.vertex = createShaderModule(device, "facade_detail.vert");
   desc.layout = gpu_.frame_layout;
-  desc.vertex_input.bindings = {{0, sizeof(FacadeAssetVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+  desc.vertex_input.bindings = {{0, sizeof(DetailVertex), VK_VERTEX_INPUT_RATE_VERTEX},
                                 {1, sizeof(gpu::DetailInstance), VK_VERTEX_INPUT_RATE_INSTANCE}};
   desc.vertex_input.attributes = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FacadeAssetVertex, position)},
-      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FacadeAssetVertex, normal)},
-      {2, 0, VK_FORMAT_R32_UINT, offsetof(FacadeAssetVertex, material)},
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(DetailVertex, position)},
+      {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(DetailVertex, normal)},
+      {2, 0, VK_FORMAT_R32_UINT, offsetof(DetailVertex, material)},
       {3, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::DetailInstance, origin)},
       {4, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::DetailInstance, along)},
       {5, 1, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::DetailInstance, colour)}};
@@ -211,14 +203,19 @@ void FacadeDetail::createPipelines() {
   vkDestroyShaderModule(device, desc.vertex, nullptr);
 }
 
-void FacadeDetail::setAssets(std::span<const FacadeAssetMesh* const> assets) {
+void FacadeDetail::setSignAtlas(const ImageRgba8& atlas) {
+  textures_->setIcons(atlas);
+  writeSamplers(gpu_.device.device, color_set_, *textures_);
+}
+
+void FacadeDetail::setAssets(std::span<const DetailMesh* const> assets) {
   // Replacing assets is rare (start-up, reload): the old buffers may still be the target of
   // staged copies, so those finish first.
   if (vertices_.buffer) waitStaging(gpu_.staging, flushStaging(gpu_.staging));
   if (vertices_.buffer) destroyBuffer(gpu_.allocator, vertices_);
   if (indices_.buffer) destroyBuffer(gpu_.allocator, indices_);
   asset_count_ = 0;
-  std::vector<FacadeAssetVertex> vertices;
+  std::vector<DetailVertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<gpu::DetailAssetDraw> draws(gpu::kDetailMaxAssets, gpu::DetailAssetDraw{});
   const auto count = std::min<std::size_t>(assets.size(), gpu::kDetailMaxAssets - 1);
@@ -236,14 +233,14 @@ void FacadeDetail::setAssets(std::span<const FacadeAssetMesh* const> assets) {
     return;
   }
   asset_count_ = uint32_t(count);
-  vertices_ = createBuffer(gpu_.allocator, vertices.size() * sizeof(FacadeAssetVertex),
+  vertices_ = createBuffer(gpu_.allocator, vertices.size() * sizeof(DetailVertex),
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            MemoryUsage::DeviceLocal);
   indices_ = createBuffer(gpu_.allocator, indices.size() * 4,
                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           MemoryUsage::DeviceLocal);
   stageBufferUpload(gpu_.staging, vertices_.buffer, 0, vertices.data(),
-                    vertices.size() * sizeof(FacadeAssetVertex));
+                    vertices.size() * sizeof(DetailVertex));
   stageBufferUpload(gpu_.staging, indices_.buffer, 0, indices.data(), indices.size() * 4);
   stageBufferUpload(gpu_.staging, asset_draws_.buffer, 0, draws.data(),
                     draws.size() * sizeof(gpu::DetailAssetDraw));

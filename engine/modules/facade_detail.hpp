@@ -14,7 +14,8 @@
 #include "engine/render_module.hpp"
 #include "engine/modules/facade_textures.hpp"
 #include "engine/resources.hpp"
-#include "importers/facade_assets.hpp"
+#include "engine/input/detail_mesh.hpp"
+#include "engine/input/image.hpp"
 
 namespace polis {
 
@@ -29,7 +30,9 @@ class FacadeDetail {
   VkDescriptorSetLayout colorSetLayout() const { return color_set_layout_; }
   // assets[i] is asset id i + 1 (the grammar library's asset order); nullptr: absent. Uploads
   // through the staging ring. At most kDetailMaxAssets - 1 assets.
-  void setAssets(std::span<const FacadeAssetMesh* const> assets);
+  void setAssets(std::span<const DetailMesh* const> assets);
+  // The sign icon atlas the colour shaders sample. Waits for the GPU; between frames only.
+  void setSignAtlas(const ImageRgba8& atlas);
   bool hasAssets() const { return asset_count_ > 0; }
 
   void clearRequests(VkCommandBuffer command_buffer);                 // before the colour pass

@@ -10,6 +10,7 @@
 
 #include "engine/barriers.hpp"
 #include "engine/device.hpp"
+#include "engine/fatal.hpp"
 #include "engine/frustum.hpp"
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/facade_detail.hpp"
@@ -27,17 +28,9 @@ constexpr float kBoundsMarginM = 0.25f;
 constexpr uint32_t kInstanceWords = sizeof(gpu::FacadeInstance) / 4;
 static_assert(kInstanceWords <= gpu::kCullMaxPayloadWords);
 
-// Walls are drawn bin by bin in the grammar colour pass: one bin per building class (its
-// grammar's specialized pipeline), and one for walls whose frame names a grammar.
-constexpr uint32_t kClassBins = grammar::kBuildingClassCount;
-constexpr uint32_t kNamedGrammarBin = kClassBins;
-constexpr uint32_t kFacadeBins = kClassBins + 1;
-static_assert(kFacadeBins <= gpu::kCullMaxBins);
-
-uint32_t binOf(const FacadeFrame& frame) {
-  if (frame.grammar != 0) return kNamedGrammarBin;
-  return std::min(static_cast<uint32_t>(frame.attributes.building_class), kClassBins - 1);
-}
+// Walls are drawn bin by bin in the grammar colour pass (a bin: the walls of one specialized
+// grammar pipeline; WallsInput).
+constexpr uint32_t kMaxBins = gpu::kCullMaxBins;
 
 struct ProxyParameters {
   float depth_m;
@@ -92,7 +85,8 @@ struct Piece {
   CullBatch cull;  // one object per wall; its output: the visible walls' instances, in order
   uint32_t count = 0;
   // Walls are sorted by bin: bin b is instances [bin_first[b], bin_first[b + 1]).
-  std::array<uint32_t, kFacadeBins + 1> bin_first{};
+  std::array<uint32_t, kMaxBins + 1> bin_first{};
+  uint32_t bin_count = 1;
   WallBox box;  // every wall's, for the shadow cascades' piece test
   std::optional<uint64_t> key;  // keyed pieces only (setPiece)
   uint64_t staged_value = 0;    // staging timeline value that completes its copy
@@ -126,16 +120,16 @@ class FacadeModuleImpl final : public FacadeModule {
 
   const char* name() const override { return "facades"; }
 
-  void append(std::span<const FacadeFrame> frames) override {
-    if (frames.empty()) return;
-    pieces_.push_back(upload(frames));
+  void append(const WallsInput& walls) override {
+    if (walls.walls.empty()) return;
+    pieces_.push_back(upload(walls));
     count_ += pieces_.back().count;
   }
 
-  void setPiece(uint64_t key, std::span<const FacadeFrame> frames) override {
+  void setPiece(uint64_t key, const WallsInput& walls) override {
     removePiece(key);  // keeps no place: walls draw after the prepass wrote depth, in any order
-    if (frames.empty()) return;
-    pieces_.push_back(upload(frames));
+    if (walls.walls.empty()) return;
+    pieces_.push_back(upload(walls));
     pieces_.back().key = key;
     count_ += pieces_.back().count;
   }
@@ -180,7 +174,12 @@ class FacadeModuleImpl final : public FacadeModule {
     counts.push_back(count);
   }
 
-  bool drawsDetail() const override {
+  uint32_t passes() const override {
+    return kOpaquePasses | (drawsDetail() ? kPassAfterColor | kPassDetail : 0u);
+  }
+
+  // Geometry that exists only where the colour pass found it visible (Krecklau et al. 2013).
+  bool drawsDetail() const {
     return grammar_ && grammar_this_frame_ && detail_->hasAssets();
   }
   void afterColor(FrameContext& frame) override {
@@ -189,7 +188,9 @@ class FacadeModuleImpl final : public FacadeModule {
   void detail(PassContext& pass) override {
     if (drawsDetail()) detail_->draw(pass.command_buffer);
   }
-  void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) override {
+  void setSignAtlas(const ImageRgba8& atlas) override { detail_->setSignAtlas(atlas); }
+
+  void setDetailAssets(std::span<const DetailMesh* const> assets) override {
     detail_->setAssets(assets);
   }
   std::vector<uint8_t> bakedDetailAsset(uint32_t id) override { return detail_->bakedAsset(id); }
@@ -210,26 +211,36 @@ class FacadeModuleImpl final : public FacadeModule {
     });
   }
 
-  Piece upload(std::span<const FacadeFrame> frames) {
-    std::vector<uint32_t> order(frames.size());
+  Piece upload(const WallsInput& input) {
+    const std::span<const gpu::FacadeInstance> walls = input.walls;
+    ENGINE_REQUIRE(input.bin_count >= 1 && input.bin_count <= kMaxBins &&
+                       (input.bins.empty() || input.bins.size() == walls.size()),
+                   "FacadeModule: bin_count in [1, kCullMaxBins], a bin per wall or none");
+    auto binOf = [&](uint32_t i) {
+      return input.bins.empty() ? 0u : std::min<uint32_t>(input.bins[i], input.bin_count - 1);
+    };
+    std::vector<uint32_t> order(walls.size());
     for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
     std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return binOf(frames[a]) < binOf(frames[b]); });
+                     [&](uint32_t a, uint32_t b) { return binOf(a) < binOf(b); });
     Piece piece;
+    piece.bin_count = input.bin_count;
     std::vector<gpu::FacadeInstance> instances;
     std::vector<gpu::CullObject> bounds;
-    instances.reserve(frames.size());
-    bounds.reserve(frames.size());
+    instances.reserve(walls.size());
+    bounds.reserve(walls.size());
     for (uint32_t i : order) {
-      const FacadeFrame& frame = frames[i];
-      const uint32_t bin = binOf(frame);
+      const gpu::FacadeInstance& wall = walls[i];
+      const uint32_t bin = binOf(i);
       ++piece.bin_first[bin + 1];
-      instances.push_back(facadeInstance(frame));
-      const glm::vec3 lo = glm::min(frame.start_base, frame.end_top) - glm::vec3(kBoundsMarginM);
-      const glm::vec3 hi = glm::max(frame.start_base, frame.end_top) + glm::vec3(kBoundsMarginM);
+      instances.push_back(wall);
+      // The quad's corners: the start at its base, the end at the eaves.
+      const glm::vec3 start_base(wall.start), end_top(wall.end.x, wall.end.y, wall.start.w);
+      const glm::vec3 lo = glm::min(start_base, end_top) - glm::vec3(kBoundsMarginM);
+      const glm::vec3 hi = glm::max(start_base, end_top) + glm::vec3(kBoundsMarginM);
       bounds.push_back({glm::vec4(lo, static_cast<float>(bin)), glm::vec4(hi, 0)});
     }
-    for (uint32_t b = 0; b < kFacadeBins; ++b) piece.bin_first[b + 1] += piece.bin_first[b];
+    for (uint32_t b = 0; b < kMaxBins; ++b) piece.bin_first[b + 1] += piece.bin_first[b];
     piece.count = static_cast<uint32_t>(instances.size());
     piece.walls.reserve(piece.count);
     for (const gpu::CullObject& b : bounds) piece.walls.push_back({glm::vec3(b.lo), glm::vec3(b.hi)});
@@ -262,7 +273,7 @@ class FacadeModuleImpl final : public FacadeModule {
     desc.command_templates = command;
     desc.source = piece.instances.buffer;
     desc.output_usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
-    desc.bins = kFacadeBins;
+    desc.bins = piece.bin_count;
     piece.cull = createCullBatch(gpu_, cull_pipeline_, desc);
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
@@ -276,11 +287,11 @@ class FacadeModuleImpl final : public FacadeModule {
  public:
 
   void setColorShader(std::span<const uint32_t> fragment_spirv,
-                      std::span<const uint32_t> grammar_for_class) override {
+                      std::span<const uint32_t> grammar_for_bin) override {
     // No frame is in flight between render() calls, so the old pipelines can go now.
     destroyGrammarPipelines();
     grammar_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
-    grammar_for_class_.assign(grammar_for_class.begin(), grammar_for_class.end());
+    grammar_for_bin_.assign(grammar_for_bin.begin(), grammar_for_bin.end());
     grammar_ = !fragment_spirv.empty();
   }
 
@@ -377,8 +388,8 @@ class FacadeModuleImpl final : public FacadeModule {
 
   // The grammar bin b's walls are drawn with.
   uint32_t grammarOfBin(uint32_t bin) const {
-    if (bin == kNamedGrammarBin || bin >= grammar_for_class_.size()) return kFacadeAnyGrammar;
-    return grammar_for_class_[bin];
+    if (bin >= grammar_for_bin_.size()) return kFacadeAnyGrammar;
+    return grammar_for_bin_[bin];
   }
 
   void draw(PassContext& pass, bool color) {
@@ -409,9 +420,9 @@ class FacadeModuleImpl final : public FacadeModule {
   // Pipeline by pipeline, each piece's bins of that grammar.
   void drawGrammarWalls(PassContext& pass) {
     std::vector<uint32_t> grammars;
-    for (uint32_t b = 0; b < kFacadeBins; ++b) {
+    for (uint32_t b = 0; b < kMaxBins; ++b) {
       const bool used = std::any_of(pieces_.begin(), pieces_.end(), [&](const Piece& p) {
-        return p.bin_first[b + 1] > p.bin_first[b];
+        return b < p.bin_count && p.bin_first[b + 1] > p.bin_first[b];
       });
       if (used && std::find(grammars.begin(), grammars.end(), grammarOfBin(b)) == grammars.end())
         grammars.push_back(grammarOfBin(b));
@@ -425,12 +436,15 @@ class FacadeModuleImpl final : public FacadeModule {
         const VkDeviceSize offset = 0;
         vkCmdBindVertexBuffers(pass.command_buffer, gpu::kFacadeBinding, 1,
                                culled ? &piece.cull.output.buffer : &piece.instances.buffer, &offset);
-        for (uint32_t b = 0; b < kFacadeBins; ++b) {
+        for (uint32_t b = 0; b < piece.bin_count; ++b) {
           const uint32_t first = piece.bin_first[b], count = piece.bin_first[b + 1] - first;
           if (count == 0 || grammarOfBin(b) != grammar) continue;
+          // A batch of one bin has its single command where unbinned batches keep it.
+          const VkDeviceSize command = piece.bin_count == 1 ? CullBatch::commandOffset(0)
+                                                            : CullBatch::binCommandOffset(b);
           if (culled)
             vkCmdDrawIndirectCount(pass.command_buffer, piece.cull.state.buffer,
-                                   CullBatch::binCommandOffset(b), piece.cull.state.buffer,
+                                   command, piece.cull.state.buffer,
                                    CullBatch::kSingleDrawCountOffset, 1, 4 * sizeof(uint32_t));
           else
             vkCmdDraw(pass.command_buffer, kVerticesPerWall, count, 0, first);
@@ -515,7 +529,7 @@ class FacadeModuleImpl final : public FacadeModule {
   bool grammar_ = false;  // the colour shader is a grammar's (it writes detail requests)
   bool grammar_this_frame_ = true;
   std::vector<uint32_t> grammar_spirv_;
-  std::vector<uint32_t> grammar_for_class_;
+  std::vector<uint32_t> grammar_for_bin_;
   std::map<uint32_t, PassPipelines> grammar_pipelines_;  // by specialized grammar
   PassPipelines pipelines_;  // the depth variant and flat walls
   std::vector<Piece> pieces_;
@@ -524,25 +538,6 @@ class FacadeModuleImpl final : public FacadeModule {
 };
 
 }  // namespace
-
-gpu::FacadeInstance facadeInstance(const FacadeFrame& frame) {
-  const grammar::FacadeAttributes& a = frame.attributes;
-  gpu::FacadeInstance g{};
-  g.start = glm::vec4(frame.start_base, frame.end_top.z);
-  g.end = glm::vec4(frame.end_top.x, frame.end_top.y, static_cast<float>(frame.width_m),
-                    static_cast<float>(frame.height_m));
-  // The grammar's storeys (attributes.levels), so GPU and CPU evaluators lay out the same floors.
-  g.colour = glm::vec4(frame.wall_colour, std::max(a.levels, 1.0f));
-  const uint32_t entrances = std::min(a.entrance_count, grammar::kMaxEntrancesPerFacade);
-  g.ids = glm::uvec4(frame.grammar, a.seed,
-                     static_cast<uint32_t>(a.building_class) |
-                         (static_cast<uint32_t>(a.material) << 8) | (a.shop_kind << 16),
-                     entrances | ((a.entrance_main_mask & 0xFu) << 4) |
-                         (frame.building << gpu::kFacadeBuildingShift));
-  g.entrances = glm::vec4(-1.0f);
-  for (uint32_t i = 0; i < entrances; ++i) g.entrances[static_cast<int>(i)] = a.entrance_u[i];
-  return g;
-}
 
 std::unique_ptr<FacadeModule> createFacadeModule(GpuContext& gpu) {
   return std::make_unique<FacadeModuleImpl>(gpu);

@@ -1,5 +1,5 @@
 #pragma once
-// Walls: one instanced quad per FacadeFrame, drawn without vertex buffers (facade.vert). The
+// Walls: one instanced quad per wall (engine/input/walls.hpp), drawn without vertex buffers (facade.vert). The
 // depth prepass draws the plain quads; the colour pass shades each visible pixel once, either
 // flat (facade_flat.frag) or with a facade grammar compiled at run time. With culling, both
 // passes draw the walls the frame's cull pass kept (engine/gpu_cull.hpp), compacted in order.
@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/detail_mesh.hpp"
+#include "engine/input/image.hpp"
+#include "engine/input/walls.hpp"
 #include "engine/render_module.hpp"
-#include "importers/facade_assets.hpp"
-#include "shaders/shared/facade_layout.h"
 
 namespace polis {
 
@@ -20,26 +20,23 @@ namespace polis {
 inline constexpr uint32_t kFacadeGrammarConstantId = 0;
 inline constexpr uint32_t kFacadeAnyGrammar = 0xFFFFFFFFu;
 
-// The GPU form of a frame (shaders/shared/facade_layout.h); exposed for tests.
-gpu::FacadeInstance facadeInstance(const FacadeFrame& frame);
-
 class FacadeModule : public RenderModule {
  public:
   // Uploads one piece of walls through gpu.staging without waiting (a streamed city arrives in
   // pieces; each is its own buffer and draw).
-  virtual void append(std::span<const FacadeFrame> frames) = 0;
+  virtual void append(const WallsInput& walls) = 0;
   // Keyed pieces (a city tile): replaces the piece called `key` in its place, or removes it when
-  // `frames` is empty. Old buffers go once the staging timeline passed their copies.
-  virtual void setPiece(uint64_t key, std::span<const FacadeFrame> frames) = 0;
+  // it holds no wall. Old buffers go once the staging timeline passed their copies.
+  virtual void setPiece(uint64_t key, const WallsInput& walls) = 0;
   virtual void removePiece(uint64_t key) = 0;
   // Replaces the colour shader: SPIR-V of a fragment shader with facade_inputs.glsl's inputs
-  // and the frame set's layout. An empty span restores the flat shader. Walls of building
-  // class c are drawn with the shader's specialization constant kFacadeGrammarConstantId set
-  // to grammar_for_class[c], so each pipeline holds one grammar's code (a GPU runs only the
-  // taken branch of a grammar switch, a CPU device runs every branch); walls whose frame names
-  // a grammar, and every wall when the table is empty, use the unspecialized shader.
+  // and the frame set's layout. An empty span restores the flat shader. Walls of bin b are
+  // drawn with the shader's specialization constant kFacadeGrammarConstantId set to
+  // grammar_for_bin[b], so each pipeline holds one grammar's code (a GPU runs only the taken
+  // branch of a grammar switch, a CPU device runs every branch); walls of bins beyond the
+  // table, and every wall when it is empty, use the unspecialized shader.
   virtual void setColorShader(std::span<const uint32_t> fragment_spirv,
-                              std::span<const uint32_t> grammar_for_class = {}) = 0;
+                              std::span<const uint32_t> grammar_for_bin = {}) = 0;
   // Proxy volumes for protruding detail (shaders/facade_proxy.vert + a fragment shader composed
   // like the colour shader, runtime/facade_proxy.frag): the slab `depth_m` out of each wall
   // within `lod_m` of the eye. An empty span: none (detail only where its wall is visible).
@@ -47,7 +44,9 @@ class FacadeModule : public RenderModule {
                               float lod_m) = 0;
   virtual uint64_t facadeCount() const = 0;
   // Detail meshes for the grammar's assets: assets[i] is asset id i + 1; nullptr: absent.
-  virtual void setDetailAssets(std::span<const FacadeAssetMesh* const> assets) = 0;
+  virtual void setDetailAssets(std::span<const DetailMesh* const> assets) = 0;
+  // The sign icon atlas the grammar shaders sample (a transparent texel until given).
+  virtual void setSignAtlas(const ImageRgba8& atlas) = 0;
   // Detail instances the last frame asked for (0 without grammar shader or assets).
   virtual uint32_t lastDetailInstances() const = 0;
   // The far LOD baked from asset `id` (engine/modules/facade_textures.hpp), mip 0 as RGBA8.

@@ -2,13 +2,12 @@
 
 #include <cstring>
 
-#include "city/shop_icon_atlas.hpp"
 #include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/one_shot.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/vk_check.hpp"
-#include "importers/facade_assets.hpp"
+#include "engine/input/detail_mesh.hpp"
 
 namespace polis {
 namespace {
@@ -83,11 +82,39 @@ FacadeTextures::FacadeTextures(GpuContext& gpu) : gpu_(gpu) {
                               kBakeDepthFormat, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                               VK_IMAGE_ASPECT_DEPTH_BIT);
 
-  const IconAtlas atlas = makeShopIconAtlas();
-  icons_ = createImage2D(gpu.allocator, {atlas.width, atlas.height}, VK_FORMAT_R8G8B8A8_UNORM,
+  submitAndWait([&](VkCommandBuffer cb) {
+    // No asset yet: no coverage anywhere.
+    transition(cb, bake_, {}, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+               VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+               VK_ACCESS_2_TRANSFER_WRITE_BIT);
+    const VkClearColorValue zero{};
+    const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, gpu::kDetailBakeMips, 0, kLayers};
+    vkCmdClearColorImage(cb, bake_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
+    transition(cb, bake_, {}, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  });
+
+  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+  sampler.magFilter = sampler.minFilter = VK_FILTER_LINEAR;
+  sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
+  sampler.addressModeU = sampler.addressModeV = sampler.addressModeW =
+      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+  sampler.maxLod = VK_LOD_CLAMP_NONE;
+  VK_CHECK(vkCreateSampler(device, &sampler, nullptr, &sampler_));
+  createBakePipeline();
+  // No sign atlas yet: one transparent texel, so signs show nothing until the scene gives one.
+  setIcons(ImageRgba8{1, 1, {255, 255, 255, 0}});
+}
+
+void FacadeTextures::setIcons(const ImageRgba8& atlas) {
+  // Callers replace the atlas between frames only, when no frame samples the old one.
+  destroyImage(gpu_.allocator, icons_);
+  icons_ = createImage2D(gpu_.allocator, {atlas.width, atlas.height}, VK_FORMAT_R8G8B8A8_UNORM,
                          VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
                          VK_IMAGE_ASPECT_COLOR_BIT);
-  Buffer upload = createBuffer(gpu.allocator, atlas.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+  Buffer upload = createBuffer(gpu_.allocator, atlas.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
                                MemoryUsage::Upload);
   std::memcpy(upload.data, atlas.rgba.data(), atlas.rgba.size());
   submitAndWait([&](VkCommandBuffer cb) {
@@ -103,28 +130,8 @@ FacadeTextures::FacadeTextures(GpuContext& gpu) : gpu_(gpu) {
                VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
                VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    // No asset yet: no coverage anywhere.
-    transition(cb, bake_, {}, VK_IMAGE_LAYOUT_UNDEFINED, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-               VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-               VK_ACCESS_2_TRANSFER_WRITE_BIT);
-    const VkClearColorValue zero{};
-    const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, gpu::kDetailBakeMips, 0, kLayers};
-    vkCmdClearColorImage(cb, bake_, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &all);
-    transition(cb, bake_, {}, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-               VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
-               VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-               VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
   });
-  destroyBuffer(gpu.allocator, upload);
-
-  VkSamplerCreateInfo sampler{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
-  sampler.magFilter = sampler.minFilter = VK_FILTER_LINEAR;
-  sampler.mipmapMode = VK_SAMPLER_MIPMAP_MODE_LINEAR;
-  sampler.addressModeU = sampler.addressModeV = sampler.addressModeW =
-      VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
-  sampler.maxLod = VK_LOD_CLAMP_NONE;
-  VK_CHECK(vkCreateSampler(device, &sampler, nullptr, &sampler_));
-  createBakePipeline();
+  destroyBuffer(gpu_.allocator, upload);
 }
 
 FacadeTextures::~FacadeTextures() {
@@ -149,10 +156,10 @@ void FacadeTextures::createBakePipeline() {
   desc.vertex = createShaderModule(device, "facade_bake.vert");
   desc.fragment = createShaderModule(device, "facade_bake.frag");
   desc.layout = bake_layout_;
-  desc.vertex_input.bindings = {{0, sizeof(FacadeAssetVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+  desc.vertex_input.bindings = {{0, sizeof(DetailVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
   desc.vertex_input.attributes = {
-      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FacadeAssetVertex, position)},
-      {1, 0, VK_FORMAT_R32_UINT, offsetof(FacadeAssetVertex, material)}};
+      {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(DetailVertex, position)},
+      {1, 0, VK_FORMAT_R32_UINT, offsetof(DetailVertex, material)}};
   // Seen from the front every face counts: the depth test keeps the one furthest out.
   desc.cull_mode = VK_CULL_MODE_NONE;
   desc.color_format = kBakeFormat;

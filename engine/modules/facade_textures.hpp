@@ -1,7 +1,7 @@
 #pragma once
 // Textures the facade colour shader samples (set 1 of its pipelines, beside the detail
 // requests): the far LOD of every detail asset, baked at start-up by rendering the asset, and
-// the shop sign icon atlas (city/shop_icon_atlas).
+// the sign icon atlas the scene gives (setIcons).
 //
 // Bake layout: one layer of kDetailBakeSize^2 texels per asset id, the asset seen from the
 // front in asset space (x across the cell, y up it; row 0 is y = 1), its frontmost surface's
@@ -14,6 +14,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/input/image.hpp"
 #include "engine/render_module.hpp"
 #include "engine/resources.hpp"
 #include "shaders/shared/facade_detail.h"
@@ -22,7 +23,7 @@ namespace polis {
 
 class FacadeTextures {
  public:
-  explicit FacadeTextures(GpuContext& gpu);  // an empty bake (no coverage) and the icon atlas
+  explicit FacadeTextures(GpuContext& gpu);  // an empty bake (no coverage), a transparent atlas
   ~FacadeTextures();
   FacadeTextures(const FacadeTextures&) = delete;
   FacadeTextures& operator=(const FacadeTextures&) = delete;
@@ -31,6 +32,10 @@ class FacadeTextures {
   // rebuilds the mips. Waits for the GPU: start-up and reloads only. The buffers' contents must
   // have reached the device.
   void bake(VkBuffer vertices, VkBuffer indices, std::span<const gpu::DetailAssetDraw> draws);
+
+  // Replaces the sign icon atlas (RGBA8, straight alpha). Waits for the GPU; no frame may be
+  // in flight. The colour set's descriptors must be written again afterwards.
+  void setIcons(const ImageRgba8& atlas);
 
   VkImageView bakeView() const { return bake_view_; }
   VkImageView iconView() const { return icons_.view; }

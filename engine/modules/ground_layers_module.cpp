@@ -10,7 +10,7 @@
 namespace polis {
 namespace {
 
-struct LayerDraw {
+struct RankedDraw {
   uint32_t first_index = 0;
   uint32_t index_count = 0;
   uint32_t rank = 0;
@@ -19,16 +19,16 @@ struct LayerDraw {
 
 class GroundLayersModule final : public RenderModule {
  public:
-  GroundLayersModule(GpuContext& gpu, const GroundMesh& layers)
+  GroundLayersModule(GpuContext& gpu, const LayeredMeshInput& layers)
       : gpu_(gpu),
         pipelines_(createCityVertexPipelines(gpu, "mesh.frag", {kBiasConstantPerRank, kBiasSlopePerRank})),
         mesh_(uploadMesh(gpu, layers.vertices, layers.indices)) {
     // Ranks follow the mesh's draw order (layer, then material: bottom to top). Only the
     // order matters, so materials a scene lacks take no rank and the top bias stays small.
-    for (const GroundDraw& g : layers.draws) {
+    for (const LayerDraw& g : layers.draws) {
       if (g.index_count == 0) continue;
       const auto rank = static_cast<uint32_t>(draws_.size() + 1);
-      draws_.push_back({g.first_index, g.index_count, rank, g.layer == GroundLayer::Structures});
+      draws_.push_back({g.first_index, g.index_count, rank, g.casts_shadows});
     }
   }
 
@@ -48,12 +48,12 @@ class GroundLayersModule final : public RenderModule {
   void draw(PassContext& pass) {
     if (mesh_.index_count == 0 || draws_.empty()) return;
     const bool shadow = pass.kind == PassKind::Shadow;
-    if (shadow && std::none_of(draws_.begin(), draws_.end(), [](const LayerDraw& d) { return d.casts; }))
+    if (shadow && std::none_of(draws_.begin(), draws_.end(), [](const RankedDraw& d) { return d.casts; }))
       return;
     VkCommandBuffer cmd = pass.command_buffer;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pass.select(pipelines_));
     bindMesh(cmd, mesh_);
-    for (const LayerDraw& d : draws_) {
+    for (const RankedDraw& d : draws_) {
       if (shadow && !d.casts) continue;
       // The lift orders layers for the camera's EQUAL test; a shadow map needs none.
       drawIndexRange(cmd, d.first_index, d.index_count, shadow ? 0 : d.rank);
@@ -63,12 +63,12 @@ class GroundLayersModule final : public RenderModule {
   GpuContext& gpu_;
   PassPipelines pipelines_;
   MeshBuffers mesh_;
-  std::vector<LayerDraw> draws_;
+  std::vector<RankedDraw> draws_;
 };
 
 }  // namespace
 
-std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const GroundMesh& layers) {
+std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const LayeredMeshInput& layers) {
   return std::make_unique<GroundLayersModule>(gpu, layers);
 }
 

@@ -1,11 +1,11 @@
 #pragma once
-// Ground layers (city/ground_layers.hpp): land use, water, roads, paths, markings and bridges,
-// lying a few centimetres above the terrain or the flat ground.
+// Ground layers (a LayeredMeshInput: land use, water, roads, paths, markings and bridges in a
+// city), lying a few centimetres above the terrain or the flat ground.
 //
 // Depth ordering. The layers' height offsets alone cannot keep them apart everywhere: the
 // lowest area lies exactly on the ground, area kinds are 0.5 mm apart, and far away at grazing
 // angles the depth of two nearly coplanar triangles differs by less than the rasteriser's
-// snapping error. So each GroundDraw (one layer and material; the mesh sorts them bottom to
+// snapping error. So each LayerDraw (one layer and material; the mesh sorts them bottom to
 // top) gets its rank r = 1, 2, ... as the draw's instance number, and mesh.vert lifts it
 // towards the camera by what a depth bias of constant r * kBiasConstantPerRank and slope
 // r * kBiasSlopePerRank would (the slope from the vertex's normal). The same vertex shader
@@ -19,7 +19,7 @@
 
 #include <memory>
 
-#include "city/ground_layers.hpp"
+#include "engine/input/mesh.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
@@ -35,6 +35,7 @@ inline constexpr float kBiasConstantPerRank = 4.0f;
 inline constexpr float kBiasSlopePerRank = 1.0f / 64.0f;
 
 // Uploads layers.vertices and layers.indices through gpu.staging. gpu must outlive the module.
-std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const GroundMesh& layers);
+std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu,
+                                                       const LayeredMeshInput& layers);
 
 }  // namespace polis

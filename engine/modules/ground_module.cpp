@@ -10,7 +10,6 @@ namespace polis {
 namespace {
 
 // Ground vertices carry this building index: "not a building".
-constexpr uint32_t kNoBuilding = UINT32_MAX;
 
 }  // namespace
 
@@ -22,9 +21,9 @@ std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec
   const float y0 = bounds_min.y - margin, y1 = bounds_max.y + margin;
   const glm::vec3 up{0, 0, 1};
   auto corner = [&](float x, float y) {
-    return CityVertex{{x, y, kGroundZ}, up, kGroundAlbedo, {-1.0f, -1.0f}, kNoBuilding};
+    return MeshVertex{{x, y, kGroundZ}, up, kGroundAlbedo, {-1.0f, -1.0f}, kNoObject};
   };
-  const std::array<CityVertex, 4> vertices{corner(x0, y0), corner(x1, y0), corner(x1, y1),
+  const std::array<MeshVertex, 4> vertices{corner(x0, y0), corner(x1, y0), corner(x1, y1),
                                            corner(x0, y1)};
   const std::array<uint32_t, 6> indices{0, 1, 2, 0, 2, 3};  // counter-clockwise seen from above
   return createStaticMeshModule(gpu, "ground", "ground.frag", nullptr, vertices, indices);

@@ -31,9 +31,9 @@ struct ModelExtent {
   float radius = 0, z_lo = 0, z_hi = 1;
 };
 
-ModelExtent modelExtent(std::span<const CityVertex> vertices) {
+ModelExtent modelExtent(std::span<const MeshVertex> vertices) {
   ModelExtent e{0, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
-  for (const CityVertex& v : vertices) {
+  for (const MeshVertex& v : vertices) {
     e.radius = std::max(e.radius, std::hypot(v.position.x, v.position.y));
     e.z_lo = std::min(e.z_lo, v.position.z);
     e.z_hi = std::max(e.z_hi, v.position.z);

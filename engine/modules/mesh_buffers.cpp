@@ -8,7 +8,7 @@
 
 namespace polis {
 
-MeshBuffers uploadMesh(GpuContext& gpu, std::span<const CityVertex> vertices,
+MeshBuffers uploadMesh(GpuContext& gpu, std::span<const MeshVertex> vertices,
                        std::span<const uint32_t> indices) {
   MeshBuffers mesh;
   if (vertices.empty() || indices.empty()) return mesh;

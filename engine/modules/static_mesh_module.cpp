@@ -28,10 +28,10 @@ struct Piece {
 
 constexpr float kLevelPieceM = 0.01f;
 
-void boundVertices(Piece& piece, std::span<const CityVertex> vertices) {
+void boundVertices(Piece& piece, std::span<const MeshVertex> vertices) {
   piece.lo = glm::vec3(std::numeric_limits<float>::max());
   piece.hi = glm::vec3(-std::numeric_limits<float>::max());
-  for (const CityVertex& v : vertices) {
+  for (const MeshVertex& v : vertices) {
     piece.lo = glm::min(piece.lo, v.position);
     piece.hi = glm::max(piece.hi, v.position);
   }
@@ -55,13 +55,13 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     destroyCullPipeline(gpu_.device.device, cull_pipeline_);
   }
 
-  void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+  void append(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
               std::span<const MeshRange> ranges) override {
     if (indices.empty()) return;
     pieces_.push_back(upload(std::nullopt, vertices, indices, ranges));
   }
 
-  void setPiece(uint64_t key, std::span<const CityVertex> vertices,
+  void setPiece(uint64_t key, std::span<const MeshVertex> vertices,
                 std::span<const uint32_t> indices, std::span<const MeshRange> ranges) override {
     collectRetired();
     auto it = find(key);
@@ -123,7 +123,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   }
 
  private:
-  Piece upload(std::optional<uint64_t> key, std::span<const CityVertex> vertices,
+  Piece upload(std::optional<uint64_t> key, std::span<const MeshVertex> vertices,
                std::span<const uint32_t> indices, std::span<const MeshRange> ranges) {
     if (!cull_label_) {
       Piece piece{key, uploadMesh(gpu_, vertices, indices), {}, 0};
@@ -209,7 +209,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
 std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
                                                          const char* fragment_shader,
                                                          const char* cull_label,
-                                                         std::span<const CityVertex> vertices,
+                                                         std::span<const MeshVertex> vertices,
                                                          std::span<const uint32_t> indices,
                                                          uint32_t lod_levels) {
   auto module =

@@ -1,12 +1,12 @@
 #pragma once
-// The common opaque module: one CityVertex mesh uploaded once, drawn whole with one indexed draw
+// The common opaque module: one MeshVertex mesh uploaded once, drawn whole with one indexed draw
 // in the depth prepass and again in the colour pass. Buildings, terrain and the flat ground are
 // instances that differ only in their geometry and fragment shader.
 #include <cstdint>
 #include <memory>
 #include <span>
 
-#include "city/city_mesh.hpp"
+#include "engine/input/mesh.hpp"
 #include "engine/modules/culled_ranges.hpp"
 #include "engine/render_module.hpp"
 
@@ -23,11 +23,11 @@ class StaticMeshModule : public RenderModule {
   // Uploads through gpu.staging without waiting; `indices` refer to `vertices`; `ranges` of
   // `indices` are culled one by one (indices outside them in ranges of their own; none: the
   // piece is one object).
-  virtual void append(std::span<const CityVertex> vertices, std::span<const uint32_t> indices,
+  virtual void append(std::span<const MeshVertex> vertices, std::span<const uint32_t> indices,
                       std::span<const MeshRange> ranges) = 0;
   // Uploads the piece called `key`, replacing the one of that key (it keeps its place in the
   // draw order); an empty mesh removes it.
-  virtual void setPiece(uint64_t key, std::span<const CityVertex> vertices,
+  virtual void setPiece(uint64_t key, std::span<const MeshVertex> vertices,
                         std::span<const uint32_t> indices, std::span<const MeshRange> ranges) = 0;
   // Removes the piece called `key`; no-op when there is none.
   virtual void removePiece(uint64_t key) = 0;
@@ -44,7 +44,7 @@ class StaticMeshModule : public RenderModule {
 std::unique_ptr<StaticMeshModule> createStaticMeshModule(GpuContext& gpu, const char* name,
                                                          const char* fragment_shader,
                                                          const char* cull_label,
-                                                         std::span<const CityVertex> vertices = {},
+                                                         std::span<const MeshVertex> vertices = {},
                                                          std::span<const uint32_t> indices = {},
                                                          uint32_t lod_levels = 1);
 

@@ -1,7 +1,5 @@
 #include "engine/modules/terrain_module.hpp"
 
-#include <vector>
-
 #include "engine/device.hpp"
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/culled_ranges.hpp"
@@ -16,30 +14,13 @@ constexpr float kBoundsMarginM = 1.0f;
 
 class TerrainModule final : public RenderModule {
  public:
-  TerrainModule(GpuContext& gpu, const std::vector<TerrainChunk>& chunks)
+  TerrainModule(GpuContext& gpu, const MeshInput& terrain)
       : gpu_(gpu), pipelines_(createCityVertexPipelines(gpu, "mesh.frag")),
         cull_pipeline_(createCullPipeline(gpu.device.device)) {
-    std::size_t vertex_count = 0, index_count = 0;
-    for (const TerrainChunk& chunk : chunks) {
-      vertex_count += chunk.vertices.size();
-      index_count += chunk.indices.size();
-    }
-    std::vector<CityVertex> vertices;
-    std::vector<uint32_t> indices;
-    std::vector<MeshRange> ranges;
-    vertices.reserve(vertex_count);
-    indices.reserve(index_count);
-    for (const TerrainChunk& chunk : chunks) {
-      if (chunk.indices.empty()) continue;
-      const auto base = static_cast<uint32_t>(vertices.size());
-      ranges.push_back({static_cast<uint32_t>(indices.size()),
-                        static_cast<uint32_t>(chunk.indices.size())});
-      vertices.insert(vertices.end(), chunk.vertices.begin(), chunk.vertices.end());
-      for (uint32_t i : chunk.indices) indices.push_back(base + i);
-    }
-    mesh_ = uploadMesh(gpu, vertices, indices);
+    mesh_ = uploadMesh(gpu, terrain.vertices, terrain.indices);
     if (mesh_.index_count > 0)
-      cull_ = createRangeCullBatch(gpu, cull_pipeline_, vertices, indices, ranges, kBoundsMarginM);
+      cull_ = createRangeCullBatch(gpu, cull_pipeline_, terrain.vertices, terrain.indices,
+                                   terrain.objects, kBoundsMarginM);
   }
 
   ~TerrainModule() override {
@@ -92,9 +73,8 @@ class TerrainModule final : public RenderModule {
 
 }  // namespace
 
-std::unique_ptr<RenderModule> createTerrainModule(GpuContext& gpu,
-                                                  const std::vector<TerrainChunk>& chunks) {
-  return std::make_unique<TerrainModule>(gpu, chunks);
+std::unique_ptr<RenderModule> createTerrainModule(GpuContext& gpu, const MeshInput& terrain) {
+  return std::make_unique<TerrainModule>(gpu, terrain);
 }
 
 }  // namespace polis

@@ -1,4 +1,4 @@
-// Grammar facades, composed and compiled at run time (apps/facade_shader): the composer puts
+// Grammar facades, composed and compiled at run time (scene/facade_shader): the composer puts
 // the #version line, the material and flag constants of grammar/terminal_info.hpp, the shop
 // sign colours and the generated grammar code (evalFacade) before this file.
 //

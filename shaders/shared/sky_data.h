@@ -1,5 +1,5 @@
 // The sky pass's and the weather pass's uniforms (set 1 of their pipelines), shared by C++
-// (engine/modules/sky_module.cpp static_asserts the layout) and GLSL. std140: vec4/mat4 only.
+// (engine/modules/atmosphere_module.cpp static_asserts the layout) and GLSL. std140: vec4/mat4 only.
 // Colours are pre-exposed linear RGB (environment/atmosphere.hpp).
 #ifndef POLIS_SHARED_SKY_DATA_H
 #define POLIS_SHARED_SKY_DATA_H

@@ -1,4 +1,4 @@
-// Vertex input layout of polis::CityVertex (city/city_mesh.hpp), shared by C++ and GLSL.
+// Vertex input layout of polis::MeshVertex (engine/input/mesh.hpp), shared by C++ and GLSL.
 // engine/shader_interface.hpp static_asserts these offsets against the C++ struct.
 #ifndef POLIS_SHARED_VERTEX_LAYOUT_H
 #define POLIS_SHARED_VERTEX_LAYOUT_H

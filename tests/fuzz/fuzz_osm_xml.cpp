@@ -7,7 +7,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const auto file = fuzzInputFile(data, size, ".osm");
   polis::Diagnostics diagnostics;
   try {
-    polis::importOsmBuildings(file, {}, diagnostics);
+    polis::importOsm(file, {}, diagnostics);
   } catch (const polis::OsmImportError&) {
   }
   return 0;

@@ -1,5 +1,5 @@
 // Scene files on arbitrary TOML: a Scene or a SceneError naming the file and position.
-#include "apps/scene.hpp"
+#include "scene/scene_file.hpp"
 #include "fuzz_temp_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

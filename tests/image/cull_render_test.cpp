@@ -13,7 +13,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/session.hpp"
+#include "scene/city_inputs.hpp"
+#include "scene/session.hpp"
 #include "city/terrain.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/frustum.hpp"
@@ -60,7 +61,7 @@ TEST(CullRender, TerrainChunksOnRelief) {
   const std::vector<TerrainChunk> chunks = terrain.buildChunks();
   ASSERT_GT(chunks.size(), 8u);
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->setGround({&chunks, nullptr});
+  setCityGround(*renderer, chunks, nullptr);
   Camera view;
   view.position = {-20, -40, height(-20, -40) + 30};
   view.pitch_deg = -20;

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "apps/bake_command.hpp"
-#include "apps/baked_city.hpp"
-#include "apps/gpu_city.hpp"
+#include "scene/baked_city.hpp"
+#include "scene/gpu_city.hpp"
 #include "cull_support.hpp"
 #include "engine/frame_pipeline.hpp"
 

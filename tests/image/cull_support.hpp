@@ -12,7 +12,7 @@
 #include <gtest/gtest.h>
 #include <glm/common.hpp>
 
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 #include "engine/frame_pipeline.hpp"
 #include "engine/frustum.hpp"
 #include "engine/renderer.hpp"

@@ -12,7 +12,7 @@
 
 #include "apps/environment_args.hpp"
 #include "apps/image_output.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 #include "engine/atmosphere_uniforms.hpp"
 #include "engine/camera.hpp"
 

@@ -9,7 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "grammar/diagnostics.hpp"
+#include "scene/city_inputs.hpp"
+#include "grammar/compile_diagnostics.hpp"
 #include "grammar/library.hpp"
 #include "importers/facade_assets.hpp"
 #include "engine/renderer.hpp"
@@ -68,13 +69,17 @@ TEST(FacadeBake, BakedFarLodIsTheMeshSeenFromTheFront) {
   const FacadeAssetLibrary assets = loadFacadeAssets(
       fs::path(POLIS_SOURCE_DIR) / "assets" / "facade" / "catalogue.toml", diagnostics);
   std::vector<const FacadeAssetMesh*> meshes;
+  std::vector<DetailMesh> details;
   for (const std::string& name : library.library.assets) {
     const FacadeAsset* a = assets.find(name);
     meshes.push_back(a ? &a->mesh : nullptr);
+    details.push_back(a ? detailMesh(a->mesh) : DetailMesh{});
   }
+  std::vector<const DetailMesh*> detail_meshes;
+  for (const DetailMesh& d : details) detail_meshes.push_back(d.indices.empty() ? nullptr : &d);
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->beginCity();
-  renderer->setFacadeAssets(meshes);
+  renderer->beginBuildings();
+  renderer->setFacadeAssets(detail_meshes);
   const uint32_t size = gpu::kDetailBakeSize;
   std::size_t checked_assets = 0;
   for (std::size_t i = 0; i < meshes.size(); ++i) {

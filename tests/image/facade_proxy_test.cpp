@@ -8,8 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/facade_shader.hpp"
-#include "apps/session.hpp"
+#include "scene/facade_shader.hpp"
+#include "scene/session.hpp"
 #include "engine/renderer.hpp"
 
 namespace polis {

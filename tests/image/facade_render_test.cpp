@@ -11,9 +11,9 @@
 #include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
 
-#include "apps/facade_shader.hpp"
+#include "scene/facade_shader.hpp"
 #include "apps/image_output.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 #include "city/window_lights.hpp"
 #include "engine/camera.hpp"
 #include "grammar/evaluator.hpp"

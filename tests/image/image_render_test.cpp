@@ -6,9 +6,10 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/data_paths.hpp"
+#include "scene/city_inputs.hpp"
+#include "scene/data_paths.hpp"
 #include "apps/image_output.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 #include "golden.hpp"
 
 namespace polis {
@@ -126,16 +127,16 @@ TEST(ImageRender, StreamedCityMatchesOneUpload) {
   options.height = 144;
 
   auto whole = Renderer::create({.validate = true, .gpu_name = {}});
-  whole->setCity(session->city.mesh);
+  setCity(*whole, session->city.mesh);
   const FrameResult expected = whole->render(*camera, options);
 
   auto streamed = Renderer::create({.validate = true, .gpu_name = {}});
-  streamed->beginCity();
+  streamed->beginBuildings();
   Diagnostics diagnostics;
   std::size_t pieces = 0;
   buildCity(session->city.import.buildings, "block", diagnostics, nullptr, nullptr,
             [&](const CityMesh& mesh, const CityMeshRange& range) {
-              streamed->appendCity(mesh, range);
+              appendCity(*streamed, mesh, range);
               ++pieces;
             },
             2);

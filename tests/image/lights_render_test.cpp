@@ -7,9 +7,10 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/city_lights.hpp"
+#include "scene/city_inputs.hpp"
+#include "scene/city_lights.hpp"
 #include "apps/image_output.hpp"
-#include "apps/session.hpp"
+#include "scene/session.hpp"
 #include "engine/camera.hpp"
 
 #include <glm/mat4x4.hpp>
@@ -100,14 +101,14 @@ TEST_F(LightsImage, ClusteredEqualsBruteForce) {
   ASSERT_TRUE(camera);
   // Many lights: the scene's plus synthetic ones over the whole view.
   const std::vector<LightSource> extra = syntheticLights(600, 20, 20, 0, 140, 3);
-  renderer_->setLights(session_->city.lights, extra);
+  setCityLights(*renderer_, session_->city.lights, extra);
   FrameOptions o = night();
   const FrameResult clustered = renderer_->render(*camera, o);
   o.lights = LightMode::Brute;
   const FrameResult brute = renderer_->render(*camera, o);
   o.lights = LightMode::Off;
   const FrameResult off = renderer_->render(*camera, o);
-  renderer_->setLights(session_->city.lights);
+  setCityLights(*renderer_, session_->city.lights);
   save(clustered, "lights_clustered");
   save(brute, "lights_brute");
   save(off, "lights_off");

@@ -13,10 +13,10 @@
 #include <gtest/gtest.h>
 
 #include "apps/bake_command.hpp"
-#include "apps/baked_city.hpp"
-#include "apps/gpu_city.hpp"
-#include "apps/session.hpp"
-#include "apps/tile_loader.hpp"
+#include "scene/baked_city.hpp"
+#include "scene/gpu_city.hpp"
+#include "scene/session.hpp"
+#include "scene/tile_loader.hpp"
 #include "city/city_tiles.hpp"
 #include "city/tile_file.hpp"
 
@@ -282,7 +282,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
   Diagnostics diagnostics;
 
-  renderer->beginCity();
+  renderer->beginBuildings();
   const uint64_t empty = buildingsLive(*renderer);
   uint64_t all_bytes = 0;
   {
@@ -295,7 +295,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
     EXPECT_GT(all_bytes, loader.stats().resident_manifest_bytes);
   }
 
-  renderer->beginCity();
+  renderer->beginBuildings();
   TileLoaderOptions half;
   half.budget_bytes = all_bytes / 2;
   TileLoader loader(*renderer, dir, *manifest, half, diagnostics);
@@ -305,7 +305,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
   expectNearestWithinBudget(loader, half.budget_bytes, "east");
   EXPECT_GT(loader.stats().unloaded, 0u);
 
-  renderer->beginCity();
+  renderer->beginBuildings();
   TileLoaderOptions frames;
   frames.upload_bytes_per_frame = 1;  // one tile per frame
   TileLoader streaming(*renderer, dir, *manifest, frames, diagnostics);

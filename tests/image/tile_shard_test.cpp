@@ -9,8 +9,8 @@
 #include <gtest/gtest.h>
 
 #include "apps/bake_command.hpp"
-#include "apps/session.hpp"
-#include "apps/tile_manifest.hpp"
+#include "scene/session.hpp"
+#include "scene/tile_manifest.hpp"
 
 namespace polis {
 namespace {

@@ -1,4 +1,4 @@
-// Tile streaming (apps/tile_streamer.hpp) on a generated town big enough for the parser to
+// Tile streaming (scene/tile_streamer.hpp) on a generated town big enough for the parser to
 // hand over tiles before the way section ends: the event log shows tiles leaving the parser
 // first, and the final render equals the one of the whole-file load, byte for byte.
 #include <algorithm>
@@ -9,7 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "apps/session.hpp"
+#include "scene/city_inputs.hpp"
+#include "scene/session.hpp"
 
 namespace polis {
 namespace {
@@ -79,16 +80,16 @@ struct Render {
 Render render(const SourceArgs& source, bool tiled) {
   Render r;
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->beginCity();
+  renderer->beginBuildings();
   const CityTileSinks sinks{
-      [&](uint64_t key, const CityMesh& mesh) { renderer->setCityPiece(key, mesh); },
-      [&](uint64_t key) { renderer->removeCityPiece(key); }};
+      [&](uint64_t key, const CityMesh& mesh) { setCityPiece(*renderer, key, mesh); },
+      [&](uint64_t key) { renderer->removeBuildingsPiece(key); }};
   int exit_code = 0;
   r.session = openSession(source, exit_code, {}, tiled ? sinks : CityTileSinks{});
   EXPECT_TRUE(r.session) << "exit code " << exit_code;
   if (!r.session) return r;
-  if (!tiled) renderer->setCity(r.session->city.mesh);
-  renderer->setGround({&r.session->city.terrain_chunks, &r.session->city.ground});
+  if (!tiled) setCity(*renderer, r.session->city.mesh);
+  setCityGround(*renderer, r.session->city.terrain_chunks, &r.session->city.ground);
   uploadInstances(*renderer, r.session->city);
   const auto camera = resolveCamera(source, *r.session);
   EXPECT_TRUE(camera);

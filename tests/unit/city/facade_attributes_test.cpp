@@ -1,5 +1,5 @@
 // Facade attributes per wall: entrances, storeys, classes, seeds and shop fronts.
-#include "city/facade_attributes.hpp"
+#include "city/wall_attributes.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 #include <span>
 
 #include "city/city_builder.hpp"
-#include "city/facade_attributes.hpp"
+#include "city/wall_attributes.hpp"
 #include "importers/footprint_geometry.hpp"
 #include "importers/osm_import.hpp"
 
@@ -45,7 +45,7 @@ TEST(AachenFacades, EntrancesAndShopsReachBuildingsAndWalls) {
   const auto file = dataFile("aachen.osm.pbf");
   if (file.empty()) GTEST_SKIP() << "aachen.osm.pbf not found (set POLIS_DATA)";
   Diagnostics diagnostics;
-  const OsmImportResult result = importOsmBuildings(file, {}, diagnostics);
+  const OsmImportResult result = importOsm(file, {}, diagnostics);
   const FacadeTagCounts& c = result.facade_counts;
   std::printf("%s", facadeSummary(c).c_str());
 

@@ -108,7 +108,7 @@ TEST(FurnitureLampArm, CatalogueModelReachesOverTheRoad) {
   EXPECT_GT(glm::dot(world, glm::dvec2(0, -1)), 0.95) << "arm " << world.x << ", " << world.y;
 }
 
-// The built-in lamp stands in without the catalogue's yaw (apps/furniture_models.hpp).
+// The built-in lamp stands in without the catalogue's yaw (scene/furniture_models.hpp).
 TEST(FurnitureLampArm, BuiltInLampReachesOverTheRoad) {
   const PropMesh lamp = buildFurnitureMesh(FurnitureKind::StreetLamp);
   std::vector<glm::vec3> positions;

@@ -26,7 +26,7 @@ struct Scene {
 Scene build(const char* file, const GroundLayerOptions& options = {}) {
   Scene scene;
   Diagnostics diagnostics;
-  scene.osm = importOsmBuildings(kOsmDir / file, {}, diagnostics);
+  scene.osm = importOsm(kOsmDir / file, {}, diagnostics);
   EXPECT_EQ(diagnostics.count(), 0u) << file;
   scene.mesh = buildGroundLayers(scene.osm, diagnostics, options);
   EXPECT_EQ(diagnostics.count(), 0u) << file;

@@ -38,7 +38,7 @@ class AachenGround : public ::testing::Test {
   static void SetUpTestSuite() {
     const auto file = dataFile("aachen.osm.pbf");
     if (file.empty()) return;
-    s_import = new OsmImportResult(importOsmBuildings(file, {}, s_diagnostics));
+    s_import = new OsmImportResult(importOsm(file, {}, s_diagnostics));
     std::printf("%s", importSummary(*s_import, s_diagnostics).c_str());
   }
   static void TearDownTestSuite() {

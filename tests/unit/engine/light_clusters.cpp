@@ -1,5 +1,5 @@
 // Clustered Forward+: the GPU's light lists against a CPU reference of the same cluster math
-// (engine/cluster_math), and the shading header's facade table against grammar::Material.
+// (engine/cluster_math), and the light switch.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -12,23 +12,17 @@
 #include "engine/frame_pipeline.hpp"
 #include "engine/light_clusters.hpp"
 #include "engine/renderer.hpp"
-#include "grammar/terminal_info.hpp"
 #include "test_meshes.hpp"
 
 namespace polis {
 namespace {
 
-// lighting.glsl's kFacadeRoughness is indexed by these ids; metal is 8.
-static_assert(uint32_t(grammar::Material::Wall) == 0 && uint32_t(grammar::Material::Glass) == 5 &&
-              uint32_t(grammar::Material::Metal) == 8 && uint32_t(grammar::Material::Roof) == 12 &&
-              grammar::kMaterialCount == 13);
-
-std::vector<LightSource> scatteredLights(std::size_t n, uint32_t seed) {
+std::vector<Light> scatteredLights(std::size_t n, uint32_t seed) {
   std::mt19937 random(seed);
   std::uniform_real_distribution<float> xy(-120, 120), z(0.5f, 12), range(2, 40), unit(0, 1);
-  std::vector<LightSource> lights;
+  std::vector<Light> lights;
   for (std::size_t i = 0; i < n; ++i) {
-    LightSource light;
+    Light light;
     light.position = {xy(random), xy(random), z(random)};
     light.range_m = range(random);
     // A few huge ones cover many clusters, some lights stand behind the camera.
@@ -43,9 +37,9 @@ class LightClustersTest : public ::testing::Test {
  protected:
   void SetUp() override {
     renderer_ = Renderer::create({.validate = true, .gpu_name = {}});
-    CityMesh mesh;
+    test::TestMesh mesh;
     test::addBox(mesh, {-5, -5, 0}, {5, 5, 10}, {0.5f, 0.5f, 0.5f});
-    renderer_->setCity(mesh);
+    renderer_->setBuildings(mesh.input());
     camera_.position = {0, -60, 15};
     camera_.heading_deg = 10;
     camera_.pitch_deg = -12;
@@ -65,8 +59,8 @@ class LightClustersTest : public ::testing::Test {
   // Every light the reference finds touching a cluster (with a hair less radius, so float
   // rounding at an exact touch does not count) must be in the GPU's list, and the GPU lists
   // nothing the reference with a hair more radius rejects.
-  void expectListsMatchReference(const std::vector<LightSource>& lights) {
-    renderer_->setLights({}, lights);
+  void expectListsMatchReference(const std::vector<Light>& lights) {
+    renderer_->setLights({}, {}, lights);
     const FrameResult frame = renderer_->render(camera_, options_);
     ASSERT_EQ(frame.lights_on, lights.size());
     const ClusterReadback& got = frame.clusters;
@@ -77,7 +71,7 @@ class LightClustersTest : public ::testing::Test {
 
     const gpu::FrameUniforms uniforms = makeFrameUniforms(camera_, options_);
     std::vector<gpu::GpuLight> gpu_lights;
-    for (const LightSource& l : lights) gpu_lights.push_back(toGpuLight(l));
+    for (const Light& l : lights) gpu_lights.push_back(toGpuLight(l));
     const auto inner = referenceClusterLists(uniforms, gpu_lights, 0.999f);
     const auto outer = referenceClusterLists(uniforms, gpu_lights, 1.001f);
     std::size_t missing = 0, extra = 0, listed = 0, touching = 0;
@@ -132,42 +126,42 @@ TEST_F(LightClustersTest, OtherGridsAndLookingDown) {
 
 TEST_F(LightClustersTest, OverflowIsCounted) {
   options_.clusters.max_lights_per_cluster = 4;
-  std::vector<LightSource> lights;
+  std::vector<Light> lights;
   for (int i = 0; i < 20; ++i) {
-    LightSource l;
+    Light l;
     l.position = {float(i) * 0.1f, -40, 10};
     l.range_m = 8;
     lights.push_back(l);
   }
-  renderer_->setLights({}, lights);
+  renderer_->setLights({}, {}, lights);
   const FrameResult frame = renderer_->render(camera_, options_);
   EXPECT_GT(frame.clusters.overflowed, 0u);
   EXPECT_EQ(*std::max_element(frame.clusters.counts.begin(), frame.clusters.counts.end()), 20u);
 }
 
-TEST_F(LightClustersTest, LightsSwitchByNightAndOpeningHours) {
-  LightSet set;
-  set.hours.push_back(*parseOpeningHours("Mo-Sa 09:00-20:00; Su off"));
-  LightSource lamp;
+TEST_F(LightClustersTest, TheSwitchDecidesWhichLightsShine) {
+  Light lamp;
   lamp.position = {0, -20, 6};
-  lamp.min_night = 0.3f;
-  LightSource shop = lamp;
-  shop.hours = 0;
-  shop.min_night = 0.1f;
-  set.lights = {lamp, shop};
-  renderer_->setLights(set);
+  const std::vector<Light> lights{lamp, lamp, lamp};
+  // Light i shines from night >= i / 4 on, and the last only before 20:00 on weekdays.
+  std::vector<std::size_t> asked;
+  renderer_->setLights(lights, [&](std::size_t i, float night, float hour, int weekday) {
+    asked.push_back(i);
+    if (night < float(i) / 4) return false;
+    return i < 2 || (hour < 20 && weekday < 5);
+  });
   options_.read_clusters = false;
   options_.night = 0;
-  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 0u);  // by day nothing is on
+  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 1u);
+  EXPECT_EQ(asked.size(), 3u);
+  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 1u);
+  EXPECT_EQ(asked.size(), 3u);  // nothing changed: the switch is not asked again
   options_.night = 1;
   options_.local_hour = 19;
   options_.weekday = 2;
-  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 2u);
+  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 3u);
   options_.local_hour = 21;
-  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 1u);  // the shop closed
-  options_.local_hour = 19;
-  options_.weekday = 6;
-  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 1u);  // Sunday off
+  EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 2u);
   options_.lights = LightMode::Off;
   EXPECT_EQ(renderer_->render(camera_, options_).lights_on, 0u);
 }

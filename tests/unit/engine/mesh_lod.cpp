@@ -12,7 +12,7 @@ namespace polis {
 namespace {
 
 // A UV sphere with per-face vertices (like the tree models: flat normals split every edge).
-void facetedSphere(int rings, int segments, std::vector<CityVertex>& vertices,
+void facetedSphere(int rings, int segments, std::vector<MeshVertex>& vertices,
                    std::vector<uint32_t>& indices) {
   auto point = [&](int r, int s) {
     const double theta = M_PI * r / rings, phi = 2 * M_PI * s / segments;
@@ -35,7 +35,7 @@ void facetedSphere(int rings, int segments, std::vector<CityVertex>& vertices,
 }
 
 TEST(MeshLod, LevelsShrinkAndStayValid) {
-  std::vector<CityVertex> vertices;
+  std::vector<MeshVertex> vertices;
   std::vector<uint32_t> indices;
   facetedSphere(16, 24, vertices, indices);
   const MeshLods lods = buildMeshLods(vertices, indices);
@@ -60,7 +60,7 @@ TEST(MeshLod, LevelsShrinkAndStayValid) {
 
 TEST(MeshLod, EmptyAndTinyMeshes) {
   EXPECT_TRUE(buildMeshLods({}, {}).levels.empty());
-  std::vector<CityVertex> vertices;
+  std::vector<MeshVertex> vertices;
   std::vector<uint32_t> indices;
   facetedSphere(2, 3, vertices, indices);  // a handful of triangles
   const MeshLods lods = buildMeshLods(vertices, indices);

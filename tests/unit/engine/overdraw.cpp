@@ -11,8 +11,8 @@
 namespace polis {
 namespace {
 
-CityMesh slabRow() {
-  CityMesh mesh;
+test::TestMesh slabRow() {
+  test::TestMesh mesh;
   constexpr int kSlabs = 20;
   for (int i = kSlabs - 1; i >= 0; --i) {  // farthest first
     const float y = 2.0f * float(i);
@@ -25,7 +25,7 @@ TEST(Overdraw, PrepassShadesEachCoveredPixelOnce) {
   DeviceOptions device_options;
   device_options.validate = true;
   auto renderer = Renderer::create(device_options);
-  renderer->setCity(slabRow());
+  renderer->setBuildings(slabRow().input());
 
   Camera camera;
   camera.position = {0, -15, 6};

@@ -37,9 +37,9 @@ class RenderBox : public ::testing::Test {
     DeviceOptions options;
     options.validate = true;
     renderer_ = Renderer::create(options);
-    CityMesh mesh;
+    test::TestMesh mesh;
     test::addBox(mesh, {-5, -5, 0}, {5, 5, 10}, kAlbedo);
-    renderer_->setCity(mesh);
+    renderer_->setBuildings(mesh.input());
     camera_.position = {0, -30, 5};
     camera_.heading_deg = 0;  // north, at the box's south (-y) face
     camera_.pitch_deg = 0;
@@ -137,8 +137,8 @@ TEST_F(RenderBox, ReportsPassTimingsAndResizes) {
 }
 
 TEST_F(RenderBox, ReplacingTheCityKeepsRendering) {
-  CityMesh empty;
-  renderer_->setCity(empty);
+  test::TestMesh empty;
+  renderer_->setBuildings(empty.input());
   const FrameResult frame = renderer_->render(camera_, frame_options_);
   EXPECT_FALSE(near(pixelAt(frame, 64, 127), kSkyColour, 8)) << "ground still there";
   EXPECT_TRUE(near(pixelAt(frame, 64, 60), tonemap(kSkyColour), 2))

@@ -36,9 +36,9 @@ class ShadowRender : public ::testing::Test {
  protected:
   void SetUp() override {
     renderer_ = Renderer::create({.validate = true, .gpu_name = {}});
-    CityMesh mesh;
+    test::TestMesh mesh;
     test::addBox(mesh, {-4, -4, 0}, {4, 4, 40}, {0.5f, 0.45f, 0.4f});
-    renderer_->setCity(mesh);
+    renderer_->setBuildings(mesh.input());
     camera_.position = {0, 0, 150};
     camera_.heading_deg = 0;
     camera_.pitch_deg = -90;  // straight down, north up in the image

@@ -1,17 +1,27 @@
 #pragma once
-// Hand-made CityMesh geometry for engine tests (no dependency on the city generator).
+// Hand-made engine input geometry for engine tests (boxes as buildings, no wall).
 #include <cmath>
 #include <cstdint>
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
-#include "city/city_mesh.hpp"
+#include <vector>
+
+#include "engine/renderer.hpp"
 
 namespace polis::test {
 
-// Appends an axis-aligned box as building `building`: 6 faces, outward normals, CCW from outside.
-inline void addBox(CityMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour) {
-  const uint32_t building = static_cast<uint32_t>(mesh.buildings.size());
+// Buildings as the renderer takes them: each box one object.
+struct TestMesh {
+  std::vector<MeshVertex> vertices;
+  std::vector<uint32_t> indices;
+  std::vector<MeshRange> objects;
+  BuildingsInput input() const { return {{vertices, indices, objects}, {}}; }
+};
+
+// Appends an axis-aligned box as object `building`: 6 faces, outward normals, CCW from outside.
+inline void addBox(TestMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour) {
+  const uint32_t building = static_cast<uint32_t>(mesh.objects.size());
   const glm::vec3 size = hi - lo;
   const uint32_t first_index = static_cast<uint32_t>(mesh.indices.size());
   auto face = [&](glm::vec3 origin, glm::vec3 u, glm::vec3 v) {
@@ -31,20 +41,7 @@ inline void addBox(CityMesh& mesh, glm::vec3 lo, glm::vec3 hi, glm::vec3 colour)
   face({lo.x, lo.y, hi.z}, {size.x, 0, 0}, {0, size.y, 0});   // +z (roof)
   face({lo.x, lo.y, lo.z}, {0, size.y, 0}, {size.x, 0, 0});   // -z
 
-  BuildingDraw draw;
-  draw.osm_id = building + 1;
-  draw.first_index = first_index;
-  draw.index_count = static_cast<uint32_t>(mesh.indices.size()) - first_index;
-  draw.bounds_min = lo;
-  draw.bounds_max = hi;
-  mesh.buildings.push_back(draw);
-  if (building == 0) {
-    mesh.bounds_min = lo;
-    mesh.bounds_max = hi;
-  } else {
-    mesh.bounds_min = glm::min(mesh.bounds_min, lo);
-    mesh.bounds_max = glm::max(mesh.bounds_max, hi);
-  }
+  mesh.objects.push_back({first_index, static_cast<uint32_t>(mesh.indices.size()) - first_index});
 }
 
 inline float srgbEncode(float linear) {

@@ -19,7 +19,7 @@ class FacadeTags : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     s_diagnostics = new Diagnostics;
-    s_result = new OsmImportResult(importOsmBuildings(kFile, {}, *s_diagnostics));
+    s_result = new OsmImportResult(importOsm(kFile, {}, *s_diagnostics));
   }
   static void TearDownTestSuite() {
     delete s_result;

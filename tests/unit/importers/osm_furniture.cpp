@@ -15,7 +15,7 @@ const std::filesystem::path kFile =
 std::map<int64_t, FurnitureRecord> importFurniture(Diagnostics& diagnostics) {
   OsmImportOptions options;
   options.origin = GeoPoint{50.0, 6.0};
-  const OsmImportResult result = importOsmBuildings(kFile, options, diagnostics);
+  const OsmImportResult result = importOsm(kFile, options, diagnostics);
   std::map<int64_t, FurnitureRecord> by_id;
   for (const FurnitureRecord& f : result.furniture) {
     EXPECT_TRUE(by_id.emplace(f.osm_id, f).second) << "node " << f.osm_id << " twice";

@@ -25,7 +25,7 @@ std::filesystem::path tempFile(const std::string& name) {
 
 OsmImportResult importFile(const char* name, Diagnostics& diagnostics,
                            OsmImportOptions options = {}) {
-  return importOsmBuildings(kOsmDir / name, options, diagnostics);
+  return importOsm(kOsmDir / name, options, diagnostics);
 }
 
 const BuildingRecord* find(const OsmImportResult& result, int64_t id) {
@@ -277,7 +277,7 @@ TEST(OsmImport, ReadsBzip2) {
     out.write(compressed.data(), compressed_size);
   }
   Diagnostics diagnostics;
-  const auto result = importOsmBuildings(path, {}, diagnostics);
+  const auto result = importOsm(path, {}, diagnostics);
   std::filesystem::remove(path);
   EXPECT_EQ(result.buildings.size(), 2u);
   EXPECT_EQ(diagnostics.count(), 0u) << allWarnings(diagnostics);
@@ -299,7 +299,7 @@ TEST(OsmImport, NegativeIdsFromEditorFiles) {
 </osm>
 )";
   Diagnostics diagnostics;
-  const auto result = importOsmBuildings(path, {}, diagnostics);
+  const auto result = importOsm(path, {}, diagnostics);
   std::filesystem::remove(path);
   EXPECT_EQ(diagnostics.count(), 0u) << allWarnings(diagnostics);
   ASSERT_EQ(result.buildings.size(), 1u);
@@ -317,11 +317,11 @@ TEST(OsmImport, WholeFileFailuresThrow) {
   std::ofstream(unknown) << "hello";
   std::ofstream(garbage) << "this is not a protocol buffer at all";
   std::ofstream(not_xml) << "building=yes\n";
-  EXPECT_THROW(importOsmBuildings(unknown, {}, diagnostics), OsmImportError);
-  EXPECT_THROW(importOsmBuildings(garbage, {}, diagnostics), OsmImportError);
-  EXPECT_THROW(importOsmBuildings(not_xml, {}, diagnostics), OsmImportError);
+  EXPECT_THROW(importOsm(unknown, {}, diagnostics), OsmImportError);
+  EXPECT_THROW(importOsm(garbage, {}, diagnostics), OsmImportError);
+  EXPECT_THROW(importOsm(not_xml, {}, diagnostics), OsmImportError);
   try {
-    importOsmBuildings(garbage, {}, diagnostics);
+    importOsm(garbage, {}, diagnostics);
   } catch (const OsmImportError& e) {
     EXPECT_NE(std::string(e.what()).find("garbage.osm.pbf"), std::string::npos);
   }
@@ -338,7 +338,7 @@ TEST(OsmImport, TruncatedXmlWarnsInsteadOfThrowing) {
   std::ofstream(path, std::ios::binary) << xml;
   Diagnostics diagnostics;
   OsmImportResult result;
-  EXPECT_NO_THROW(result = importOsmBuildings(path, {}, diagnostics));
+  EXPECT_NO_THROW(result = importOsm(path, {}, diagnostics));
   std::filesystem::remove(path);
   // libosmium's XML parser drops its unfinished output block on a parse error, so for a file
   // this small nothing survives; the PBF test in osm_real_data.cpp checks kept buildings.

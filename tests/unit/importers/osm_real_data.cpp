@@ -35,7 +35,7 @@ TEST(OsmRealData, AachenBuildings) {
   const auto file = dataFile("aachen.osm.pbf");
   if (file.empty()) GTEST_SKIP() << "aachen.osm.pbf not found (set POLIS_DATA)";
   Diagnostics diagnostics;
-  const auto result = importOsmBuildings(file, {}, diagnostics);
+  const auto result = importOsm(file, {}, diagnostics);
   std::printf("%s", importSummary(result, diagnostics).c_str());
   std::printf("aachen.osm.pbf: %zu buildings in %.3f s\n", result.buildings.size(),
               result.parse_seconds);
@@ -77,7 +77,7 @@ OsmImportResult importTruncatedMonaco(const std::filesystem::path& source, doubl
     out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   }
   OsmImportResult result;
-  EXPECT_NO_THROW(result = importOsmBuildings(path, {}, diagnostics));
+  EXPECT_NO_THROW(result = importOsm(path, {}, diagnostics));
   std::filesystem::remove(path);
   std::printf("first %.0f%% of monaco.osm.pbf:\n%s", share * 100,
               importSummary(result, diagnostics).c_str());
@@ -108,7 +108,7 @@ TEST(OsmRealData, MonacoBuildings) {
   const auto file = dataFile("monaco.osm.pbf");
   if (file.empty()) GTEST_SKIP() << "monaco.osm.pbf not found (set POLIS_DATA)";
   Diagnostics diagnostics;
-  const auto result = importOsmBuildings(file, {}, diagnostics);
+  const auto result = importOsm(file, {}, diagnostics);
   std::printf("%s", importSummary(result, diagnostics).c_str());
   EXPECT_FALSE(result.truncated);
   EXPECT_GT(result.buildings.size(), 800u);

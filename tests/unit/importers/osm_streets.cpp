@@ -16,7 +16,7 @@ namespace {
 const std::filesystem::path kOsmDir = std::filesystem::path(POLIS_TEST_DATA_DIR) / "osm";
 
 OsmImportResult importFile(const char* name, Diagnostics& diagnostics) {
-  return importOsmBuildings(kOsmDir / name, {}, diagnostics);
+  return importOsm(kOsmDir / name, {}, diagnostics);
 }
 
 const StreetWay* street(const OsmImportResult& r, int64_t id) {
@@ -251,7 +251,7 @@ TEST(OsmStreets, OriginFromStreetsWithoutBoundsOrBuildings) {
            "<tag k=\"highway\" v=\"residential\"/></way>\n</osm>\n";
   }
   Diagnostics diagnostics;
-  const auto r = importOsmBuildings(path, {}, diagnostics);
+  const auto r = importOsm(path, {}, diagnostics);
   std::filesystem::remove(path);
   EXPECT_EQ(diagnostics.count(), 0u) << allWarnings(diagnostics);
   EXPECT_NEAR(r.origin.lat_deg, 50.77, 1e-9);

@@ -1,4 +1,5 @@
 // The pure street tag rules: maxspeed, oneway, road classes, lane defaults.
+#include "importers/area_tags.hpp"
 #include "importers/street_tags.hpp"
 
 #include <gtest/gtest.h>

@@ -1,0 +1,19 @@
+#pragma once
+// Walls as the facade module draws them: one packed gpu::FacadeInstance per wall quad (what
+// its grammar shader reads; shaders/shared/facade_layout.h), each in a shader bin. Bin b below
+// the size of the table given with the facade shader draws with the shader specialized to
+// that table's grammar; every other bin with the unspecialized shader.
+#include <cstdint>
+#include <span>
+
+#include "shaders/shared/facade_layout.h"
+
+namespace polis {
+
+struct WallsInput {
+  std::span<const gpu::FacadeInstance> walls;
+  std::span<const uint8_t> bins;  // one per wall, each below bin_count
+  uint32_t bin_count = 1;         // at most gpu::kCullMaxBins
+};
+
+}  // namespace polis

@@ -1,0 +1,109 @@
+#include "scene/scene_file.hpp"
+
+#include <sstream>
+
+#include <toml++/toml.h>
+
+namespace polis {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+double requireNumber(const toml::table& t, std::string_view key, const std::string& ctx) {
+  auto v = t[key].value<double>();
+  if (!v) {
+    std::ostringstream msg;
+    msg << ctx << ": missing or non-numeric '" << key << "'";
+    if (auto src = t.source(); src.begin) msg << " (at line " << src.begin.line << ")";
+    throw SceneError(msg.str());
+  }
+  return *v;
+}
+
+GeoCamera parseView(const toml::table& t, const std::string& ctx) {
+  GeoCamera c;
+  c.lat_deg = requireNumber(t, "lat", ctx);
+  c.lon_deg = requireNumber(t, "lon", ctx);
+  c.alt_m = requireNumber(t, "alt_m", ctx);
+  c.heading_deg = t["heading_deg"].value_or(0.0);
+  c.pitch_deg = t["pitch_deg"].value_or(-30.0);
+  c.fov_deg = t["fov_deg"].value_or(60.0);
+  if (c.fov_deg <= 1 || c.fov_deg >= 170) throw SceneError(ctx + ": fov_deg must be in (1, 170)");
+  return c;
+}
+
+}  // namespace
+
+Scene loadScene(const fs::path& file) {
+  toml::table root;
+  try {
+    root = toml::parse_file(file.string());
+  } catch (const toml::parse_error& e) {
+    std::ostringstream msg;
+    msg << file.string() << ":" << e.source().begin.line << ":" << e.source().begin.column << ": "
+        << e.description();
+    throw SceneError(msg.str());
+  }
+  Scene scene;
+  scene.file = file;
+  scene.name = root["name"].value_or(file.stem().string());
+  if (auto origin = root["origin"].as_table()) {
+    GeoPoint p;
+    p.lat_deg = requireNumber(*origin, "lat", file.string() + " [origin]");
+    p.lon_deg = requireNumber(*origin, "lon", file.string() + " [origin]");
+    scene.origin = p;
+  }
+  if (auto data = root["data"].as_table()) {
+    scene.osm = (*data)["osm"].value_or(std::string());
+    if (auto dem = (*data)["dem"].as_array())
+      for (const auto& d : *dem)
+        if (auto s = d.value<std::string>()) scene.dem.emplace_back(*s);
+  }
+  if (scene.osm.empty()) throw SceneError(file.string() + ": [data] osm = \"FILE\" is required");
+  if (auto views = root["views"].as_table()) {
+    for (const auto& [name, node] : *views) {
+      auto t = node.as_table();
+      if (!t) throw SceneError(file.string() + ": views." + std::string(name.str()) + " must be a table");
+      scene.views[std::string(name.str())] =
+          parseView(*t, file.string() + " [views." + std::string(name.str()) + "]");
+    }
+  }
+  scene.default_view = root["default_view"].value_or(std::string());
+  if (scene.default_view.empty() && !scene.views.empty()) scene.default_view = scene.views.begin()->first;
+  return scene;
+}
+
+GeoCamera parseCameraSpec(const std::string& spec) {
+  std::vector<double> v;
+  std::stringstream ss(spec);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    try {
+      std::size_t used = 0;
+      v.push_back(std::stod(item, &used));
+      if (used != item.size()) throw std::invalid_argument(item);
+    } catch (const std::exception&) {
+      throw SceneError("--camera: '" + item + "' is not a number");
+    }
+  }
+  if (v.size() != 6)
+    throw SceneError("--camera expects LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG (6 numbers), got " +
+                     std::to_string(v.size()));
+  GeoCamera c{v[0], v[1], v[2], v[3], v[4], v[5]};
+  if (c.fov_deg <= 1 || c.fov_deg >= 170) throw SceneError("--camera: FOV_DEG must be in (1, 170)");
+  return c;
+}
+
+fs::path defaultScenePath() {
+  const fs::path rel = fs::path("scenes") / "aachen.toml";
+  std::error_code ec;
+  if (fs::is_regular_file(rel, ec)) return rel;
+#ifdef POLIS_SOURCE_DIR
+  return fs::path(POLIS_SOURCE_DIR) / rel;
+#else
+  return rel;
+#endif
+}
+
+}  // namespace polis
