@@ -12,18 +12,14 @@
 #include "importers/building_record.hpp"
 #include "importers/diagnostics.hpp"
 #include "grammar/facade_attributes.hpp"
+#include "shaders/shared/vertex_layout.h"
 
 namespace polis {
 
-// Layout mirrored by shaders/shared/vertex_layout.h (static_asserts live in engine/).
-struct CityVertex {
-  glm::vec3 position;    // metres, local frame
-  glm::vec3 normal;      // unit, outward
-  glm::vec3 colour;      // linear RGB albedo
-  glm::vec2 facade_uv;   // (-1, -1): walls are FacadeFrames, not vertices (reserved for facades)
-  uint32_t building;     // index into CityMesh::buildings
-};
-static_assert(sizeof(CityVertex) == 48);
+// The GPU vertex (shaders/shared/vertex_layout.h), so meshes reach the GPU as they are made.
+// facade_uv: (-1, -1) (walls are FacadeFrames, not vertices); building: index into
+// CityMesh::buildings.
+using CityVertex = gpu::Vertex;
 
 // One wall quad's frame, all the facade grammar needs to lay out floors and windows. Walls
 // exist only as frames: the facade module draws each as a quad straight from its corners, so a

@@ -48,8 +48,8 @@ static_assert(sizeof(MeshVertex) == gpu::kVertexStride);
 static_assert(offsetof(MeshVertex, position) == gpu::kVertexPositionOffset);
 static_assert(offsetof(MeshVertex, normal) == gpu::kVertexNormalOffset);
 static_assert(offsetof(MeshVertex, colour) == gpu::kVertexColourOffset);
-static_assert(offsetof(MeshVertex, uv) == gpu::kVertexFacadeUvOffset);
-static_assert(offsetof(MeshVertex, object) == gpu::kVertexBuildingOffset);
+static_assert(offsetof(MeshVertex, facade_uv) == gpu::kVertexFacadeUvOffset);
+static_assert(offsetof(MeshVertex, building) == gpu::kVertexBuildingOffset);
 
 struct VertexInput {
   std::vector<VkVertexInputBindingDescription> bindings;

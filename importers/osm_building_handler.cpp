@@ -12,6 +12,9 @@
 namespace polis {
 namespace {
 
+// A hole may touch its outer ring (courtyards open at a corner): vertices this close to it
+// still count as inside.
+constexpr double kHoleBoundaryToleranceM = 0.05;
 // Below this a ring has no usable interior; OSM coordinates are only good to about 1 cm anyway.
 constexpr double kMinRingAreaM2 = 1e-3;
 // A failed area usually has one cause; more than this many reasons only repeat it.
@@ -134,7 +137,12 @@ void OsmBuildingHandler::way(const osmium::Way& way) {
                            std::to_string(first_missing) + "); skipped");
     return;
   }
-  if (!way.ends_have_same_location()) {
+  if (nodes.size() < 2) {
+    // Before ends_have_same_location(), which reads both ends of the node list.
+    m_diagnostics.warn("bad-geometry", where(true, way.id()),
+                       "way has " + std::to_string(nodes.size()) + " node" +
+                           (nodes.size() == 1 ? "" : "s") + ", too few for a ring; skipped");
+  } else if (!way.ends_have_same_location()) {
     m_diagnostics.warn("bad-geometry", where(true, way.id()),
                        "way is not closed (" + std::to_string(nodes.size()) + " nodes); skipped");
   } else if (nodes.size() < 4) {
@@ -158,6 +166,11 @@ void OsmBuildingHandler::area(const osmium::Area& area) {
                              "; skipped");
       return;
     }
+    // Assembled despite problems (most often a member's role that contradicts its geometry):
+    // the rings are drawn as the geometry has them, and the mapper learns why.
+    if (!reasons.empty())
+      m_diagnostics.warn("bad-geometry", where,
+                         "assembled with problems (" + reasons + "); drawn as the geometry says");
     convertArea(area, where);
   } catch (const osmium::invalid_location&) {
     m_diagnostics.warn("missing-nodes", where, "a ring has nodes without location; skipped");
@@ -186,7 +199,19 @@ void OsmBuildingHandler::convertArea(const osmium::Area& area, const std::string
     for (const auto& inner : area.inner_rings(outer)) {
       Ring hole;
       if (convertRing(inner, false, hole)) {
-        polygon.holes.push_back(std::move(hole));
+        // A hole reaching outside its outer ring would be drawn as walls of a second solid
+        // (mappers' role mistakes): dropped, so the outline stands as mapped.
+        const Polygon shell{polygon.outer, {}};
+        const bool inside = std::all_of(hole.begin(), hole.end(), [&](glm::dvec2 p) {
+          return pointInPolygon(shell, p, kHoleBoundaryToleranceM);
+        });
+        if (inside) {
+          polygon.holes.push_back(std::move(hole));
+        } else {
+          m_diagnostics.warn("bad-geometry", where,
+                             "inner ring (first node " + std::to_string(inner.front().ref()) +
+                                 ") reaches outside its outer ring; inner ring dropped");
+        }
       } else {
         m_diagnostics.warn("degenerate-ring", where,
                            "inner ring has fewer than 3 distinct points or no area; skipped");

@@ -164,7 +164,8 @@ void OsmFacadeHandler::node(const osmium::Node& node) {
 void OsmFacadeHandler::way(const osmium::Way& way) {
   const osmium::TagList& tags = way.tags();
   // Buildings and shop areas are closed; open ways (streets, most of the rest) are not read.
-  if (tags.empty() || !way.is_closed() || way.nodes().size() < 4) return;
+  // The size first: is_closed() reads the first and last node, which a way without nodes lacks.
+  if (tags.empty() || way.nodes().size() < 4 || !way.is_closed()) return;
   const FacadeTagValues values(tags);
   if (values.isBuildingOrPart()) {
     // The area assembled from this way has the same nodes and tags; reading them here saves

@@ -210,6 +210,9 @@ OsmImportResult importOsm(const std::filesystem::path& file,
   AreaProblemCollector problems(label, diagnostics);
   osmium::area::AssemblerConfig assembler_config;
   assembler_config.problem_reporter = &problems;
+  // Roles that contradict the geometry are reported (the rings are still taken as the geometry
+  // has them), so a mapper's inner/outer mix-up is said instead of drawn silently.
+  assembler_config.check_roles = true;
   // An empty area still reaches the handler, which can then name the way or relation that failed.
   assembler_config.create_empty_areas = true;
   BuildingManager manager{assembler_config, areaFilter()};

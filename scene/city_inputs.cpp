@@ -45,17 +45,6 @@ gpu::FacadeInstance facadeInstance(const FacadeFrame& frame) {
   return g;
 }
 
-MeshVertex meshVertex(const CityVertex& v) {
-  return {v.position, v.normal, v.colour, v.facade_uv, v.building};
-}
-
-std::vector<MeshVertex> meshVertices(std::span<const CityVertex> vertices) {
-  std::vector<MeshVertex> out;
-  out.reserve(vertices.size());
-  for (const CityVertex& v : vertices) out.push_back(meshVertex(v));
-  return out;
-}
-
 BuildingsInput BuildingsUpload::input() const {
   return {{vertices, indices, objects}, {walls, bins, kWallBinCount}};
 }
@@ -66,13 +55,16 @@ CityMeshRange wholeMesh(const CityMesh& mesh) {
 
 BuildingsUpload buildingsUpload(const CityMesh& mesh, const CityMeshRange& range) {
   BuildingsUpload up;
-  up.vertices = meshVertices(
-      std::span<const CityVertex>(mesh.vertices.data() + range.first_vertex, range.vertex_count));
+  up.vertices = std::span<const MeshVertex>(mesh.vertices.data() + range.first_vertex,
+                                           range.vertex_count);
   // Each piece is its own vertex buffer, so its indices are rebased onto it.
-  up.indices.resize(range.index_count);
   const auto base = static_cast<uint32_t>(range.first_vertex);
-  for (std::size_t i = 0; i < range.index_count; ++i)
-    up.indices[i] = mesh.indices[range.first_index + i] - base;
+  up.indices = std::span<const uint32_t>(mesh.indices.data() + range.first_index, range.index_count);
+  if (base != 0) {
+    up.rebased.resize(range.index_count);
+    for (std::size_t i = 0; i < range.index_count; ++i) up.rebased[i] = up.indices[i] - base;
+    up.indices = up.rebased;
+  }
   // Each building's indices, relative to the range: the objects the GPU culls.
   const std::size_t end = range.first_index + range.index_count;
   for (const BuildingDraw& b : mesh.buildings) {
@@ -118,19 +110,17 @@ void setCityGround(Renderer& renderer, const std::vector<TerrainChunk>& terrain,
     const auto base = static_cast<uint32_t>(terrain_vertices.size());
     chunks.push_back({static_cast<uint32_t>(terrain_indices.size()),
                       static_cast<uint32_t>(chunk.indices.size())});
-    for (const CityVertex& v : chunk.vertices) terrain_vertices.push_back(meshVertex(v));
+    terrain_vertices.insert(terrain_vertices.end(), chunk.vertices.begin(), chunk.vertices.end());
     for (uint32_t i : chunk.indices) terrain_indices.push_back(base + i);
   }
   const MeshInput relief{terrain_vertices, terrain_indices, chunks};
 
-  std::vector<MeshVertex> layer_vertices;
   std::vector<LayerDraw> draws;
   LayeredMeshInput ground;
   if (layers) {
-    layer_vertices = meshVertices(layers->vertices);
     for (const GroundDraw& d : layers->draws)
       draws.push_back({d.first_index, d.index_count, d.layer == GroundLayer::Structures});
-    ground = {layer_vertices, layers->indices, draws, layers->bounds_min, layers->bounds_max};
+    ground = {layers->vertices, layers->indices, draws, layers->bounds_min, layers->bounds_max};
   }
   renderer.setGround({terrain.empty() ? nullptr : &relief, layers ? &ground : nullptr});
 }

@@ -25,17 +25,23 @@ uint32_t wallBin(const FacadeFrame& frame);
 // The GPU form of a frame (shaders/shared/facade_layout.h).
 gpu::FacadeInstance facadeInstance(const FacadeFrame& frame);
 
-MeshVertex meshVertex(const CityVertex& vertex);
-std::vector<MeshVertex> meshVertices(std::span<const CityVertex> vertices);
-
-// Owns what a BuildingsInput points at.
+// What a BuildingsInput points at: the city mesh's vertices (CityVertex is the engine's
+// MeshVertex) and the rest made for the range.
 struct BuildingsUpload {
-  std::vector<MeshVertex> vertices;
-  std::vector<uint32_t> indices;
+  std::span<const MeshVertex> vertices;
+  std::span<const uint32_t> indices;  // the mesh's own, or `rebased`
+  std::vector<uint32_t> rebased;
   std::vector<MeshRange> objects;  // one per building with triangles
   std::vector<gpu::FacadeInstance> walls;
   std::vector<uint8_t> bins;
   BuildingsInput input() const;
+
+  // Moves keep `indices` pointing into `rebased`; a copy would not.
+  BuildingsUpload() = default;
+  BuildingsUpload(BuildingsUpload&&) = default;
+  BuildingsUpload& operator=(BuildingsUpload&&) = default;
+  BuildingsUpload(const BuildingsUpload&) = delete;
+  BuildingsUpload& operator=(const BuildingsUpload&) = delete;
 };
 // The buildings of `range` (whole buildings of `mesh`), indices rebased onto the range's
 // first vertex.

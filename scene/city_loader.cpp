@@ -16,6 +16,25 @@
 
 namespace polis {
 
+// Terrain for the whole import (DEM mosaic, grid, chunks, sea); sets terrain_seconds.
+void buildTerrainStage(LoadedCity& city, const CityOptions& options, Diagnostics& diagnostics);
+// Heights from neighbours, then roof inference, over the import's buildings (timed).
+void finishBuildingRecords(LoadedCity& city, const CityOptions& options);
+
+// Ground layers, trees and furniture on their own threads beside the buildings: they read
+// streets, areas and the terrain and write only their own parts of `city`.
+class SideStages {
+ public:
+  void start(LoadedCity& city, const CityOptions& options);
+  // Waits; their warnings follow `diagnostics`' own, in a fixed order.
+  void join(LoadedCity& city, Diagnostics& diagnostics);
+
+ private:
+  Diagnostics m_ground_diagnostics, m_tree_diagnostics, m_furniture_diagnostics;
+  std::future<std::pair<GroundMesh, double>> m_ground;
+  std::future<double> m_trees, m_furniture;
+};
+
 namespace {
 
 class ProgressLine {
@@ -204,23 +223,30 @@ LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> or
     city.import = importOsm(osm, options, diagnostics);
   }
   city.memory.push_back(sampleRss("parse"));
+  runCityStages(city, city_options, diagnostics, [&](LoadedCity& c) {
+    c.mesh = buildCity(c.import.buildings, osm.filename().string(), diagnostics, &c.stats,
+                       c.terrain.get(), city_options.on_building_chunk);
+  });
+  return city;
+}
+
+void runCityStages(LoadedCity& city, const CityOptions& options, Diagnostics& diagnostics,
+                   const std::function<void(LoadedCity&)>& make_buildings) {
   const auto start = Clock::now();
-  buildTerrainStage(city, city_options, diagnostics);
+  buildTerrainStage(city, options, diagnostics);
   SideStages side;
-  side.start(city, city_options);
+  side.start(city, options);
 
   const auto geometry_start = Clock::now();
-  finishBuildingRecords(city, city_options);
+  finishBuildingRecords(city, options);
   const auto buildings_start = Clock::now();
-  city.mesh = buildCity(city.import.buildings, osm.filename().string(), diagnostics, &city.stats,
-                        city.terrain.get(), city_options.on_building_chunk);
+  make_buildings(city);
   city.buildings_seconds = secondsSince(buildings_start);
   city.geometry_seconds = secondsSince(geometry_start);
   city.memory.push_back(sampleRss("buildings"));
 
   side.join(city, diagnostics);
   city.generation_seconds = secondsSince(start);
-  return city;
 }
 
 std::string generationSummary(const LoadedCity& city) {

@@ -2,7 +2,7 @@
 // OSM file (+ DEMs) -> records -> terrain, ground layers and city mesh, with timings, a
 // progress line and the import summary.
 #include <filesystem>
-#include <future>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -101,38 +101,25 @@ struct CityOptions {
   bool trees = true;          // trees, tree rows and forests (city/vegetation.hpp)
   bool furniture = true;      // street furniture (city/street_furniture.hpp)
   std::filesystem::path scene_dir;  // where the data lookup starts for the tree models
-  // Receives building geometry in pieces while the rest is generated (Renderer::appendCity).
+  // Receives building geometry in pieces while the rest is generated (appendCity).
   CityChunkSink on_building_chunk;
   // Tiled load (scene/tile_streamer.hpp) when > 0 and on_tile_piece is set: the parse runs on a
   // worker thread and tiles are generated and handed over while it reads the file.
   double tile_size_m = 0;
   std::size_t tile_flush_buildings = kDefaultTileFlushBuildings;
-  TiledCity::PieceSink on_tile_piece;       // Renderer::setCityPiece
-  TiledCity::PieceRemover on_tile_removed;  // Renderer::removeCityPiece
+  TiledCity::PieceSink on_tile_piece;       // setCityPiece (scene/city_inputs.hpp)
+  TiledCity::PieceRemover on_tile_removed;  // Renderer::removeBuildingsPiece
   TileFilter tile_filter;  // tiled load only: the tiles made (city.mesh holds only those)
 };
 
-// The stages after the parse, shared by loadCity and the tiled load.
-// Terrain for the whole import (DEM mosaic, grid, chunks, sea); sets terrain_seconds.
-void buildTerrainStage(LoadedCity& city, const CityOptions& options, Diagnostics& diagnostics);
+// The stages after the parse, one sequence for loadCity and the tiled load: the terrain, then
+// the building records finished (heights, roofs) and the buildings made by `make_buildings`
+// (the whole mesh, or the tiles' fix-up), beside the ground layers, trees and furniture on
+// their own threads. Sets the stage timings and memory samples.
+void runCityStages(LoadedCity& city, const CityOptions& options, Diagnostics& diagnostics,
+                   const std::function<void(LoadedCity&)>& make_buildings);
 // The terrain extent for a city within `city_bounds`: kTerrainMarginM more, whole chunks.
 LocalBounds terrainExtentFor(const LocalBounds& city_bounds, const TerrainOptions& options);
-// Heights from neighbours, then roof inference, over the import's buildings (timed).
-void finishBuildingRecords(LoadedCity& city, const CityOptions& options);
-
-// Ground layers, trees and furniture on their own threads beside the buildings: they read
-// streets, areas and the terrain and write only their own parts of `city`.
-class SideStages {
- public:
-  void start(LoadedCity& city, const CityOptions& options);
-  // Waits; their warnings follow `diagnostics`' own, in a fixed order.
-  void join(LoadedCity& city, Diagnostics& diagnostics);
-
- private:
-  Diagnostics m_ground_diagnostics, m_tree_diagnostics, m_furniture_diagnostics;
-  std::future<std::pair<GroundMesh, double>> m_ground;
-  std::future<double> m_trees, m_furniture;
-};
 
 LoadedCity loadCity(const std::filesystem::path& osm, std::optional<GeoPoint> origin,
                     Diagnostics& diagnostics, const CityOptions& options = {});

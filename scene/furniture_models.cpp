@@ -1,6 +1,5 @@
 #include "scene/furniture_models.hpp"
 
-#include "scene/city_inputs.hpp"
 #include "scene/data_paths.hpp"
 #include "scene/solid_model.hpp"
 #include "city/furniture_mesh.hpp"
@@ -52,8 +51,7 @@ FurnitureDraws furnitureDraws(const FurnitureModelMeshes& models,
   }
   for (std::size_t kind = 0; kind < kFurnitureKindCount; ++kind) {
     if (models.indices[kind].empty() || draws.placements[kind].empty()) continue;
-    draws.vertices[kind] = meshVertices(models.vertices[kind]);
-    draws.meshes.push_back({draws.vertices[kind], models.indices[kind], draws.placements[kind]});
+    draws.meshes.push_back({models.vertices[kind], models.indices[kind], draws.placements[kind]});
   }
   return draws;
 }

@@ -34,11 +34,10 @@ FurnitureModelMeshes loadFurnitureModels(const FurnitureCatalogue& catalogue,
 FurnitureStyles placementStyles(const FurnitureCatalogue& catalogue,
                                 const FurnitureModelMeshes& models);
 
-// The draws for `furniture`; `meshes` point into `placements`, `vertices` and `models`, so
-// both must outlive the setInstances call that takes them.
+// The draws for `furniture`; `meshes` point into `placements` and `models`, so both must
+// outlive the setInstances call that takes them.
 struct FurnitureDraws {
   std::array<std::vector<InstancePlacement>, kFurnitureKindCount> placements;
-  std::array<std::vector<MeshVertex>, kFurnitureKindCount> vertices;  // the models' ones
   std::vector<InstancedMesh> meshes;
 };
 FurnitureDraws furnitureDraws(const FurnitureModelMeshes& models,

@@ -1,5 +1,6 @@
 #include "scene/scene_file.hpp"
 
+#include <cmath>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -21,6 +22,25 @@ double requireNumber(const toml::table& t, std::string_view key, const std::stri
   return *v;
 }
 
+// Each value finite and in its range, or a SceneError naming `who`'s field and the range.
+void checkCamera(const GeoCamera& c, const std::string& who) {
+  const auto check = [&](double v, const char* field, double lo, double hi, bool open) {
+    const bool inside = open ? v > lo && v < hi : v >= lo && v <= hi;
+    if (std::isfinite(v) && inside) return;
+    std::ostringstream msg;
+    msg << who << ": " << field << " = " << v << " is outside " << (open ? "(" : "[") << lo << ", "
+        << hi << (open ? ")" : "]");
+    throw SceneError(msg.str());
+  };
+  check(c.lat_deg, "latitude", -90, 90, false);
+  check(c.lon_deg, "longitude", -180, 180, false);
+  // Metres above the ground: a little below it (a cellar, a tunnel) up to a high aircraft.
+  check(c.alt_m, "altitude", -100, 100000, false);
+  check(c.heading_deg, "heading", -3600, 3600, false);
+  check(c.pitch_deg, "pitch", -90, 90, false);
+  check(c.fov_deg, "field of view", 1, 170, true);
+}
+
 GeoCamera parseView(const toml::table& t, const std::string& ctx) {
   GeoCamera c;
   c.lat_deg = requireNumber(t, "lat", ctx);
@@ -29,13 +49,17 @@ GeoCamera parseView(const toml::table& t, const std::string& ctx) {
   c.heading_deg = t["heading_deg"].value_or(0.0);
   c.pitch_deg = t["pitch_deg"].value_or(-30.0);
   c.fov_deg = t["fov_deg"].value_or(60.0);
-  if (c.fov_deg <= 1 || c.fov_deg >= 170) throw SceneError(ctx + ": fov_deg must be in (1, 170)");
+  checkCamera(c, ctx);
   return c;
 }
 
 }  // namespace
 
 Scene loadScene(const fs::path& file) {
+  std::error_code ec;
+  if (fs::is_directory(file, ec))
+    throw SceneError(file.string() + ": is a directory, not a scene file (a .toml, e.g. scenes/aachen.toml)");
+  if (!fs::exists(file, ec)) throw SceneError(file.string() + ": no such scene file");
   toml::table root;
   try {
     root = toml::parse_file(file.string());
@@ -91,7 +115,7 @@ GeoCamera parseCameraSpec(const std::string& spec) {
     throw SceneError("--camera expects LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG (6 numbers), got " +
                      std::to_string(v.size()));
   GeoCamera c{v[0], v[1], v[2], v[3], v[4], v[5]};
-  if (c.fov_deg <= 1 || c.fov_deg >= 170) throw SceneError("--camera: FOV_DEG must be in (1, 170)");
+  checkCamera(c, "--camera");
   return c;
 }
 

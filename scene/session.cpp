@@ -18,7 +18,12 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
   try {
     if (!args.osm.empty()) {
       session->scene.name = std::filesystem::path(args.osm).stem().string();
-      session->scene.osm = args.osm;
+      // A file named on the command line is first the one the user sees beside them; the data
+      // folders are searched only when there is none.
+      std::error_code ec;
+      session->scene.osm = std::filesystem::is_regular_file(args.osm, ec)
+                               ? std::filesystem::weakly_canonical(args.osm, ec)
+                               : std::filesystem::path(args.osm);
       if (!args.scene.empty()) {
         // --osm with --scene: the scene's origin, DEMs and views over another extract.
         Scene s = loadScene(args.scene);
@@ -29,6 +34,15 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
       }
     } else {
       session->scene = loadScene(args.scene.empty() ? defaultScenePath() : std::filesystem::path(args.scene));
+    }
+    // What the command will ask for after the import, checked before it (an import takes
+    // seconds): the camera's values and the view's name.
+    if (!args.camera.empty()) parseCameraSpec(args.camera);
+    if (args.camera.empty() && !args.view.empty() && !session->scene.views.count(args.view)) {
+      std::string known;
+      for (const auto& [n, v] : session->scene.views) known += " " + n;
+      throw SceneError("scene '" + session->scene.name + "' has no view '" + args.view +
+                       "'; views:" + (known.empty() ? " (none)" : known));
     }
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());

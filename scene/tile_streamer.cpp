@@ -189,28 +189,18 @@ LoadedCity loadCityTiled(const std::filesystem::path& osm, std::optional<GeoPoin
   provisional.terrain.reset();
   provisional.dem.reset();
 
-  const auto start = Clock::now();
-  buildTerrainStage(city, options, diagnostics);
-  SideStages side;
-  side.start(city, options);
-
-  const auto geometry_start = Clock::now();
-  finishBuildingRecords(city, options);
-  const auto buildings_start = Clock::now();
-  const std::vector<double> bases = buildingBaseHeights(city.import.buildings, city.terrain.get());
-  const TiledCity::PieceRemover remove =
-      options.on_tile_removed ? options.on_tile_removed : [](uint64_t) {};
   const std::size_t batches = tiled.batchesGenerated();
-  city.streaming.fixup = tiled.finish(city.import.buildings, bases, options.on_tile_piece, remove);
-  if (options.tile_filter.make_tile) city.streaming.skipped = tiled.skippedTiles();
-  city.mesh = tiled.takeMesh(city.stats, diagnostics);
-  log.add(TileStreamEvent::Kind::TilesFixed);
-  city.buildings_seconds = secondsSince(buildings_start);
-  city.geometry_seconds = secondsSince(geometry_start);
-  city.memory.push_back(sampleRss("buildings"));
-
-  side.join(city, diagnostics);
-  city.generation_seconds = secondsSince(start);
+  runCityStages(city, options, diagnostics, [&](LoadedCity& c) {
+    // The final records against what was streamed: tiles whose records or bases changed are
+    // generated again and replace their pieces.
+    const std::vector<double> bases = buildingBaseHeights(c.import.buildings, c.terrain.get());
+    const TiledCity::PieceRemover remove =
+        options.on_tile_removed ? options.on_tile_removed : [](uint64_t) {};
+    c.streaming.fixup = tiled.finish(c.import.buildings, bases, options.on_tile_piece, remove);
+    if (options.tile_filter.make_tile) c.streaming.skipped = tiled.skippedTiles();
+    c.mesh = tiled.takeMesh(c.stats, diagnostics);
+    log.add(TileStreamEvent::Kind::TilesFixed);
+  });
 
   StreamTimings& s = city.streaming;
   s.tiled = true;

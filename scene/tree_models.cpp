@@ -1,6 +1,5 @@
 #include "scene/tree_models.hpp"
 
-#include "scene/city_inputs.hpp"
 #include "scene/data_paths.hpp"
 #include "scene/solid_model.hpp"
 #include "city/tree_mesh.hpp"
@@ -50,12 +49,10 @@ void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
     p.rotation_rad = tree.rotation_rad;
     placements[static_cast<std::size_t>(tree.model)].push_back(p);
   }
-  std::array<std::vector<MeshVertex>, kTreeModelCount> vertices;
   std::vector<InstancedMesh> meshes;
   for (std::size_t kind = 0; kind < kTreeModelCount; ++kind) {
     if (models.indices[kind].empty() || placements[kind].empty()) continue;
-    vertices[kind] = meshVertices(models.vertices[kind]);
-    meshes.push_back({vertices[kind], models.indices[kind], placements[kind]});
+    meshes.push_back({models.vertices[kind], models.indices[kind], placements[kind]});
   }
   meshes.insert(meshes.end(), also.begin(), also.end());
   renderer.setInstances(meshes);

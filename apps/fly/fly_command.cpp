@@ -156,89 +156,359 @@ struct WindowHandle {
   }
 };
 
-}  // namespace
+// What runFly checks before it opens anything; nullopt (with the reason printed) when the
+// arguments are unusable.
+struct FlyPlan {
+  std::pair<uint32_t, uint32_t> size{0, 0};
+  std::pair<uint32_t, uint32_t> resize_to{0, 0};  // {0, 0}: no resize pending
+  std::optional<CameraPath> path;
+};
 
-int runFly(const FlyArgs& args) {
+std::optional<FlyPlan> planFly(const FlyArgs& args) {
+  FlyPlan plan;
   const auto size = parseSize(args.size);
   if (!size) {
     std::fprintf(stderr, "error: --size '%s' is not WxH with both in [16, 16384]\n",
                  args.size.c_str());
-    return kExitUnusable;
+    return std::nullopt;
   }
-  // {0, 0}: no resize pending.
-  std::pair<uint32_t, uint32_t> resize_to{0, 0};
+  plan.size = *size;
   if (!args.resize_to.empty()) {
-    const auto size = parseSize(args.resize_to);
-    if (!size || args.frames < 2) {
+    const auto resize = parseSize(args.resize_to);
+    if (!resize || args.frames < 2) {
       std::fprintf(stderr, "error: --resize-to wants WxH in [16, 16384] and --frames 2 or more\n");
-      return kExitUnusable;
+      return std::nullopt;
     }
-    resize_to = *size;
+    plan.resize_to = *resize;
   }
-  std::optional<CameraPath> path;
   if (!args.path.empty()) {
     try {
-      path = loadCameraPath(args.path);
+      plan.path = loadCameraPath(args.path);
     } catch (const CameraPathError& e) {
       std::fprintf(stderr, "error: %s\n", e.what());
-      return kExitUnusable;
+      return std::nullopt;
     }
   }
+  return plan;
+}
 
-  glfwSetErrorCallback(onGlfwError);
-  GlfwLibrary glfw;
+// GLFW with a Vulkan loader that can present, and the instance extensions it needs.
+bool openGlfw(GlfwLibrary& glfw, DeviceOptions& device) {
   if (!glfw.ok) {
     std::fprintf(stderr,
                  "error: polis fly needs a display (X11 or Wayland); on a machine without one "
                  "run it under xvfb-run, or render offscreen with polis render\n");
-    return kExitUnusable;
+    return false;
   }
   if (!glfwVulkanSupported()) {
     std::fprintf(stderr, "error: GLFW finds no Vulkan loader able to present to a window\n");
-    return kExitUnusable;
+    return false;
   }
   uint32_t extension_count = 0;
   const char** extensions = glfwGetRequiredInstanceExtensions(&extension_count);
-  DeviceOptions device{args.device.validate, args.device.gpu, {}};
   for (uint32_t i = 0; i < extension_count; ++i)
     device.window_extensions.emplace_back(extensions[i]);
+  return true;
+}
+
+// The city on the renderer (generated, or baked tiles streaming by distance) and the cameras
+// it offers: the start, the scene's views (keys 1-9) and the ground walk mode stands on.
+struct FlyCity {
+  std::unique_ptr<BakedCity> baked;
+  std::unique_ptr<Session> session;
+  Camera start;
+  std::vector<std::string> view_names;
+  std::vector<Camera> view_cameras;
+  GroundHeight ground;
+};
+
+std::unique_ptr<FlyCity> loadFlyCity(Renderer& renderer, const FlyArgs& args, int& exit_code) {
+  auto city = std::make_unique<FlyCity>();
+  if (args.source.tiles.empty())
+    city->session =
+        loadCityOnGpu(renderer, args.source, {args.flat_facades, args.quiet, false}, exit_code);
+  else if ((city->baked = loadBakedCityOnGpu(renderer, args.source, {args.flat_facades, args.quiet},
+                                             exit_code)))
+    city->session = std::move(city->baked->session);
+  if (!city->session) return nullptr;
+  const Session& session = *city->session;
+  const auto start = city->baked
+                         ? resolveBakedCamera(args.source, session, city->baked->manifest, nullptr)
+                         : resolveCamera(args.source, session, nullptr);
+  if (!start) {
+    exit_code = kExitUnusable;
+    return nullptr;
+  }
+  city->start = *start;
+  for (const auto& [name, geo] : session.scene.views) {
+    city->view_names.push_back(name);
+    city->view_cameras.push_back(toLocalCamera(geo, *session.frame, session.city.terrain.get()));
+    const glm::dvec3 p = city->view_cameras.back().position;
+    if (city->baked)
+      city->view_cameras.back().position.z += bakedGroundHeight(session.city.terrain_chunks, p.x, p.y);
+  }
+  const Terrain* terrain = session.city.terrain.get();
+  const std::vector<TerrainChunk>* baked_terrain =
+      city->baked ? &city->session->city.terrain_chunks : nullptr;
+  city->ground = [terrain, baked_terrain](double x, double y) {
+    if (baked_terrain) return bakedGroundHeight(*baked_terrain, x, y);
+    return terrain ? terrain->surfaceHeightAt(x, y) : 0.0;
+  };
+  return city;
+}
+
+// The camera path recorded with R (or --record from the first frame), written when stopped.
+class PathRecorder {
+ public:
+  PathRecorder(const FlyArgs& args, std::string scene_file)
+      : file_(args.record.empty() ? args.screenshot_dir + "/fly-path.json" : args.record),
+        scene_file_(std::move(scene_file)) {
+    if (!args.record.empty()) start();
+  }
+  bool active() const { return path_.has_value(); }
+  void start() { path_ = CameraPath{scene_file_, {}}; }
+  void add(const Camera& camera) {
+    if (path_)
+      path_->poses.push_back({std::chrono::duration<double>(Clock::now() - began_).count(), camera});
+  }
+  // Writes the path and stops; the message says where, or why not.
+  std::string finish() {
+    std::string message;
+    try {
+      saveCameraPath(file_, *path_);
+      message = "recorded " + std::to_string(path_->poses.size()) + " frames into " + file_;
+    } catch (const CameraPathError& e) {
+      message = std::string("error: ") + e.what();
+    }
+    path_.reset();
+    return message;
+  }
+
+ private:
+  std::string file_;
+  std::string scene_file_;
+  Clock::time_point began_ = Clock::now();
+  std::optional<CameraPath> path_;
+};
+
+// The frame loop: input, the panel, the camera, render, present, screenshots.
+class FlyLoop {
+ public:
+  FlyLoop(const FlyArgs& args, const FlyPlan& plan, Renderer& renderer, FlyCity& city,
+          GLFWwindow* window, WindowEvents& events, WindowSurface& sink, FlyUi* ui)
+      : args_(args), plan_(plan), renderer_(renderer), city_(city), window_(window),
+        events_(events), sink_(sink), ui_(ui), ui_visible_(ui != nullptr),
+        input_reader_(window), recorder_(args, city.session->scene.file.string()),
+        resize_to_(plan.resize_to) {
+    camera_ = plan.path ? plan.path->cameraAt(0) : city.start;
+    if (args.walk && !plan.path) controller_.setMode(FlyMode::Walk, camera_, city.ground);
+    options_.night = args.night ? 1.0f : 0.0f;
+    options_.local_hour = static_cast<float>(args.hour);
+    options_.shadows = args.shadows;
+    grammar_facades_ = !args.flat_facades;
+    ui_state_.options = &options_;
+    ui_state_.view_names = &city.view_names;
+  }
+
+  // Runs until the window closes or --frames frames were shown; the exit code.
+  int run() {
+    const auto loop_began = Clock::now();
+    last_ = Clock::now();
+    while (!glfwWindowShouldClose(window_)) {
+      if (!step()) continue;
+      ++frame_;
+      if (args_.frames > 0 && frame_ >= std::size_t(args_.frames)) {
+        const double seconds = std::chrono::duration<double>(Clock::now() - loop_began).count();
+        if (!args_.quiet)
+          std::fprintf(stderr, "fly: %zu frames in %.2f s (%.1f ms per frame, %ux%u, on %s)\n",
+                       frame_, seconds, 1000 * seconds / double(frame_), options_.width,
+                       options_.height, renderer_.deviceName().c_str());
+        break;
+      }
+    }
+    sink_.waitIdle();
+    if (recorder_.active()) std::fprintf(stderr, "%s\n", recorder_.finish().c_str());
+    return result_;
+  }
+
+ private:
+  // One frame; false when nothing was shown (minimised, or the swapchain was out of date).
+  bool step() {
+    if (resize_to_.first > 0 && frame_ == std::size_t(args_.frames / 2)) {
+      glfwSetWindowSize(window_, int(resize_to_.first), int(resize_to_.second));
+      resize_to_ = {0, 0};
+    }
+    glfwPollEvents();
+    glfwGetFramebufferSize(window_, &fb_width_, &fb_height_);
+    if (fb_width_ == 0 || fb_height_ == 0) {  // minimised: nothing to draw, wait for the window
+      glfwWaitEvents();
+      last_ = Clock::now();
+      return false;
+    }
+    const auto now = Clock::now();
+    const double dt_s = std::chrono::duration<double>(now - last_).count();
+    last_ = now;
+    frame_rate_.add(dt_s);
+
+    int view = -1;
+    bool screenshot_key = false;
+    const FlyInput input = readEvents(view, screenshot_key);
+    moveCamera(input, view, dt_s);
+    return renderAndPresent(screenshot_key);
+  }
+
+  // The keys and the panel: mode, recording, views, facades.
+  FlyInput readEvents(int& view, bool& screenshot_key) {
+    events_.ui_wants_keyboard = ui_visible_ && ui_->wantsKeyboard();
+    events_.ui_wants_mouse = ui_visible_ && ui_->wantsMouse();
+    const FlyInput input = input_reader_.read(events_);
+    if (events_.toggle_ui && ui_) ui_visible_ = !ui_visible_;
+    if (events_.toggle_walk)
+      ui_state_.walk = controller_.mode != FlyMode::Walk;
+    else
+      ui_state_.walk = controller_.mode == FlyMode::Walk;
+    std::string status;
+    if (events_.toggle_record) {
+      if (recorder_.active())
+        status = recorder_.finish();
+      else
+        recorder_.start();
+    }
+    view = events_.view_key;
+    screenshot_key = events_.screenshot;
+    events_.toggle_ui = events_.toggle_walk = events_.toggle_record = events_.screenshot = false;
+    events_.view_key = -1;
+
+    if (ui_visible_) {
+      ui_state_.grammar_facades = grammar_facades_;
+      ui_state_.speed_mps = &controller_.speed();
+      ui_state_.recording = recorder_.active();
+      if (!status.empty()) ui_state_.status = status;
+      ui_state_.fps = frame_rate_.fps();
+      ui_state_.last_frame = frame_result_.timings.empty() ? nullptr : &frame_result_;
+      ui_state_.camera = camera_;
+      ui_state_.view_clicked = -1;
+      ui_->build(ui_state_);
+      if (ui_state_.view_clicked >= 0) view = ui_state_.view_clicked;
+      if (ui_state_.grammar_facades != grammar_facades_) switchFacades(ui_state_.grammar_facades);
+    } else if (!status.empty() && !args_.quiet) {
+      std::fprintf(stderr, "%s\n", status.c_str());
+    }
+    return input;
+  }
+
+  void switchFacades(bool grammar) {
+    grammar_facades_ = grammar;
+    Session& session = *city_.session;
+    if (grammar)
+      useFacadeGrammars(renderer_, {}, session.scene.file.parent_path(), session.diagnostics, true);
+    else
+      renderer_.setFacadeShader({});
+  }
+
+  void moveCamera(const FlyInput& input, int view, double dt_s) {
+    const FlyMode wanted_mode = ui_state_.walk ? FlyMode::Walk : FlyMode::BirdsEye;
+    if (wanted_mode != controller_.mode) controller_.setMode(wanted_mode, camera_, city_.ground);
+    // Scripted runs hold the last pose; interactive ones hand the camera back when it ends.
+    if (plan_.path && (args_.frames > 0 || frame_ < plan_.path->poses.size())) {
+      camera_ = plan_.path->cameraAt(frame_);  // by frame number: the same frames at any speed
+      return;
+    }
+    if (view >= 0 && std::size_t(view) < city_.view_cameras.size()) {
+      camera_ = city_.view_cameras[std::size_t(view)];
+      if (controller_.mode == FlyMode::Walk) controller_.setMode(FlyMode::Walk, camera_, city_.ground);
+    }
+    applyWheel(controller_, input.wheel_steps);
+    controller_.update(camera_, input, dt_s, city_.ground);
+  }
+
+  bool renderAndPresent(bool screenshot_key) {
+    // A new size makes the next render() destroy its targets, which the last frame's blit may
+    // still be reading.
+    if (options_.width != uint32_t(fb_width_) || options_.height != uint32_t(fb_height_))
+      sink_.waitIdle();
+    options_.width = uint32_t(fb_width_);
+    options_.height = uint32_t(fb_height_);
+    const bool last_frame = args_.frames > 0 && frame_ + 1 == std::size_t(args_.frames);
+    // Tiles stream in over the frames; a scripted run's screenshot shows the city settled for
+    // its camera, as polis render would draw it.
+    if (city_.baked && last_frame && !args_.screenshot.empty())
+      city_.baked->loader->settle(camera_.position);
+    else if (city_.baked)
+      city_.baked->loader->update(camera_.position);
+    frame_result_ = renderer_.render(camera_, options_);
+
+    const bool want_file = (last_frame && !args_.screenshot.empty()) || screenshot_key;
+    PresentRequest request;
+    request.source = &renderer_.renderTargets();
+    request.window_extent = {uint32_t(fb_width_), uint32_t(fb_height_)};
+    FlyUi* ui = ui_;
+    if (ui_visible_) request.overlay = [ui](VkCommandBuffer cb) { ui->record(cb); };
+    request.read_back = want_file;
+    PresentResult presented = sink_.present(request);
+    if (!presented.presented) return false;  // resized or out of date: this frame again
+
+    recorder_.add(camera_);
+    if (want_file) saveScreenshot(presented, last_frame);
+    return true;
+  }
+
+  void saveScreenshot(PresentResult& presented, bool last_frame) {
+    const std::string file = last_frame && !args_.screenshot.empty()
+                                 ? args_.screenshot
+                                 : args_.screenshot_dir + "/fly-" + std::to_string(++screenshots_) + ".png";
+    std::string message;
+    if (!writeScreenshot(file, presented, ui_visible_, message) && last_frame) result_ = kExitUnusable;
+    if (!args_.quiet || message.rfind("error", 0) == 0) std::fprintf(stderr, "%s\n", message.c_str());
+    ui_state_.status = message;
+  }
+
+  const FlyArgs& args_;
+  const FlyPlan& plan_;
+  Renderer& renderer_;
+  FlyCity& city_;
+  GLFWwindow* window_;
+  WindowEvents& events_;
+  WindowSurface& sink_;
+  FlyUi* ui_;
+  bool ui_visible_;
+  InputReader input_reader_;
+  PathRecorder recorder_;
+  std::pair<uint32_t, uint32_t> resize_to_;
+  FlyController controller_;
+  FrameOptions options_;
+  bool grammar_facades_ = true;
+  Camera camera_;
+  FlyUiState ui_state_;
+  FrameResult frame_result_;
+  FrameRate frame_rate_;
+  Clock::time_point last_;
+  std::size_t frame_ = 0;
+  int fb_width_ = 0, fb_height_ = 0;
+  int screenshots_ = 0;
+  int result_ = kExitOk;
+};
+
+}  // namespace
+
+int runFly(const FlyArgs& args) {
+  const std::optional<FlyPlan> plan = planFly(args);
+  if (!plan) return kExitUnusable;
+  glfwSetErrorCallback(onGlfwError);
+  GlfwLibrary glfw;
+  DeviceOptions device{args.device.validate, args.device.gpu, {}};
+  if (!openGlfw(glfw, device)) return kExitUnusable;
 
   // The device first, so the city streams into it while it is generated (as polis render).
   auto renderer = Renderer::create(device);
   int exit_code = kExitOk;
-  // --tiles: a baked city; its building tiles load by distance from the camera each frame.
-  std::unique_ptr<BakedCity> baked;
-  std::unique_ptr<Session> session;
-  if (args.source.tiles.empty())
-    session = loadCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet, false}, exit_code);
-  else if ((baked = loadBakedCityOnGpu(*renderer, args.source, {args.flat_facades, args.quiet}, exit_code)))
-    session = std::move(baked->session);
-  if (!session) return exit_code;
-  std::string view_name;
-  const auto start_camera = baked ? resolveBakedCamera(args.source, *session, baked->manifest, &view_name)
-                                  : resolveCamera(args.source, *session, &view_name);
-  if (!start_camera) return kExitUnusable;
-  Camera camera = path ? path->cameraAt(0) : *start_camera;
-
-  std::vector<std::string> view_names;
-  std::vector<Camera> view_cameras;
-  for (const auto& [name, geo] : session->scene.views) {
-    view_names.push_back(name);
-    view_cameras.push_back(toLocalCamera(geo, *session->frame, session->city.terrain.get()));
-    const glm::dvec3 p = view_cameras.back().position;
-    if (baked) view_cameras.back().position.z += bakedGroundHeight(session->city.terrain_chunks, p.x, p.y);
-  }
-  const Terrain* terrain = session->city.terrain.get();
-  const std::vector<TerrainChunk>* baked_terrain = baked ? &session->city.terrain_chunks : nullptr;
-  const GroundHeight ground = [terrain, baked_terrain](double x, double y) {
-    if (baked_terrain) return bakedGroundHeight(*baked_terrain, x, y);
-    return terrain ? terrain->surfaceHeightAt(x, y) : 0.0;
-  };
+  const std::unique_ptr<FlyCity> city = loadFlyCity(*renderer, args, exit_code);
+  if (!city) return exit_code;
 
   glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
-  const std::string title = "Polis - " + session->scene.name;
-  WindowHandle window{
-      glfwCreateWindow(int(size->first), int(size->second), title.c_str(), nullptr, nullptr)};
+  const std::string title = "Polis - " + city->session->scene.name;
+  WindowHandle window{glfwCreateWindow(int(plan->size.first), int(plan->size.second),
+                                       title.c_str(), nullptr, nullptr)};
   if (!window.window) {
     std::fprintf(stderr, "error: the window could not be created\n");
     return kExitUnusable;
@@ -260,176 +530,18 @@ int runFly(const FlyArgs& args) {
   WindowSurface sink(context, surface, {uint32_t(fb_width), uint32_t(fb_height)});
   std::unique_ptr<FlyUi> ui;
   if (!args.no_ui) ui = std::make_unique<FlyUi>(window.window, *renderer, sink);
-  bool ui_visible = ui != nullptr;
 
-  FlyController controller;
-  if (args.walk && !path) controller.setMode(FlyMode::Walk, camera, ground);
-  FrameOptions options;
-  options.night = args.night ? 1.0f : 0.0f;
-  options.local_hour = static_cast<float>(args.hour);
-  options.shadows = args.shadows;
-  bool grammar_facades = !args.flat_facades;
-  InputReader input_reader(window.window);
-
-  std::optional<CameraPath> recording;
-  const std::string record_file =
-      args.record.empty() ? args.screenshot_dir + "/fly-path.json" : args.record;
-  const auto recording_began = Clock::now();
-  if (!args.record.empty()) recording = CameraPath{session->scene.file.string(), {}};
-  auto finishRecording = [&](std::string& message) {
-    try {
-      saveCameraPath(record_file, *recording);
-      message =
-          "recorded " + std::to_string(recording->poses.size()) + " frames into " + record_file;
-    } catch (const CameraPathError& e) {
-      message = std::string("error: ") + e.what();
-    }
-    recording.reset();
-  };
-
-  FlyUiState ui_state;
-  ui_state.options = &options;
-  ui_state.view_names = &view_names;
-  FrameResult frame_result;
-  int screenshots = 0;
-  FrameRate frame_rate;
-  auto last = Clock::now();
-  int result = kExitOk;
-  const auto loop_began = Clock::now();
-  for (std::size_t frame = 0; !glfwWindowShouldClose(window.window);) {
-    if (resize_to.first > 0 && frame == std::size_t(args.frames / 2)) {
-      glfwSetWindowSize(window.window, int(resize_to.first), int(resize_to.second));
-      resize_to = {0, 0};
-    }
-    glfwPollEvents();
-    glfwGetFramebufferSize(window.window, &fb_width, &fb_height);
-    if (fb_width == 0 || fb_height == 0) {  // minimised: nothing to draw, wait for the window
-      glfwWaitEvents();
-      last = Clock::now();
-      continue;
-    }
-    const auto now = Clock::now();
-    const double dt_s = std::chrono::duration<double>(now - last).count();
-    last = now;
-    frame_rate.add(dt_s);
-
-    events.ui_wants_keyboard = ui_visible && ui->wantsKeyboard();
-    events.ui_wants_mouse = ui_visible && ui->wantsMouse();
-    const FlyInput input = input_reader.read(events);
-    if (events.toggle_ui && ui) ui_visible = !ui_visible;
-    if (events.toggle_walk)
-      ui_state.walk = controller.mode != FlyMode::Walk;
-    else
-      ui_state.walk = controller.mode == FlyMode::Walk;
-    std::string status;
-    if (events.toggle_record) {
-      if (recording)
-        finishRecording(status);
-      else
-        recording = CameraPath{session->scene.file.string(), {}};
-    }
-    int view = events.view_key;
-    const bool screenshot_key = events.screenshot;
-    events.toggle_ui = events.toggle_walk = events.toggle_record = events.screenshot = false;
-    events.view_key = -1;
-
-    if (ui_visible) {
-      ui_state.grammar_facades = grammar_facades;
-      ui_state.speed_mps = &controller.speed();
-      ui_state.recording = recording.has_value();
-      if (!status.empty()) ui_state.status = status;
-      ui_state.fps = frame_rate.fps();
-      ui_state.last_frame = frame_result.timings.empty() ? nullptr : &frame_result;
-      ui_state.camera = camera;
-      ui_state.view_clicked = -1;
-      ui->build(ui_state);
-      if (ui_state.view_clicked >= 0) view = ui_state.view_clicked;
-      if (ui_state.grammar_facades != grammar_facades) {
-        grammar_facades = ui_state.grammar_facades;
-        if (grammar_facades)
-          useFacadeGrammars(*renderer, {}, session->scene.file.parent_path(), session->diagnostics,
-                            true);
-        else
-          renderer->setFacadeShader({});
-      }
-    } else if (!status.empty() && !args.quiet) {
-      std::fprintf(stderr, "%s\n", status.c_str());
-    }
-    const FlyMode wanted_mode = ui_state.walk ? FlyMode::Walk : FlyMode::BirdsEye;
-    if (wanted_mode != controller.mode) controller.setMode(wanted_mode, camera, ground);
-
-    // Scripted runs hold the last pose; interactive ones hand the camera back when it ends.
-    if (path && (args.frames > 0 || frame < path->poses.size())) {
-      camera = path->cameraAt(frame);  // by frame number: the same frames at any speed
-    } else {
-      if (view >= 0 && std::size_t(view) < view_cameras.size()) {
-        camera = view_cameras[std::size_t(view)];
-        if (controller.mode == FlyMode::Walk) controller.setMode(FlyMode::Walk, camera, ground);
-      }
-      applyWheel(controller, input.wheel_steps);
-      controller.update(camera, input, dt_s, ground);
-    }
-
-    // A new size makes the next render() destroy its targets, which the last frame's blit may
-    // still be reading.
-    if (options.width != uint32_t(fb_width) || options.height != uint32_t(fb_height))
-      sink.waitIdle();
-    options.width = uint32_t(fb_width);
-    options.height = uint32_t(fb_height);
-    const bool last_frame = args.frames > 0 && frame + 1 == std::size_t(args.frames);
-    // Tiles stream in over the frames; a scripted run's screenshot shows the city settled for
-    // its camera, as polis render would draw it.
-    if (baked && last_frame && !args.screenshot.empty()) baked->loader->settle(camera.position);
-    else if (baked) baked->loader->update(camera.position);
-    frame_result = renderer->render(camera, options);
-
-    const bool want_file = (last_frame && !args.screenshot.empty()) || screenshot_key;
-    PresentRequest request;
-    request.source = &renderer->renderTargets();
-    request.window_extent = {uint32_t(fb_width), uint32_t(fb_height)};
-    if (ui_visible) request.overlay = [&ui](VkCommandBuffer cb) { ui->record(cb); };
-    request.read_back = want_file;
-    PresentResult presented = sink.present(request);
-    if (!presented.presented) continue;  // resized or out of date: this frame again
-
-    if (recording)
-      recording->poses.push_back(
-          {std::chrono::duration<double>(Clock::now() - recording_began).count(), camera});
-    if (want_file) {
-      const std::string file =
-          last_frame && !args.screenshot.empty()
-              ? args.screenshot
-              : args.screenshot_dir + "/fly-" + std::to_string(++screenshots) + ".png";
-      std::string message;
-      if (!writeScreenshot(file, presented, ui_visible, message) && last_frame)
-        result = kExitUnusable;
-      if (!args.quiet || message.rfind("error", 0) == 0)
-        std::fprintf(stderr, "%s\n", message.c_str());
-      ui_state.status = message;
-    }
-    ++frame;
-    if (args.frames > 0 && frame >= std::size_t(args.frames)) {
-      const double seconds = std::chrono::duration<double>(Clock::now() - loop_began).count();
-      if (!args.quiet)
-        std::fprintf(stderr, "fly: %zu frames in %.2f s (%.1f ms per frame, %ux%u, on %s)\n", frame,
-                     seconds, 1000 * seconds / double(frame), options.width, options.height,
-                     renderer->deviceName().c_str());
-      break;
-    }
-  }
-  sink.waitIdle();
-  if (recording) {
-    std::string message;
-    finishRecording(message);
-    std::fprintf(stderr, "%s\n", message.c_str());
-  }
+  FlyLoop loop(args, *plan, *renderer, *city, window.window, events, sink, ui.get());
+  const int result = loop.run();
   ui.reset();
-  if (baked && !args.quiet)
-    std::fprintf(stderr, "%s\n", tileLoaderSummary(baked->loader->stats(), tileLoaderOptions(args.source)).c_str());
-  if (session->diagnostics.count() && !args.quiet) session->diagnostics.print(stderr);
+  const Session& session = *city->session;
+  if (city->baked && !args.quiet)
+    std::fprintf(stderr, "%s\n",
+                 tileLoaderSummary(city->baked->loader->stats(), tileLoaderOptions(args.source)).c_str());
+  if (session.diagnostics.count() && !args.quiet) session.diagnostics.print(stderr);
   const uint32_t validation = renderer->validationMessageCount();
   if (validation) std::fprintf(stderr, "vulkan validation: %u messages\n", validation);
-  if (result == kExitOk && args.strict && (session->diagnostics.count() || validation))
+  if (result == kExitOk && args.strict && (session.diagnostics.count() || validation))
     return kExitWarnings;
   return result;
 }

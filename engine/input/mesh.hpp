@@ -4,21 +4,16 @@
 // the scene runtime can build them; the engine copies what it is given (spans need only stay
 // valid during the call that takes them).
 #include <cstdint>
-#include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+
+#include "shaders/shared/vertex_layout.h"
 #include <span>
 
 namespace polis {
 
-// Layout mirrored by shaders/shared/vertex_layout.h (static_asserts in shader_interface.hpp).
-struct MeshVertex {
-  glm::vec3 position;  // metres, local frame (x east, y north, z up)
-  glm::vec3 normal;    // unit, outward
-  glm::vec3 colour;    // linear RGB albedo
-  glm::vec2 uv;        // (-1, -1) unless the fragment shader reads it
-  uint32_t object;     // the shaders' per-object index; kNoObject: none
-};
-static_assert(sizeof(MeshVertex) == 48);
+// The GPU vertex (shaders/shared/vertex_layout.h): position, normal, colour, facade_uv and the
+// per-object index `building` (kNoObject: none).
+using MeshVertex = gpu::Vertex;
 
 inline constexpr uint32_t kNoObject = 0xFFFFFFFFu;
 

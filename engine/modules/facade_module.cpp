@@ -15,6 +15,7 @@
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/facade_detail.hpp"
 #include "shaders/shared/facade_detail.h"
+#include "engine/retired_pieces.hpp"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
 
@@ -109,7 +110,7 @@ class FacadeModuleImpl final : public FacadeModule {
 
   ~FacadeModuleImpl() override {
     for (Piece& piece : pieces_) destroyPiece(piece);
-    for (Piece& piece : retired_) destroyPiece(piece);
+    retired_.destroyAll([&](Piece& piece) { destroyPiece(piece); });
     destroyBuffer(gpu_.allocator, proxy_walls_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
     destroyGrammarPipelines();
@@ -140,7 +141,7 @@ class FacadeModuleImpl final : public FacadeModule {
                            [&](const Piece& p) { return p.key == key; });
     if (it == pieces_.end()) return;
     count_ -= it->count;
-    retired_.push_back(*it);
+    retired_.add(*it);
     pieces_.erase(it);
   }
 
@@ -199,16 +200,8 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
  private:
-  // A buffer still named by a recorded or running copy must not be destroyed; frames are
-  // synchronous, so only the staging copies matter.
   void collectRetired() {
-    if (retired_.empty()) return;
-    const uint64_t completed = stagingCompleted(gpu_.staging);
-    std::erase_if(retired_, [&](Piece& piece) {
-      if (piece.staged_value > completed) return false;
-      destroyPiece(piece);
-      return true;
-    });
+    retired_.collect(gpu_.staging, [&](Piece& piece) { destroyPiece(piece); });
   }
 
   Piece upload(const WallsInput& input) {
@@ -533,7 +526,7 @@ class FacadeModuleImpl final : public FacadeModule {
   std::map<uint32_t, PassPipelines> grammar_pipelines_;  // by specialized grammar
   PassPipelines pipelines_;  // the depth variant and flat walls
   std::vector<Piece> pieces_;
-  std::vector<Piece> retired_;  // replaced or removed, waiting for their copies
+  RetiredPieces<Piece> retired_;  // replaced or removed, waiting for their copies
   uint64_t count_ = 0;
 };
 

@@ -9,6 +9,7 @@
 #include "engine/gpu_cull.hpp"
 #include "engine/modules/mesh_buffers.hpp"
 #include "engine/range_lod.hpp"
+#include "engine/retired_pieces.hpp"
 #include "engine/staging.hpp"
 
 namespace polis {
@@ -50,7 +51,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   ~StaticMeshModuleImpl() override {
     // The frame pipeline waits for every staged copy before destroying modules.
     for (Piece& piece : pieces_) destroyPiece(piece);
-    for (Piece& piece : retired_) destroyPiece(piece);
+    retired_.destroyAll([&](Piece& piece) { destroyPiece(piece); });
     destroyPassPipelines(gpu_.device.device, pipelines_);
     destroyCullPipeline(gpu_.device.device, cull_pipeline_);
   }
@@ -74,7 +75,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
       pieces_.push_back(std::move(piece));
       return;
     }
-    retired_.push_back(std::move(*it));
+    retired_.add(std::move(*it));
     *it = std::move(piece);
   }
 
@@ -159,21 +160,12 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   }
 
   void retire(std::vector<Piece>::iterator it) {
-    retired_.push_back(std::move(*it));
+    retired_.add(std::move(*it));
     pieces_.erase(it);
   }
 
-  // Destroys retired buffers whose copies the GPU has finished: a buffer still named by a
-  // recorded or running copy must not be destroyed (validation: "in use by a command buffer").
-  // No frame is in flight between render() calls, so only the staging copies matter.
   void collectRetired() {
-    if (retired_.empty()) return;
-    const uint64_t completed = stagingCompleted(gpu_.staging);
-    std::erase_if(retired_, [&](Piece& piece) {
-      if (piece.staged_value > completed) return false;
-      destroyPiece(piece);
-      return true;
-    });
+    retired_.collect(gpu_.staging, [&](Piece& piece) { destroyPiece(piece); });
   }
 
   void draw(PassContext& pass) {
@@ -201,7 +193,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   PassPipelines pipelines_;
   CullPipeline cull_pipeline_;
   std::vector<Piece> pieces_;
-  std::vector<Piece> retired_;
+  RetiredPieces<Piece> retired_;  // replaced or removed, waiting for their copies
 };
 
 }  // namespace

@@ -18,8 +18,9 @@ struct PolisRun {
   std::string output;  // stdout + stderr
 };
 
-PolisRun polis(const std::string& args) {
-  const std::string cmd = std::string("POLIS_VALIDATE=1 ") + POLIS_BINARY + " " + args + " 2>&1";
+PolisRun polis(const std::string& args, const fs::path& working_dir = {}) {
+  const std::string cd = working_dir.empty() ? "" : "cd '" + working_dir.string() + "' && ";
+  const std::string cmd = cd + "POLIS_VALIDATE=1 " + POLIS_BINARY + " " + args + " 2>&1";
   PolisRun run;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return run;
@@ -122,6 +123,37 @@ TEST(Cli, MalformedCameraAndSizeExit2) {
   EXPECT_EQ(polis("render --scene " + scene("block") + " --camera 1,2,3 --out " + actual("x.png")).exit_code, 2);
   EXPECT_EQ(polis("render --scene " + scene("block") + " --size 12xfoo --out " + actual("x.png")).exit_code, 2);
   EXPECT_EQ(polis("render --scene " + scene("block") + " --view nowhere --out " + actual("x.png")).exit_code, 2);
+}
+
+TEST(Cli, BadCameraAndViewStopBeforeTheImport) {
+  // Checked before the city is read: no import summary ("buildings: N ...") is printed.
+  PolisRun lat = polis("render --scene " + scene("block") + " --camera 95,6,100,0,-30,60 --out " + actual("x.png"));
+  EXPECT_EQ(lat.exit_code, 2) << lat.output;
+  EXPECT_NE(lat.output.find("--camera: latitude = 95 is outside [-90, 90]"), std::string::npos) << lat.output;
+  EXPECT_EQ(lat.output.find("buildings:"), std::string::npos) << lat.output;
+  PolisRun nan = polis("render --scene " + scene("block") + " --camera 50,6,nan,0,-30,60 --out " + actual("x.png"));
+  EXPECT_EQ(nan.exit_code, 2) << nan.output;
+  EXPECT_NE(nan.output.find("altitude"), std::string::npos) << nan.output;
+  PolisRun view = polis("render --scene " + scene("block") + " --view nowhere --out " + actual("x.png"));
+  EXPECT_EQ(view.exit_code, 2) << view.output;
+  EXPECT_NE(view.output.find("has no view 'nowhere'; views: birdseye"), std::string::npos) << view.output;
+  EXPECT_EQ(view.output.find("buildings:"), std::string::npos) << view.output;
+  PolisRun dir = polis("render --scene " + fs::path(POLIS_TEST_DATA_DIR).string() + " --out " + actual("x.png"));
+  EXPECT_EQ(dir.exit_code, 2) << dir.output;
+  EXPECT_NE(dir.output.find("is a directory"), std::string::npos) << dir.output;
+}
+
+TEST(Cli, OsmFileBesideTheUserIsFoundFirst) {
+  // A relative --osm path names the file in the working directory before the data folders.
+  const fs::path dir = fs::path(POLIS_ACTUAL_DIR) / "cwd_osm";
+  fs::create_directories(dir);
+  fs::copy_file(fs::path(POLIS_TEST_DATA_DIR) / "osm" / "scene_block.osm", dir / "my-block.osm",
+                fs::copy_options::overwrite_existing);
+  const std::string out = (dir / "my-block.png").string();
+  fs::remove(out);
+  PolisRun r = polis("render --osm my-block.osm --size 64x48 --out " + out, dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 TEST(Cli, TruncatedPbfStillRenders) {

@@ -23,6 +23,15 @@ std::filesystem::path tempFile(const std::string& name) {
          ("polis_test_" + std::to_string(::getpid()) + "_" + name);
 }
 
+// Imports `xml` written to a temporary file of that name.
+OsmImportResult importText(const std::string& name, const std::string& xml, Diagnostics& diagnostics) {
+  const auto path = tempFile(name);
+  std::ofstream(path) << xml;
+  auto result = importOsm(path, {}, diagnostics);
+  std::filesystem::remove(path);
+  return result;
+}
+
 OsmImportResult importFile(const char* name, Diagnostics& diagnostics,
                            OsmImportOptions options = {}) {
   return importOsm(kOsmDir / name, options, diagnostics);
@@ -305,6 +314,55 @@ TEST(OsmImport, NegativeIdsFromEditorFiles) {
   ASSERT_EQ(result.buildings.size(), 1u);
   EXPECT_EQ(result.buildings[0].osm_id, -10);
   EXPECT_DOUBLE_EQ(result.buildings[0].height_m.value_or(-1), 6.0);
+}
+
+TEST(OsmImport, WaysWithoutNodesAreSkippedWithAWarning) {
+  // A way with no node at all (or one) must not reach the calls that read a node list's ends:
+  // under UBSan those read before the buffer. The good building beside them is kept.
+  Diagnostics diagnostics;
+  const auto result = importText("nodeless_ways.osm", R"(<osm version="0.6">
+  <node id="1" lat="50.0000" lon="6.0000"/>
+  <node id="2" lat="50.0000" lon="6.0002"/>
+  <node id="3" lat="50.0001" lon="6.0002"/>
+  <node id="4" lat="50.0001" lon="6.0000"/>
+  <way id="5"><tag /></way>
+  <way id="6"><tag k="building" v="yes"/></way>
+  <way id="7"><nd ref="1"/><tag k="building" v="yes"/></way>
+  <way id="8"><tag k="shop" v="bakery"/><tag k="building" v="retail"/></way>
+  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/>
+    <tag k="building" v="yes"/></way>
+</osm>
+)", diagnostics);
+  ASSERT_EQ(result.buildings.size(), 1u) << allWarnings(diagnostics);
+  EXPECT_EQ(result.buildings[0].osm_id, 10);
+  EXPECT_TRUE(hasWarning(diagnostics, "bad-geometry", "way 6", "0 nodes")) << allWarnings(diagnostics);
+  EXPECT_TRUE(hasWarning(diagnostics, "bad-geometry", "way 7", "1 node")) << allWarnings(diagnostics);
+  EXPECT_TRUE(hasWarning(diagnostics, "bad-geometry", "way 8")) << allWarnings(diagnostics);
+}
+
+TEST(OsmImport, InnerRingOutsideItsOuterRingIsAnOuterRingWithAWarning) {
+  // Role mix-up: the "inner" ring lies beside the outer one. The assembler reads it as the
+  // geometry says, a second outer ring (a second solid), which is now said, not silent.
+  Diagnostics diagnostics;
+  const auto result = importText("inner_outside.osm", R"(<osm version="0.6">
+  <node id="1" lat="50.0000" lon="6.0000"/><node id="2" lat="50.0000" lon="6.0004"/>
+  <node id="3" lat="50.0003" lon="6.0004"/><node id="4" lat="50.0003" lon="6.0000"/>
+  <node id="5" lat="50.0000" lon="6.0010"/><node id="6" lat="50.0000" lon="6.0012"/>
+  <node id="7" lat="50.0002" lon="6.0012"/><node id="8" lat="50.0002" lon="6.0010"/>
+  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/></way>
+  <way id="11"><nd ref="5"/><nd ref="6"/><nd ref="7"/><nd ref="8"/><nd ref="5"/></way>
+  <relation id="20">
+    <member type="way" ref="10" role="outer"/><member type="way" ref="11" role="inner"/>
+    <tag k="type" v="multipolygon"/><tag k="building" v="yes"/>
+  </relation>
+</osm>
+)", diagnostics);
+  ASSERT_EQ(result.buildings.size(), 1u) << allWarnings(diagnostics);
+  ASSERT_EQ(result.buildings[0].polygons.size(), 2u);
+  EXPECT_TRUE(result.buildings[0].polygons[0].holes.empty());
+  EXPECT_TRUE(result.buildings[0].polygons[1].holes.empty());
+  EXPECT_TRUE(hasWarning(diagnostics, "bad-geometry", "relation 20", "member way 11 should have role outer"))
+      << allWarnings(diagnostics);
 }
 
 TEST(OsmImport, WholeFileFailuresThrow) {

@@ -15,14 +15,12 @@
 #include <tuple>
 
 #include "city/city_builder.hpp"
-#include "scene/city_inputs.hpp"
 
 namespace polis {
 namespace {
 
 struct Built {
   CityMesh mesh;
-  std::vector<MeshVertex> vertices;  // mesh.vertices as the engine takes them
   std::vector<MeshLodLevel> objects;
   std::vector<RoofShape> shapes;
 };
@@ -76,7 +74,6 @@ Built buildGallery() {
       b.shapes.push_back(shape);
     }
   }
-  b.vertices = meshVertices(b.mesh.vertices);
   return b;
 }
 
@@ -162,7 +159,7 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
   const Built b = buildGallery();
   ASSERT_GE(b.objects.size(), 24u);
   const RangeLodOptions options;
-  const RangeLods lods = buildRangeLods(b.vertices, b.mesh.indices, b.objects, 3, options);
+  const RangeLods lods = buildRangeLods(b.mesh.vertices, b.mesh.indices, b.objects, 3, options);
   ASSERT_EQ(lods.levels, 3u);
   ASSERT_EQ(lods.ranges.size(), b.objects.size() * 3);
   ASSERT_GE(lods.indices.size(), b.mesh.indices.size());
@@ -267,7 +264,7 @@ TEST(RangeLod, RoofsShrinkWithinTheirErrorAndKeepTheirOutline) {
 
 TEST(RangeLod, LevelsOneAndBadRangesAreSafe) {
   const Built b = buildGallery();
-  const RangeLods one = buildRangeLods(b.vertices, b.mesh.indices, b.objects, 1);
+  const RangeLods one = buildRangeLods(b.mesh.vertices, b.mesh.indices, b.objects, 1);
   EXPECT_EQ(one.levels, 1u);
   EXPECT_EQ(one.indices, b.mesh.indices) << "one level: nothing reordered";
   ASSERT_EQ(one.ranges.size(), b.objects.size());
@@ -276,7 +273,7 @@ TEST(RangeLod, LevelsOneAndBadRangesAreSafe) {
   indices[b.objects[2].first_index + 4] = 1u << 30;
   std::vector<MeshLodLevel> objects = b.objects;
   objects.push_back({static_cast<uint32_t>(indices.size()), 0});
-  const RangeLods lods = buildRangeLods(b.vertices, indices, objects, 3);
+  const RangeLods lods = buildRangeLods(b.mesh.vertices, indices, objects, 3);
   for (uint32_t l = 1; l < 3; ++l) {
     const MeshLodLevel r = lods.at(2, l);
     for (uint32_t i = r.first_index; i < r.first_index + r.index_count; ++i)
