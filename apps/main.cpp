@@ -1,4 +1,5 @@
 // polis: turn public data into a 3D city and render it.
+#include <cmath>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -10,6 +11,17 @@
 #include "apps/grammar_command.hpp"
 
 namespace {
+
+// CLI11's ranges let NaN through (every comparison with it is false): floating options are
+// checked for a finite value first, with the option named in the message.
+const CLI::Validator kFinite(
+    [](const std::string& text) {
+      double value = 0;
+      if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value))
+        return std::string("is not a finite number: ") + text;
+      return std::string();
+    },
+    "FINITE", "Finite");
 
 void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
   cmd.add_option("--scene", s.scene, "Scene file (TOML); default: scenes/aachen.toml");
@@ -25,6 +37,7 @@ void addSourceOptions(CLI::App& cmd, polis::SourceArgs& s) {
                  "Stream the city in square tiles of this many metres while the file is read; "
                  "0: parse the whole file first")
       ->capture_default_str()
+      ->check(kFinite)
       ->check(CLI::Range(0.0, 100000.0));
 }
 
@@ -33,10 +46,12 @@ void addTileOptions(CLI::App& cmd, polis::SourceArgs& s) {
   cmd.add_option("--tiles", s.tiles, "Load the city baked by polis bake into DIR, nearest tiles first");
   cmd.add_option("--budget-mb", s.budget_mb, "With --tiles: GPU memory for resident tiles (MiB)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->check(kFinite);
   cmd.add_option("--upload-mb", s.upload_mb_per_frame, "With --tiles: tile uploads per frame (MiB)")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->check(kFinite);
   cmd.add_option("--repeat", s.repeat, "With --tiles: N copies of the baked city side by side")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000));
@@ -89,12 +104,14 @@ int main(int argc, char** argv) {
                          "Distances (m) from which buildings draw simplified roofs: NEAR FAR")
       ->expected(2)
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::PositiveNumber)
+      ->check(kFinite);
   render_cmd->add_flag("--night", render.night,
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
   render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")
       ->capture_default_str()
-      ->check(CLI::Range(0.0, 24.0));
+      ->check(CLI::Range(0.0, 24.0))
+      ->check(kFinite);
   render_cmd->add_option("--lights", render.lights,
                          "Local lights at night: clustered (Forward+), brute (every light per pixel), off")
       ->capture_default_str()
@@ -125,7 +142,9 @@ int main(int argc, char** argv) {
   addSourceOptions(*bench_cmd, bench.source);
   addDeviceOptions(*bench_cmd, bench.device);
   bench_cmd->add_option("--size", bench.size, "Frame size WxH")->capture_default_str();
-  bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")->capture_default_str();
+  bench_cmd->add_option("--frames", bench.frames, "Timed frames per view and mode")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   bench_cmd->add_option("--out", bench.out, "JSON report")->capture_default_str();
   bench_cmd->add_flag("--cull", bench.cull,
                       "Also measure every view with GPU culling against without");
@@ -151,9 +170,13 @@ int main(int argc, char** argv) {
   bench_cmd->add_option("--make-path", bench.make_path,
                         "Write a camera path through the scene's named views and exit");
   bench_cmd->add_option("--path-frames", bench.path_frames, "Poses in a path made by --make-path")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
   bench_cmd->add_flag("--night", bench.night, "With --path: fly at night (lights on)");
-  bench_cmd->add_option("--hour", bench.hour, "Local hour of a --night flight")->capture_default_str();
+  bench_cmd->add_option("--hour", bench.hour, "Local hour of a --night flight")
+      ->capture_default_str()
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 24.0));
   bench_cmd->add_flag("--with-brute", bench.with_brute,
                       "With --path: also fly with brute-force lights (very slow on CPU devices)");
 
@@ -177,7 +200,10 @@ int main(int argc, char** argv) {
   fly_cmd->add_flag("--walk", fly.walk, "Start in walk mode (eye 1.7 m above the terrain)");
   fly_cmd->add_flag("--flat-facades", fly.flat_facades, "Walls in their colour without grammars");
   fly_cmd->add_flag("--night", fly.night, "Start after dark");
-  fly_cmd->add_option("--hour", fly.hour, "Local hour 0-24")->capture_default_str()->check(CLI::Range(0.0, 24.0));
+  fly_cmd->add_option("--hour", fly.hour, "Local hour 0-24")
+      ->capture_default_str()
+      ->check(kFinite)
+      ->check(CLI::Range(0.0, 24.0));
   addShadowOptions(*fly_cmd, fly.shadows);
   fly_cmd->add_flag("--strict", fly.strict, "Exit 1 when any warning was reported");
   fly_cmd->add_flag("--quiet", fly.quiet, "Only errors on stderr");
@@ -189,7 +215,9 @@ int main(int argc, char** argv) {
       "heights", "Hide a share of known building heights, predict them, compare with the per-type default");
   heights_cmd->add_option("--osm", eval_heights.osm, "OSM file")->required();
   heights_cmd->add_option("--holdout", eval_heights.holdout, "Share of known heights to hide")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(kFinite)
+      ->check(CLI::Range(0.01, 0.99));
   heights_cmd->add_option("--seed", eval_heights.seed, "Random seed of the split")->capture_default_str();
 
   polis::AssetsCommand assets;

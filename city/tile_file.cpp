@@ -72,8 +72,8 @@ void writeFacade(ByteWriter& w, const FacadeFrame& f) {
   w.u32(f.building), w.f32(f.levels), w.vec3(f.wall_colour), w.u32(f.grammar);
   const grammar::FacadeAttributes& a = f.attributes;
   w.f32(a.width_m), w.f32(a.height_m), w.f32(a.levels), w.u32(a.seed);
-  w.u32(static_cast<uint32_t>(a.building_class)), w.u32(a.shop_kind);
-  w.u32(static_cast<uint32_t>(a.material)), w.u32(a.entrance_count);
+  for (uint32_t i = 0; i < grammar::kWallAttributeCount; ++i) w.u32(grammar::wallAttributeValue(a, i));
+  w.u32(a.entrance_count);
   for (float u : a.entrance_u) w.f32(u);
   w.u32(a.entrance_main_mask);
 }
@@ -84,20 +84,23 @@ bool readFacade(ByteReader& r, FacadeFrame& f, std::string& error) {
   f.building = r.u32(), f.levels = r.f32(), f.wall_colour = r.vec3(), f.grammar = r.u32();
   grammar::FacadeAttributes& a = f.attributes;
   a.width_m = r.f32(), a.height_m = r.f32(), a.levels = r.f32(), a.seed = r.u32();
-  const uint32_t building_class = r.u32();
-  a.shop_kind = r.u32();
-  const uint32_t material = r.u32();
+  std::array<uint32_t, grammar::kWallAttributeCount> values{};
+  for (uint32_t& v : values) v = r.u32();
   a.entrance_count = r.u32();
   for (float& u : a.entrance_u) u = r.f32();
   a.entrance_main_mask = r.u32();
-  if (building_class >= grammar::kBuildingClassCount || material >= grammar::kWallMaterialCount ||
-      a.entrance_count > grammar::kMaxEntrancesPerFacade) {
-    error = format("facade with class %u, material %u, %u entrances", building_class, material,
-                   a.entrance_count);
+  for (uint32_t i = 0; i < grammar::kWallAttributeCount; ++i) {
+    if (!grammar::wallAttributeValueValid(i, values[i])) {
+      error = format("facade with %s %u", std::string(grammar::kWallAttributes[i].what).c_str(),
+                     values[i]);
+      return false;
+    }
+    grammar::setWallAttributeValue(a, i, values[i]);
+  }
+  if (a.entrance_count > grammar::kMaxEntrancesPerFacade) {
+    error = format("facade with %u entrances", a.entrance_count);
     return false;
   }
-  a.building_class = static_cast<grammar::BuildingClass>(building_class);
-  a.material = static_cast<grammar::WallMaterial>(material);
   return true;
 }
 

@@ -22,8 +22,14 @@
 namespace polis {
 
 inline constexpr char kTileFileMagic[8] = {'P', 'O', 'L', 'I', 'S', 'T', 'I', 'L'};
-// Bumped whenever the payload layout changes; readers accept only their own version.
-inline constexpr uint32_t kTileFormatVersion = 2;  // 2: lights carry their glow radius
+// Bumped whenever the payload layout changes; readers accept only their own version. Every
+// wall attribute of grammar/wall_attribute_table.hpp is a field of each facade record, so a
+// table with more of them than the first three is another layout: each one more adds 16 (the
+// layout version below stays under 16).
+inline constexpr uint32_t kTileLayoutVersion = 2;  // 2: lights carry their glow radius
+inline constexpr uint32_t kTileFormatVersion =
+    kTileLayoutVersion + 16 * (grammar::kWallAttributeCount - 3);
+static_assert(kTileLayoutVersion < 16);
 inline constexpr std::size_t kTileHeaderBytes = 32;
 
 enum class TileFileKind : uint32_t { Tile = 1, Base = 2 };

@@ -275,6 +275,7 @@ grammar::FacadeAttributes buildingFacadeAttributes(const BuildingRecord& record,
   a.seed = facadeSeed(record.osm_type, record.osm_id);
   a.building_class = classifyBuilding(record);
   a.material = grammar::wallMaterialFromOsm(record.building_material);
+  a.heritage = record.heritage ? 1u : 0u;
   return a;
 }
 

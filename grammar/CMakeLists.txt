@@ -9,6 +9,7 @@ find_package(glslang CONFIG REQUIRED)
 # without linking the grammar compiler.
 add_library(polis_facade_vocabulary STATIC
   facade_attributes.cpp
+  wall_attribute_table.cpp
   shop_kinds.cpp
   terminal_info.cpp
 )

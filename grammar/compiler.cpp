@@ -24,14 +24,15 @@ constexpr AttrName kAttributes[] = {
     {"facade_width", Attribute::FacadeWidth}, {"facade_height", Attribute::FacadeHeight},
     {"storey", Attribute::Storey},         {"levels", Attribute::Levels},
     {"floor", Attribute::Floor},           {"index", Attribute::Index},
-    {"count", Attribute::Count},           {"class", Attribute::Class},
-    {"shop", Attribute::Shop},             {"material", Attribute::Material},
-    {"entrance", Attribute::Entrance},     {"entrance_main", Attribute::EntranceMain},
+    {"count", Attribute::Count},           {"entrance", Attribute::Entrance},
+    {"entrance_main", Attribute::EntranceMain},
 };
 
 std::optional<Attribute> attributeFromName(std::string_view n) {
   for (const auto& a : kAttributes)
     if (a.name == n) return a.attr;
+  for (uint32_t i = 0; i < kWallAttributeCount; ++i)
+    if (kWallAttributes[i].name == n) return static_cast<Attribute>(kFirstWallAttribute + i);
   return std::nullopt;
 }
 
@@ -334,29 +335,19 @@ class GrammarLowering {
 
   ExprId enumConstant(const ast::Expr& e, Attribute domain) {
     ExprNode c;
-    if (domain == Attribute::Class) {
-      if (auto bc = buildingClassFromName(e.text)) c.constant = static_cast<float>(*bc);
-      else m_sink.error(e.loc, "unknown building class '" + e.text + "'");
-    } else if (domain == Attribute::Shop) {
-      const uint32_t k = shopKindFromName(e.text);
-      if (k == 0xFFFFFFFFu) m_sink.error(e.loc, "unknown shop kind '" + e.text + "'");
-      else c.constant = static_cast<float>(k);
-    } else {
-      bool found = false;
-      for (uint32_t m = 0; m < kWallMaterialCount; ++m)
-        if (wallMaterialName(static_cast<WallMaterial>(m)) == e.text) {
-          c.constant = static_cast<float>(m);
-          found = true;
-        }
-      if (!found) m_sink.error(e.loc, "unknown wall material '" + e.text + "'");
-    }
+    const WallAttributeInfo& info = kWallAttributes[static_cast<uint32_t>(wallAttributeIndex(domain))];
+    if (const auto value = info.value_of_name(e.text)) c.constant = static_cast<float>(*value);
+    else m_sink.error(e.loc, "unknown " + std::string(info.what) + " '" + e.text + "'");
     return addExpr(c);
   }
 
+  // A wall attribute whose values have names (the table's value-of-name column).
   static std::optional<Attribute> enumDomain(const ast::Expr& e) {
     if (e.kind != ast::Expr::Kind::Name) return std::nullopt;
     auto a = attributeFromName(e.text);
-    if (a && (*a == Attribute::Class || *a == Attribute::Shop || *a == Attribute::Material)) return a;
+    if (!a) return std::nullopt;
+    const int index = wallAttributeIndex(*a);
+    if (index >= 0 && kWallAttributes[static_cast<uint32_t>(index)].value_of_name) return a;
     return std::nullopt;
   }
 

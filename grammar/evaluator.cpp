@@ -31,6 +31,8 @@ bool hasEntrance(const FacadeAttributes& f, float x0, float x1) {
 }
 
 float attribute(Attribute a, const FacadeAttributes& f, const EvalCell& c) {
+  if (const int wall = wallAttributeIndex(a); wall >= 0)
+    return static_cast<float>(wallAttributeValue(f, static_cast<uint32_t>(wall)));
   switch (a) {
     case Attribute::Width: return c.size.x;
     case Attribute::Height: return c.size.y;
@@ -41,11 +43,9 @@ float attribute(Attribute a, const FacadeAttributes& f, const EvalCell& c) {
     case Attribute::Floor: return floorIndex(f, c.min.y + c.size.y * 0.5f);
     case Attribute::Index: return c.index;
     case Attribute::Count: return c.count;
-    case Attribute::Class: return static_cast<float>(static_cast<uint32_t>(f.building_class));
-    case Attribute::Shop: return static_cast<float>(f.shop_kind);
-    case Attribute::Material: return static_cast<float>(static_cast<uint32_t>(f.material));
     case Attribute::Entrance: return b2f(hasEntrance(f, c.min.x, c.min.x + c.size.x));
     case Attribute::EntranceMain: return c.entrance_main;
+    default: break;
   }
   return 0.0f;
 }

@@ -7,6 +7,8 @@
 #include <optional>
 #include <string_view>
 
+#include "grammar/wall_attribute_table.hpp"
+
 namespace polis::grammar {
 
 // Building classes a grammar can be chosen for (`grammar X for residential, ...`) and test in
@@ -39,17 +41,44 @@ WallMaterial wallMaterialFromOsm(std::string_view value);
 
 inline constexpr uint32_t kMaxEntrancesPerFacade = 4;
 
+// Names of values for grammar conditions (the table's value-of-name column).
+std::optional<uint32_t> buildingClassValue(std::string_view name);
+std::optional<uint32_t> shopKindValue(std::string_view name);
+std::optional<uint32_t> wallMaterialValue(std::string_view name);
+
+#define POLIS_WALL_ATTRIBUTE_MEMBER(E, member, type, init, ...) type member = init;
+
 struct FacadeAttributes {
   float width_m = 0;   // along the wall
   float height_m = 0;  // wall base to eaves
   float levels = 1;    // storeys on this wall, >= 1 (fractional values are allowed)
   uint32_t seed = 0;   // stable per building (from the OSM type and id)
-  BuildingClass building_class = BuildingClass::Other;
-  uint32_t shop_kind = 0;  // 0: no shop; else an id from grammar/shop_kinds.hpp
-  WallMaterial material = WallMaterial::Unknown;
+  // The table's attributes (wall_attribute_table.hpp): building_class, shop_kind (0: no shop;
+  // else an id from grammar/shop_kinds.hpp), material, ...
+  POLIS_WALL_ATTRIBUTES(POLIS_WALL_ATTRIBUTE_MEMBER)
   uint32_t entrance_count = 0;  // <= kMaxEntrancesPerFacade, sorted by u
   std::array<float, kMaxEntrancesPerFacade> entrance_u{};  // metres along the wall, door centres
   uint32_t entrance_main_mask = 0;  // bit i: entrance i is entrance=main
 };
+
+// The table's attributes by index, in table order.
+#define POLIS_WALL_ATTRIBUTE_ONE(...) +1
+inline constexpr uint32_t kWallAttributeCount = 0 POLIS_WALL_ATTRIBUTES(POLIS_WALL_ATTRIBUTE_ONE);
+
+struct WallAttributeInfo {
+  std::string_view name;    // in grammars
+  std::string_view member;  // FacadeAttributes and the shaders' FacadeQuery field
+  uint32_t component;       // of FacadeInstance::ids
+  uint32_t shift, bits;
+  uint32_t values;          // valid values are 0 .. values - 1
+  std::optional<uint32_t> (*value_of_name)(std::string_view);  // nullptr: numbers only
+  std::string_view what;    // "building class": what an unknown value name is not
+};
+extern const std::array<WallAttributeInfo, kWallAttributeCount> kWallAttributes;
+
+uint32_t wallAttributeValue(const FacadeAttributes& attributes, uint32_t index);
+void setWallAttributeValue(FacadeAttributes& attributes, uint32_t index, uint32_t value);
+// Whether `value` is one the attribute can hold.
+bool wallAttributeValueValid(uint32_t index, uint32_t value);
 
 }  // namespace polis::grammar

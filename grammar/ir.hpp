@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "grammar/compile_diagnostics.hpp"
+#include "grammar/facade_attributes.hpp"
 
 namespace polis::grammar {
 
@@ -31,11 +32,22 @@ enum class Attribute : uint32_t {
   Levels,
   Floor,                      // storey index of the cell centre, 0-based
   Index, Count,               // cell position within its enclosing split/repeat/entrances
-  Class, Shop, Material,      // BuildingClass id, shop kind id, WallMaterial id
   Entrance,                   // 1 when an entrance u lies in [cell x, cell x + width)
   EntranceMain,               // 1 inside an entrances() door segment of an entrance=main
+  // The wall attributes of grammar/wall_attribute_table.hpp, in table order (Class, Shop,
+  // Material, ...): kFirstWallAttribute + the table index.
+#define POLIS_WALL_ATTRIBUTE_ENUMERATOR(E, ...) E,
+  POLIS_WALL_ATTRIBUTES(POLIS_WALL_ATTRIBUTE_ENUMERATOR)
+#undef POLIS_WALL_ATTRIBUTE_ENUMERATOR
 };
-inline constexpr uint32_t kAttributeCount = 14;
+inline constexpr uint32_t kFirstWallAttribute = static_cast<uint32_t>(Attribute::EntranceMain) + 1;
+inline constexpr uint32_t kAttributeCount = kFirstWallAttribute + kWallAttributeCount;
+
+// The table index of a wall attribute; -1 for the others.
+inline int wallAttributeIndex(Attribute a) {
+  const auto i = static_cast<uint32_t>(a);
+  return i >= kFirstWallAttribute && i < kAttributeCount ? int(i - kFirstWallAttribute) : -1;
+}
 
 enum class ExprOp : uint32_t {
   Constant, Attr,

@@ -71,6 +71,9 @@ struct BuildingRecord {
   std::optional<glm::vec3> roof_colour;      // linear RGB in [0,1]
   std::string building_material;
   std::string roof_material;
+  // heritage=* or historic=* other than "no": a listed or historic building (grammars read it
+  // as `heritage`).
+  bool heritage = false;
 
   // Facade hints (importers/osm_facade_tags.hpp). A part without its own use hints takes those
   // of the outline it replaces, and that outline's building=* value as `outline_type`.

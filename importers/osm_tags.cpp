@@ -186,6 +186,8 @@ void applyBuildingTags(const osmium::TagList& tags, BuildingRecord& record,
   if (const char* m = reader.value("building:material"))
     record.building_material = normalisedWord(m);
   if (const char* m = reader.value("roof:material")) record.roof_material = normalisedWord(m);
+  for (const char* key : {"heritage", "historic"})
+    if (const char* v = reader.value(key); v && normalisedWord(v) != "no") record.heritage = true;
 }
 
 }  // namespace polis

@@ -35,11 +35,16 @@ gpu::FacadeInstance facadeInstance(const FacadeFrame& frame) {
   // The grammar's storeys (attributes.levels), so GPU and CPU evaluators lay out the same floors.
   g.colour = glm::vec4(frame.wall_colour, std::max(a.levels, 1.0f));
   const uint32_t entrances = std::min(a.entrance_count, grammar::kMaxEntrancesPerFacade);
-  g.ids = glm::uvec4(frame.grammar, a.seed,
-                     static_cast<uint32_t>(a.building_class) |
-                         (static_cast<uint32_t>(a.material) << 8) | (a.shop_kind << 16),
+  g.ids = glm::uvec4(frame.grammar, a.seed, 0u,
                      entrances | ((a.entrance_main_mask & 0xFu) << 4) |
                          (frame.building << gpu::kFacadeBuildingShift));
+  // The table's attributes where it puts them; a value beyond its bits is cut to them (the
+  // table's static_asserts keep every valid value within).
+  for (uint32_t i = 0; i < grammar::kWallAttributeCount; ++i) {
+    const grammar::WallAttributeInfo& info = grammar::kWallAttributes[i];
+    const uint32_t mask = info.bits >= 32 ? 0xFFFFFFFFu : (1u << info.bits) - 1u;
+    g.ids[static_cast<int>(info.component)] |= (grammar::wallAttributeValue(a, i) & mask) << info.shift;
+  }
   g.entrances = glm::vec4(-1.0f);
   for (uint32_t i = 0; i < entrances; ++i) g.entrances[static_cast<int>(i)] = a.entrance_u[i];
   return g;

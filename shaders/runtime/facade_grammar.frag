@@ -35,9 +35,7 @@ FacadeQuery facadeQuery(vec2 uv) {
   q.size = io_size;
   q.levels = io_colour.w;
   q.seed = io_ids.y;
-  q.building_class = io_ids.z & 0xFFu;
-  q.material = (io_ids.z >> 8) & 0xFFu;
-  q.shop = io_ids.z >> 16;
+  fgUnpackWallAttributes(q, io_ids);  // the table's attributes (wall_attribute_table.hpp)
   q.entrance_count = io_ids.w & 0xFu;
   q.entrance_u = io_entrances;
   q.entrance_main_mask = (io_ids.w >> 4) & 0xFu;
@@ -56,7 +54,7 @@ void main() {
                     dot(frame.sun_direction.xyz, n));
 
   // Frames naming no grammar (0) get the one the library picks for their building class.
-  uint grammar = io_ids.x == 0u ? kGrammarForClass[min(io_ids.z & 0xFFu, 9u)] : io_ids.x - 1u;
+  uint grammar = io_ids.x == 0u ? kGrammarForClass[min(fgWall_building_class(io_ids), 9u)] : io_ids.x - 1u;
   if (kSpecializedGrammar != 0xFFFFFFFFu) grammar = kSpecializedGrammar;
   FacadeQuery q = facadeQuery(io_facade_uv);
   FacadeHit hit = evalFacade(grammar, q);

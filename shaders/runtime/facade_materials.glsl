@@ -138,7 +138,7 @@ vec3 skyRadiance(vec3 direction) {
 // The light code of the window `terminal` shows in this cell (0 when not a window or dark).
 uint cellLight(uint terminal, uint cell_key) {
   if (kTerminalMaterial[terminal] != kMaterialGlass) return 0u;
-  bool shop_front = (io_ids.z >> 16) != 0u && (kTerminalFlags[terminal] & kTerminalFlagLit) == 0u;
+  bool shop_front = fgWall_shop_kind(io_ids) != 0u && (kTerminalFlags[terminal] & kTerminalFlagLit) == 0u;
   if ((kTerminalFlags[terminal] & kTerminalFlagLit) == 0u && !shop_front) return 0u;
   uint h = cell_key * 2654435761u ^ io_ids.y * 2246822519u ^ floatBitsToUint(io_start.x);
   h = (h ^ (h >> 15)) * 2246822519u;
@@ -150,7 +150,7 @@ vec3 terminalColour(uint terminal) {
   uint flags = kTerminalFlags[terminal];
   if ((flags & kTerminalFlagColourWall) != 0u) return io_colour.rgb;
   if ((flags & kTerminalFlagColourShop) != 0u) {
-    uint shop = min(io_ids.z >> 16, kShopKindCount - 1u);
+    uint shop = min(fgWall_shop_kind(io_ids), kShopKindCount - 1u);
     return kShopSignColour[shop];
   }
   return kTerminalColour[terminal];
@@ -174,7 +174,7 @@ vec3 signAlbedo(vec3 colour, vec2 local, vec2 size) {
 LitSurface facadeTerminalSurface(FacadeHit hit, SurfacePoint s, vec3 world_normal,
                                  vec3 world_position, vec3 to_eye) {
   uint terminal = min(hit.terminal, kFacadeTerminalCount - 1u);
-  uint building_material = (io_ids.z >> 8) & 0xFFu;
+  uint building_material = fgWall_material(io_ids);
   uint material = wallMaterial(s.reveal ? kMaterialWall : kTerminalMaterial[terminal], building_material);
   vec3 colour = s.reveal ? io_colour.rgb : terminalColour(terminal);
   LitSurface lit = litSurface(vec3(0.0), world_normal, world_position);

@@ -35,9 +35,7 @@ FacadeQuery facadeQuery(vec2 uv) {
   q.size = io_size;
   q.levels = io_colour.w;
   q.seed = io_ids.y;
-  q.building_class = io_ids.z & 0xFFu;
-  q.material = (io_ids.z >> 8) & 0xFFu;
-  q.shop = io_ids.z >> 16;
+  fgUnpackWallAttributes(q, io_ids);  // the table's attributes (wall_attribute_table.hpp)
   q.entrance_count = io_ids.w & 0xFu;
   q.entrance_u = io_entrances;
   q.entrance_main_mask = (io_ids.w >> 4) & 0xFu;
@@ -70,7 +68,7 @@ void main() {
   vec2 across = d.xy * s_end;
   vec2 steps = abs(across) / kProxySampleSpacingM;
   int samples = int(clamp(ceil(max(steps.x, steps.y)), 0.0, float(kProxyMaxSamples)));
-  uint grammar = io_ids.x == 0u ? kGrammarForClass[min(io_ids.z & 0xFFu, 9u)] : io_ids.x - 1u;
+  uint grammar = io_ids.x == 0u ? kGrammarForClass[min(fgWall_building_class(io_ids), 9u)] : io_ids.x - 1u;
   uint last_cell = 0xFFFFFFFFu;
   for (int i = 0; i < samples; ++i) {
     vec3 q = p + d * (s_end * (float(i) + 0.5) / float(samples));

@@ -60,7 +60,7 @@ void withBakedDetail(inout LitSurface lit, FacadeHit hit, vec2 uv, vec3 wall_nor
 // The shop kind's pictogram (white, city/shop_icon_atlas) in a square at the sign's left end;
 // 0 where there is none. `local`: the sign cell's own coordinates, `size` its metres.
 float signIcon(vec2 local, vec2 size) {
-  uint shop = min(io_ids.z >> 16, kShopKindCount - 1u);
+  uint shop = min(fgWall_shop_kind(io_ids), kShopKindCount - 1u);
   if (shop == 0u) return 0.0;
   float side = size.y;
   float u = (local.x * size.x - kSignIconPadM) / side;

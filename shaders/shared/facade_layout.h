@@ -14,7 +14,8 @@ POLIS_CONSTANT(uint, kFacadeColourLocation, 2)     // vec4
 POLIS_CONSTANT(uint, kFacadeIdsLocation, 3)        // uvec4
 POLIS_CONSTANT(uint, kFacadeEntrancesLocation, 4)  // vec4
 
-// ids.z packing: building class | wall material << 8 | shop kind << 16.
+// ids.z packing: the wall attributes of grammar/wall_attribute_table.hpp (building class bits
+// 0-7, wall material 8-15, shop kind 16-23, the rest free for attributes added there).
 // ids.w packing: entrance count | entrance=main mask << 4 | building index << 8.
 POLIS_CONSTANT(uint, kFacadeBuildingShift, 8)
 

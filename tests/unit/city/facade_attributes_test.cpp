@@ -3,10 +3,18 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "city/city_builder.hpp"
+#include "grammar/compile_diagnostics.hpp"
+#include "grammar/evaluator.hpp"
+#include "grammar/library.hpp"
 #include "grammar/shop_kinds.hpp"
+#include "importers/osm_import.hpp"
 
 namespace polis {
 namespace {
@@ -239,6 +247,43 @@ TEST(FacadeShops, NoShopNoFront) {
     EXPECT_EQ(f.attributes.shop_kind, 0u);
     EXPECT_EQ(f.attributes.entrance_count, 0u);
     EXPECT_EQ(f.attributes.building_class, BuildingClass::Other);
+  }
+}
+
+// heritage=* / historic=* as grammars see it: read from OSM, set on every wall, packed and
+// tested by name (`heritage == 1`) like any attribute of the table.
+TEST(FacadeHeritage, TaggedBuildingsAreHeritageForGrammars) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("polis_heritage_" + std::to_string(::getpid()) + ".osm");
+  std::ofstream(path) << R"(<osm version="0.6">
+  <node id="1" lat="50.0000" lon="6.0000"/><node id="2" lat="50.0000" lon="6.0003"/>
+  <node id="3" lat="50.0002" lon="6.0003"/><node id="4" lat="50.0002" lon="6.0000"/>
+  <node id="5" lat="50.0010" lon="6.0000"/><node id="6" lat="50.0010" lon="6.0003"/>
+  <node id="7" lat="50.0012" lon="6.0003"/><node id="8" lat="50.0012" lon="6.0000"/>
+  <way id="10"><nd ref="1"/><nd ref="2"/><nd ref="3"/><nd ref="4"/><nd ref="1"/>
+    <tag k="building" v="yes"/><tag k="heritage" v="4"/></way>
+  <way id="11"><nd ref="5"/><nd ref="6"/><nd ref="7"/><nd ref="8"/><nd ref="5"/>
+    <tag k="building" v="yes"/><tag k="historic" v="no"/></way>
+</osm>
+)";
+  Diagnostics diagnostics;
+  const OsmImportResult import = importOsm(path, {}, diagnostics);
+  std::filesystem::remove(path);
+  ASSERT_EQ(import.buildings.size(), 2u);
+
+  const auto library = grammar::compileSources({{"h.fgr", R"(grammar h {
+  F -> if (heritage == 1) Ornate else Plain
+  terminal Ornate { material stone; } terminal Plain { material plaster; }
+})"}});
+  ASSERT_TRUE(library.ok) << grammar::formatDiagnostics(library.diagnostics);
+  for (const BuildingRecord& record : import.buildings) {
+    const bool listed = record.osm_id == 10;
+    EXPECT_EQ(record.heritage, listed);
+    const CityMesh mesh = build(record);
+    ASSERT_FALSE(mesh.facades.empty());
+    for (const FacadeFrame& wall : mesh.facades) EXPECT_EQ(wall.attributes.heritage, listed ? 1u : 0u);
+    const grammar::EvalResult hit = grammar::evaluate(library.library, 0, mesh.facades[0].attributes, 1, 1);
+    EXPECT_EQ(library.library.terminals[hit.terminal].name, listed ? "Ornate" : "Plain");
   }
 }
 

@@ -25,8 +25,12 @@ CityMesh sampleMesh(float shift) {
   f.width_m = 8.5, f.height_m = 11.875, f.base_m = 0.5, f.building = 1, f.levels = 3.5f;
   f.wall_colour = {0.7f, 0.6f, 0.5f};
   f.grammar = 3;
-  f.attributes = {8.5f, 11.875f, 3.5f, 0xDEADBEEFu, grammar::BuildingClass::Retail, 7,
-                  grammar::WallMaterial::Brick, 2, {1.5f, 6.0f, 0, 0}, 2u};
+  grammar::FacadeAttributes& a = f.attributes;
+  a.width_m = 8.5f, a.height_m = 11.875f, a.levels = 3.5f, a.seed = 0xDEADBEEFu;
+  a.entrance_count = 2, a.entrance_u = {1.5f, 6.0f, 0, 0}, a.entrance_main_mask = 2u;
+  // Every wall attribute of the table at its largest value: the round trip covers new ones.
+  for (uint32_t i = 0; i < grammar::kWallAttributeCount; ++i)
+    grammar::setWallAttributeValue(a, i, grammar::kWallAttributes[i].values - 1);
   m.facades.push_back(f);
   m.bounds_min = {shift, 0, -1};
   m.bounds_max = {shift + 4, 10, 12};

@@ -25,7 +25,7 @@ layout(push_constant) uniform Push { vec2 size; float levels; uint seed; uint gr
 void main() {
   FacadeQuery q;
   q.uv = v_uv * pc.size; q.size = pc.size; q.levels = pc.levels; q.seed = pc.seed;
-  q.building_class = 0u; q.shop = pc.shop; q.material = 0u; q.entrance_count = 2u;
+  q.building_class = 0u; q.shop_kind = pc.shop; q.material = 0u; q.entrance_count = 2u;
   q.entrance_u = vec4(1.0, 5.0, 0.0, 0.0); q.entrance_main_mask = 1u;
   FacadeHit h = evalFacade(pc.grammar, q);
   vec3 c = kTerminalColour[h.terminal];

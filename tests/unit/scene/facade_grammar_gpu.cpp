@@ -37,7 +37,7 @@ void main() {
   q.uv = vec2(uintBitsToFloat(src.words[b]), uintBitsToFloat(src.words[b + 1u]));
   q.size = vec2(uintBitsToFloat(src.words[b + 2u]), uintBitsToFloat(src.words[b + 3u]));
   q.levels = uintBitsToFloat(src.words[b + 4u]);
-  q.seed = src.words[b + 5u]; q.building_class = src.words[b + 6u]; q.shop = src.words[b + 7u];
+  q.seed = src.words[b + 5u]; q.building_class = src.words[b + 6u]; q.shop_kind = src.words[b + 7u];
   q.material = src.words[b + 8u]; q.entrance_count = src.words[b + 9u];
   q.entrance_u = vec4(uintBitsToFloat(src.words[b + 10u]), uintBitsToFloat(src.words[b + 11u]),
                       uintBitsToFloat(src.words[b + 12u]), uintBitsToFloat(src.words[b + 13u]));

@@ -2,7 +2,17 @@
 #ifndef POLIS_FACADE_GRAMMARS
 #define POLIS_FACADE_GRAMMARS
 
-struct FacadeQuery { vec2 uv; vec2 size; float levels; uint seed; uint building_class; uint shop; uint material; uint entrance_count; vec4 entrance_u; uint entrance_main_mask; };
+struct FacadeQuery { vec2 uv; vec2 size; float levels; uint seed; uint building_class; uint shop_kind; uint material; uint heritage; uint entrance_count; vec4 entrance_u; uint entrance_main_mask; };
+uint fgWall_building_class(uvec4 ids) { return (ids.z >> 0u) & 255u; }
+uint fgWall_shop_kind(uvec4 ids) { return (ids.z >> 16u) & 255u; }
+uint fgWall_material(uvec4 ids) { return (ids.z >> 8u) & 255u; }
+uint fgWall_heritage(uvec4 ids) { return (ids.z >> 24u) & 1u; }
+void fgUnpackWallAttributes(inout FacadeQuery q, uvec4 ids) {
+  q.building_class = fgWall_building_class(ids);
+  q.shop_kind = fgWall_shop_kind(ids);
+  q.material = fgWall_material(ids);
+  q.heritage = fgWall_heritage(ids);
+}
 struct FacadeHit { uint terminal; vec2 cell_min; vec2 cell_size; uint cell_key; float depth; vec2 local; };
 
 const uint kTerminalFlagLit = 1u;
