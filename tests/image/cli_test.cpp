@@ -123,6 +123,11 @@ TEST(Cli, MalformedCameraAndSizeExit2) {
   EXPECT_EQ(polis("render --scene " + scene("block") + " --camera 1,2,3 --out " + actual("x.png")).exit_code, 2);
   EXPECT_EQ(polis("render --scene " + scene("block") + " --size 12xfoo --out " + actual("x.png")).exit_code, 2);
   EXPECT_EQ(polis("render --scene " + scene("block") + " --view nowhere --out " + actual("x.png")).exit_code, 2);
+  // Ranges alone let NaN through: floating options are checked for a finite value first.
+  PolisRun hour = polis("render --scene " + scene("block") + " --hour nan --out " + actual("x.png"));
+  EXPECT_EQ(hour.exit_code, 2) << hour.output;
+  EXPECT_NE(hour.output.find("--hour: is not a finite number: nan"), std::string::npos) << hour.output;
+  EXPECT_EQ(polis("render --scene " + scene("block") + " --tile-size inf --out " + actual("x.png")).exit_code, 2);
 }
 
 TEST(Cli, BadCameraAndViewStopBeforeTheImport) {
