@@ -233,30 +233,27 @@ void FramePipeline::setModule(const ModuleRegistration& registration,
   if (it == modules_.end()) {
     if (!module) return;
     // After every module of a lower or equal draw order: equal orders keep their arrival.
-    auto at = std::find_if(modules_.begin(), modules_.end(), [&](const auto& m) {
-      return drawOrderOf(*m) > registration.draw_order;
-    });
-    orders_[std::string(registration.name)] = registration.draw_order;
-    modules_.insert(at, std::move(module));
+    const auto at = std::upper_bound(draw_orders_.begin(), draw_orders_.end(),
+                                     registration.draw_order) - draw_orders_.begin();
+    draw_orders_.insert(draw_orders_.begin() + at, registration.draw_order);
+    modules_.insert(modules_.begin() + at, std::move(module));
     return;
   }
   // The old module's buffers may still be the destination of staged copies.
   waitStaging(staging_, flushStaging(staging_));
-  if (module)
+  if (module) {
     *it = std::move(module);
-  else
+  } else {
+    draw_orders_.erase(draw_orders_.begin() + (it - modules_.begin()));
     modules_.erase(it);
-}
-
-int FramePipeline::drawOrderOf(const RenderModule& module) const {
-  const auto found = orders_.find(module.name());
-  return found != orders_.end() ? found->second : engineModule(module.name()).draw_order;
+  }
 }
 
 void FramePipeline::clearModules() {
   // The modules' buffers may still be the destination of staged copies.
   waitStaging(staging_, flushStaging(staging_));
   modules_.clear();
+  draw_orders_.clear();
 }
 
 void FramePipeline::ensureTargets(VkExtent2D extent) {

@@ -4,9 +4,7 @@
 // so one set of per-frame resources suffices and modules may be replaced between frames.
 #include <vulkan/vulkan.h>
 
-#include <map>
 #include <memory>
-#include <string>
 #include <string_view>
 #include <vector>
 
@@ -80,10 +78,8 @@ class FramePipeline {
   VkPipeline fill_reference_pipeline_ = VK_NULL_HANDLE;
   bool fill_reference_frame_ = false;
 
-  int drawOrderOf(const RenderModule& module) const;
-
   std::vector<std::unique_ptr<RenderModule>> modules_;  // sorted by draw order
-  std::map<std::string, int, std::less<>> orders_;      // by name, as registered
+  std::vector<int> draw_orders_;                        // modules_[i]'s, ascending
   std::unique_ptr<LightClusters> lights_;
   std::unique_ptr<ShadowMaps> shadows_;
 };

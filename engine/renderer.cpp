@@ -214,9 +214,8 @@ class VulkanRenderer final : public Renderer {
       city_max_ = glm::max(city_max_, v.position);
     }
     for (const gpu::FacadeInstance& wall : buildings.walls.walls) {
-      const glm::vec3 start_base(wall.start), end_top(wall.end.x, wall.end.y, wall.start.w);
-      city_min_ = glm::min(city_min_, glm::min(start_base, end_top));
-      city_max_ = glm::max(city_max_, glm::max(start_base, end_top));
+      city_min_ = glm::min(city_min_, glm::min(wallStartBase(wall), wallEndTop(wall)));
+      city_max_ = glm::max(city_max_, glm::max(wallStartBase(wall), wallEndTop(wall)));
     }
     ground_stale_ = true;
   }

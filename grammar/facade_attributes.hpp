@@ -71,6 +71,8 @@ struct WallAttributeInfo {
   uint32_t component;       // of FacadeInstance::ids
   uint32_t shift, bits;
   uint32_t values;          // valid values are 0 .. values - 1
+  // The field's bits, below the shift.
+  constexpr uint32_t mask() const { return bits >= 32 ? 0xFFFFFFFFu : (1u << bits) - 1u; }
   std::optional<uint32_t> (*value_of_name)(std::string_view);  // nullptr: numbers only
   std::string_view what;    // "building class": what an unknown value name is not
 };

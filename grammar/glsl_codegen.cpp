@@ -24,10 +24,9 @@ std::string wallAttributeGlsl() {
   for (const WallAttributeInfo& a : kWallAttributes) {
     const std::string member(a.member);
     const std::string component(1, "xyzw"[a.component]);
-    const uint64_t mask = (uint64_t(1) << a.bits) - 1;
     fields += "uint " + member + "; ";
     accessors += "uint fgWall_" + member + "(uvec4 ids) { return (ids." + component + " >> " +
-                 std::to_string(a.shift) + "u) & " + std::to_string(mask) + "u; }\n";
+                 std::to_string(a.shift) + "u) & " + std::to_string(a.mask()) + "u; }\n";
     unpack += "  q." + member + " = fgWall_" + member + "(ids);\n";
   }
   return "struct FacadeQuery { vec2 uv; vec2 size; float levels; uint seed; " + fields +

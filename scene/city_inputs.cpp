@@ -38,12 +38,12 @@ gpu::FacadeInstance facadeInstance(const FacadeFrame& frame) {
   g.ids = glm::uvec4(frame.grammar, a.seed, 0u,
                      entrances | ((a.entrance_main_mask & 0xFu) << 4) |
                          (frame.building << gpu::kFacadeBuildingShift));
-  // The table's attributes where it puts them; a value beyond its bits is cut to them (the
-  // table's static_asserts keep every valid value within).
+  // The table's attributes where it puts them (its static_asserts keep every valid value
+  // within its bits).
   for (uint32_t i = 0; i < grammar::kWallAttributeCount; ++i) {
     const grammar::WallAttributeInfo& info = grammar::kWallAttributes[i];
-    const uint32_t mask = info.bits >= 32 ? 0xFFFFFFFFu : (1u << info.bits) - 1u;
-    g.ids[static_cast<int>(info.component)] |= (grammar::wallAttributeValue(a, i) & mask) << info.shift;
+    g.ids[static_cast<int>(info.component)] |= (grammar::wallAttributeValue(a, i) & info.mask())
+                                               << info.shift;
   }
   g.entrances = glm::vec4(-1.0f);
   for (uint32_t i = 0; i < entrances; ++i) g.entrances[static_cast<int>(i)] = a.entrance_u[i];

@@ -98,6 +98,15 @@ Scene loadScene(const fs::path& file) {
   return scene;
 }
 
+const GeoCamera& findView(const Scene& scene, const std::string& name) {
+  const auto it = scene.views.find(name);
+  if (it != scene.views.end()) return it->second;
+  std::string known;
+  for (const auto& [n, v] : scene.views) known += " " + n;
+  throw SceneError("scene '" + scene.name + "' has no view '" + name +
+                   "'; views:" + (known.empty() ? " (none)" : known));
+}
+
 GeoCamera parseCameraSpec(const std::string& spec) {
   std::vector<double> v;
   std::stringstream ss(spec);

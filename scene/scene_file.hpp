@@ -40,6 +40,9 @@ struct Scene {
 // Throws SceneError with "file:line:col: message" for malformed files.
 Scene loadScene(const std::filesystem::path& file);
 
+// The view called `name`; throws SceneError naming the scene's views when it has none of that name.
+const GeoCamera& findView(const Scene& scene, const std::string& name);
+
 // "LAT,LON,ALT_M,HEADING_DEG,PITCH_DEG,FOV_DEG"; throws SceneError when malformed.
 GeoCamera parseCameraSpec(const std::string& spec);
 

@@ -38,12 +38,7 @@ std::unique_ptr<Session> openSession(const SourceArgs& args, int& exit_code,
     // What the command will ask for after the import, checked before it (an import takes
     // seconds): the camera's values and the view's name.
     if (!args.camera.empty()) parseCameraSpec(args.camera);
-    if (args.camera.empty() && !args.view.empty() && !session->scene.views.count(args.view)) {
-      std::string known;
-      for (const auto& [n, v] : session->scene.views) known += " " + n;
-      throw SceneError("scene '" + session->scene.name + "' has no view '" + args.view +
-                       "'; views:" + (known.empty() ? " (none)" : known));
-    }
+    if (args.camera.empty() && !args.view.empty()) findView(session->scene, args.view);
   } catch (const SceneError& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     exit_code = kExitUnusable;
@@ -152,16 +147,14 @@ std::optional<Camera> resolveCamera(const SourceArgs& args, const Session& sessi
   }
   const std::string wanted = args.view.empty() ? session.scene.default_view : args.view;
   if (!wanted.empty()) {
-    auto it = session.scene.views.find(wanted);
-    if (it == session.scene.views.end()) {
-      std::string known;
-      for (const auto& [n, v] : session.scene.views) known += " " + n;
-      std::fprintf(stderr, "error: scene '%s' has no view '%s'; views:%s\n",
-                   session.scene.name.c_str(), wanted.c_str(), known.empty() ? " (none)" : known.c_str());
+    try {
+      const GeoCamera& view = findView(session.scene, wanted);
+      name(wanted);
+      return toLocalCamera(view, *session.frame, session.city.terrain.get());
+    } catch (const SceneError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
       return std::nullopt;
     }
-    name(wanted);
-    return toLocalCamera(it->second, *session.frame, session.city.terrain.get());
   }
   name("overview");
   return overviewCamera(session.city.mesh, session.city.terrain.get());

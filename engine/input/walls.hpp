@@ -6,9 +6,17 @@
 #include <cstdint>
 #include <span>
 
+#include <glm/vec3.hpp>
+
 #include "shaders/shared/facade_layout.h"
 
 namespace polis {
+
+// The wall quad's corners as facade.vert draws them: its start at the base, its end at the eaves.
+inline glm::vec3 wallStartBase(const gpu::FacadeInstance& wall) { return glm::vec3(wall.start); }
+inline glm::vec3 wallEndTop(const gpu::FacadeInstance& wall) {
+  return {wall.end.x, wall.end.y, wall.start.w};
+}
 
 struct WallsInput {
   std::span<const gpu::FacadeInstance> walls;

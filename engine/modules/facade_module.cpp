@@ -227,8 +227,7 @@ class FacadeModuleImpl final : public FacadeModule {
       const uint32_t bin = binOf(i);
       ++piece.bin_first[bin + 1];
       instances.push_back(wall);
-      // The quad's corners: the start at its base, the end at the eaves.
-      const glm::vec3 start_base(wall.start), end_top(wall.end.x, wall.end.y, wall.start.w);
+      const glm::vec3 start_base = wallStartBase(wall), end_top = wallEndTop(wall);
       const glm::vec3 lo = glm::min(start_base, end_top) - glm::vec3(kBoundsMarginM);
       const glm::vec3 hi = glm::max(start_base, end_top) + glm::vec3(kBoundsMarginM);
       bounds.push_back({glm::vec4(lo, static_cast<float>(bin)), glm::vec4(hi, 0)});
