@@ -19,6 +19,7 @@ add_library(polis_engine STATIC
   camera.cpp
   render_targets.cpp
   barriers.cpp
+  frame_graph.cpp
   frame_pipeline.cpp
   cluster_math.cpp
   shadow_cascades.cpp

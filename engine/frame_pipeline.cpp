@@ -6,7 +6,6 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
-#include "engine/barriers.hpp"
 #include "engine/camera.hpp"
 #include "engine/cluster_math.hpp"
 #include "engine/device.hpp"
@@ -165,6 +164,15 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   VK_CHECK(vkCreateFence(vk, &fence, nullptr, &fence_));
 
   timestamps_ = createTimestampQueries(device, kMaxTimedPasses);
+  color_id_ = graph_.resource("targets.color");
+  depth_id_ = graph_.resource("targets.depth");
+  targets_readback_id_ = graph_.resource("targets.readback");
+  shadow_map_id_ = graph_.resource("shadow.map");
+  light_lists_id_ = graph_.resource("lights.lists");
+  lights_readback_id_ = graph_.resource("lights.readback");
+  cull_draws_id_ = graph_.resource("cull.draws");
+  counters_id_ = graph_.resource("frame.counters");
+  counters_readback_id_ = graph_.resource("frame.counters_readback");
   statistics_ = createStatisticsQueries(vk, 2);
 
   GraphicsPipelineDesc anchor;
@@ -261,6 +269,8 @@ void FramePipeline::ensureTargets(VkExtent2D extent) {
   destroyRenderTargets(allocator_, targets_);  // no frame in flight between render() calls
   const MemoryKindScope kind(allocator_, MemoryKind::Targets);
   targets_ = createRenderTargets(allocator_, extent);
+  graph_.bindImage(color_id_, targets_.color.image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT), true);
+  graph_.bindImage(depth_id_, targets_.depth.image, wholeImage(VK_IMAGE_ASPECT_DEPTH_BIT), true);
 }
 
 void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bool clear_depth) {
@@ -315,6 +325,14 @@ void FramePipeline::recordPass(VkCommandBuffer command_buffer, PassKind kind, bo
   vkCmdEndRendering(command_buffer);
 }
 
+std::vector<ResourceUse> FramePipeline::moduleUses(uint32_t pass, const FrameContext& frame,
+                                                   std::vector<ResourceUse> uses) {
+  FrameUses out(graph_, uses);
+  for (const auto& module : modules_)
+    if ((module->passes() & pass) || pass == kPassPrepare) module->declareUses(pass, frame, out);
+  return uses;
+}
+
 void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& camera,
                                 const FrameOptions& options, const gpu::FrameUniforms& uniforms) {
   resetTimestamps(command_buffer, timestamps_);
@@ -324,108 +342,146 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
 
   sky_ = glm::vec4(tonemap(glm::vec3(uniforms.haze_colour)), 1.0f);  // as the shaders map it
   FrameContext frame{command_buffer, uniforms, camera, options};
-  for (auto& module : modules_) module->prepare(frame);
+  const auto has = [&](uint32_t bit) {
+    return std::any_of(modules_.begin(), modules_.end(),
+                       [&](const auto& m) { return (m->passes() & bit) != 0; });
+  };
+  graph_.beginFrame();
+  graph_.bindImage(color_id_, targets_.color.image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT));
+  graph_.bindImage(depth_id_, targets_.depth.image, wholeImage(VK_IMAGE_ASPECT_DEPTH_BIT));
+  graph_.bindImage(shadow_map_id_, shadows_->image(), shadows_->range());
+
+  // First part: what the modules decide per frame (their passes() may follow the options).
+  graph_.addPass("prepare", moduleUses(kPassPrepare, frame, {}), [&](VkCommandBuffer) {
+    for (auto& module : modules_) module->prepare(frame);
+  });
+  if (options.cull)
+    graph_.addPass("cull", moduleUses(kPassCull, frame, {{cull_draws_id_, Access::ComputeWrite}}),
+                   [&](VkCommandBuffer) {
+                     for (auto& module : modules_)
+                       if (module->passes() & kPassCull) module->cull(frame);
+                   });
+  graph_.execute(command_buffer, &timestamps_);
 
   // Light lists for this view before any colour shader reads them; brute force and off read
   // no lists, so they skip the pass.
-  if (options.lights == LightMode::Clustered) {
-    const uint32_t clusters_slot = beginTimestamp(command_buffer, timestamps_, "clusters");
-    lights_->recordBuild(command_buffer, frame_set_, uniforms.lights.x);
-    endTimestamp(command_buffer, timestamps_, clusters_slot);
-  }
+  const bool clustered = options.lights == LightMode::Clustered;
+  if (clustered)
+    graph_.addPass(
+        "clusters", {{light_lists_id_, Access::TransferWrite}, {light_lists_id_, Access::ComputeWrite}},
+        [&](VkCommandBuffer cb) { lights_->recordBuild(cb, frame_set_, uniforms.lights.x); },
+        "clusters");
 
   // The sun's depth before anything samples it; every module's depth() per cascade.
   const ShadowCascades cascades = frameShadowCascades(camera, options, uniforms);
   const float cloud = options.atmosphere ? options.atmosphere->weather.cloud_cover : 0.0f;
   if (cascades.count > 0) {
-    const uint32_t shadows_slot = beginTimestamp(command_buffer, timestamps_, "shadows");
-    shadows_->record(command_buffer, modules_, uniforms, cascades, cloud, options.cull);
-    endTimestamp(command_buffer, timestamps_, shadows_slot);
+    graph_.addPass("shadows",
+                   moduleUses(kPassShadow, frame, {{shadow_map_id_, Access::DepthWrite, true}}),
+                   [&, cloud](VkCommandBuffer cb) {
+                     shadows_->record(cb, modules_, uniforms, cascades, cloud, options.cull);
+                   },
+                   "shadows");
   } else {
     shadows_->record(command_buffer, modules_, uniforms, cascades, cloud, options.cull);
   }
 
-  if (options.pipeline_statistics) {
-    vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-    // TRANSFER covers fills whether a driver or layer files them under COPY or CLEAR.
-    recordMemoryDependency(
-        command_buffer, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-        VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-        VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-  }
+  const bool statistics = options.pipeline_statistics;
+  if (statistics)
+    graph_.addPass("clear counters", {{counters_id_, Access::TransferWrite}},
+                   [&](VkCommandBuffer cb) {
+                     vkCmdFillBuffer(cb, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
+                   });
 
-  recordTargetsForRendering(command_buffer, targets_);
-  vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_,
-                          gpu::kFrameSet, 1, &frame_set_, 0, nullptr);
-  // lavapipe (Mesa 22.3) flushes graphics state in vkCmdBeginQuery and crashes when no graphics
-  // pipeline was bound yet; any pipeline will do, the modules bind their own before drawing.
-  if (options.pipeline_statistics)
-    vkCmdBindPipeline(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, query_anchor_pipeline_);
+  const auto bindFrame = [&](VkCommandBuffer cb) {
+    vkCmdBindDescriptorSets(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_, gpu::kFrameSet, 1,
+                            &frame_set_, 0, nullptr);
+    // lavapipe (Mesa 22.3) flushes graphics state in vkCmdBeginQuery and crashes when no
+    // graphics pipeline was bound yet; any pipeline will do, the modules bind their own.
+    if (statistics)
+      vkCmdBindPipeline(cb, VK_PIPELINE_BIND_POINT_GRAPHICS, query_anchor_pipeline_);
+  };
+  std::vector<ResourceUse> drawn;  // what every camera pass reads
+  if (options.cull) drawn.push_back({cull_draws_id_, Access::IndirectRead});
 
   if (options.prepass) {
-    const uint32_t slot = beginTimestamp(command_buffer, timestamps_, "depth");
-    if (options.pipeline_statistics) beginStatistics(command_buffer, statistics_, kDepthStatistics);
-    recordPass(command_buffer, PassKind::DepthPrepass, true);
-    if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kDepthStatistics);
-    endTimestamp(command_buffer, timestamps_, slot);
-
-    // The colour pass tests against the depth the prepass wrote.
-    constexpr VkPipelineStageFlags2 kTests =
-        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-    recordMemoryDependency(command_buffer, kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                           kTests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT);
+    std::vector<ResourceUse> uses = drawn;
+    uses.push_back({depth_id_, Access::DepthWrite, true});
+    graph_.addPass("depth", moduleUses(kPassDepth, frame, uses),
+                   [&](VkCommandBuffer cb) {
+                     bindFrame(cb);
+                     if (statistics) beginStatistics(cb, statistics_, kDepthStatistics);
+                     recordPass(cb, PassKind::DepthPrepass, true);
+                     if (statistics) endStatistics(cb, statistics_, kDepthStatistics);
+                   },
+                   "depth");
   }
 
-  const uint32_t slot = beginTimestamp(command_buffer, timestamps_, "color");
-  if (options.pipeline_statistics) beginStatistics(command_buffer, statistics_, kColorStatistics);
-  recordPass(command_buffer, options.prepass ? PassKind::ColorAfterPrepass : PassKind::ColorOnly,
-             !options.prepass);
-  if (options.pipeline_statistics) endStatistics(command_buffer, statistics_, kColorStatistics);
-  endTimestamp(command_buffer, timestamps_, slot);
-
-  const bool detail = !fill_reference_frame_ &&
-                      std::any_of(modules_.begin(), modules_.end(),
-                                  [](const auto& m) { return (m->passes() & kPassDetail) != 0; });
-  if (detail) {
-    const uint32_t detail_slot = beginTimestamp(command_buffer, timestamps_, "detail");
-    // Requests the colour shaders wrote -> the compaction compute.
-    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    for (auto& module : modules_)
-      if (module->passes() & kPassAfterColor) module->afterColor(frame);
-    // Compacted draws and instances -> indirect draws; the colour pass's attachments -> the
-    // detail pass, which loads them.
-    recordMemoryDependency(
-        command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-        VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-        VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
-    constexpr VkPipelineStageFlags2 kAttachments =
-        VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT |
-        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-    recordMemoryDependency(
-        command_buffer, kAttachments,
-        VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-        kAttachments,
-        VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
-            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-            VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-    vkCmdBindDescriptorSets(command_buffer, VK_PIPELINE_BIND_POINT_GRAPHICS, frame_layout_,
-                            gpu::kFrameSet, 1, &frame_set_, 0, nullptr);
-    recordPass(command_buffer, PassKind::Detail, false);
-    endTimestamp(command_buffer, timestamps_, detail_slot);
+  {
+    std::vector<ResourceUse> uses = drawn;
+    uses.push_back({color_id_, Access::ColorWrite, true});
+    uses.push_back(options.prepass ? ResourceUse{depth_id_, Access::DepthRead}
+                                   : ResourceUse{depth_id_, Access::DepthWrite, true});
+    uses.push_back({shadow_map_id_, Access::Sampled});
+    if (clustered) uses.push_back({light_lists_id_, Access::FragmentRead});
+    if (statistics) uses.push_back({counters_id_, Access::FragmentWrite});
+    uses = moduleUses(kPassTransparent, frame, moduleUses(kPassColor, frame, uses));
+    graph_.addPass("color", std::move(uses),
+                   [&](VkCommandBuffer cb) {
+                     bindFrame(cb);
+                     if (statistics) beginStatistics(cb, statistics_, kColorStatistics);
+                     recordPass(cb, options.prepass ? PassKind::ColorAfterPrepass : PassKind::ColorOnly,
+                                !options.prepass);
+                     if (statistics) endStatistics(cb, statistics_, kColorStatistics);
+                   },
+                   "color");
   }
 
-  if (options.pipeline_statistics) {
-    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                           VK_ACCESS_2_TRANSFER_READ_BIT);
-    const VkBufferCopy region{0, 0, sizeof(gpu::FrameCounters)};
-    vkCmdCopyBuffer(command_buffer, counters_.buffer, counters_readback_.buffer, 1, &region);
+  if (!fill_reference_frame_ && has(kPassDetail)) {
+    graph_.addPass("after color", moduleUses(kPassAfterColor, frame, {}),
+                   [&](VkCommandBuffer) {
+                     for (auto& module : modules_)
+                       if (module->passes() & kPassAfterColor) module->afterColor(frame);
+                   },
+                   "detail");
+    std::vector<ResourceUse> uses = {{color_id_, Access::ColorWrite}, {depth_id_, Access::DepthWrite}};
+    if (statistics) uses.push_back({counters_id_, Access::FragmentWrite});
+    if (clustered) uses.push_back({light_lists_id_, Access::FragmentRead});
+    uses.push_back({shadow_map_id_, Access::Sampled});
+    graph_.addPass("detail", moduleUses(kPassDetail, frame, uses),
+                   [&](VkCommandBuffer cb) {
+                     bindFrame(cb);
+                     recordPass(cb, PassKind::Detail, false);
+                   },
+                   "detail");
   }
-  if (options.read_clusters) lights_->recordReadback(command_buffer);
-  recordReadback(command_buffer, targets_);  // ends with copy -> host, covering the counters too
+
+  std::vector<ResourceUse> host;  // what the host reads after the fence
+  if (statistics) {
+    graph_.addPass("read counters",
+                   {{counters_id_, Access::TransferRead}, {counters_readback_id_, Access::TransferWrite}},
+                   [&](VkCommandBuffer cb) {
+                     const VkBufferCopy region{0, 0, sizeof(gpu::FrameCounters)};
+                     vkCmdCopyBuffer(cb, counters_.buffer, counters_readback_.buffer, 1, &region);
+                   });
+    host.push_back({counters_readback_id_, Access::HostRead});
+  }
+  if (options.read_clusters) {
+    graph_.addPass("read clusters",
+                   {{light_lists_id_, Access::TransferRead}, {lights_readback_id_, Access::TransferWrite}},
+                   [&](VkCommandBuffer cb) { lights_->recordReadback(cb); });
+    host.push_back({lights_readback_id_, Access::HostRead});
+  }
+  graph_.addPass("readback",
+                 {{color_id_, Access::TransferRead},
+                  {depth_id_, Access::TransferRead},
+                  {targets_readback_id_, Access::TransferWrite}},
+                 [&](VkCommandBuffer cb) { recordReadback(cb, targets_); });
+  host.push_back({targets_readback_id_, Access::HostRead});
+  // Buffers share global barriers, so this also makes the modules' own readback copies
+  // (cull counts, detail request headers) host-visible.
+  graph_.addPass("host", std::move(host), {});
+  graph_.execute(command_buffer, &timestamps_);
   endTimestamp(command_buffer, timestamps_, total);
 }
 
@@ -445,7 +501,10 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   lights_->updateDescriptors(frame_set_);
   ShadowOptions shadows = options.shadows;
   shadows.map_size = shadowMapSize(shadows, options.width, options.height);
-  if (shadows_->ensure(shadows)) shadows_->updateDescriptors(frame_set_);
+  if (shadows_->ensure(shadows)) {
+    shadows_->updateDescriptors(frame_set_);
+    graph_.bindImage(shadow_map_id_, shadows_->image(), shadows_->range(), true);
+  }
   shadows_->copyFrameBindings(frame_set_);
   uniforms.lights = glm::uvec4(lights_on,
                                options.lights == LightMode::Clustered ? gpu::kLightModeClustered

@@ -1,5 +1,8 @@
 #pragma once
-// One frame, start to finish: prepare -> depth prepass -> colour (+ transparent) -> readback.
+// One frame, start to finish, as frame graph passes (engine/frame_graph.hpp): prepare -> cull
+// -> light clusters -> shadow cascades -> depth prepass -> colour (+ transparent) -> after
+// colour -> detail -> readbacks; the barriers between them are derived from their declared
+// resources.
 // Frames are synchronous (render() returns after the GPU finished and the image is read back),
 // so one set of per-frame resources suffices and modules may be replaced between frames.
 #include <vulkan/vulkan.h>
@@ -8,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "engine/frame_graph.hpp"
 #include "engine/module_registry.hpp"
 #include "engine/render_module.hpp"
 #include "engine/light_clusters.hpp"
@@ -51,6 +55,9 @@ class FramePipeline {
   void recordFrame(VkCommandBuffer command_buffer, const Camera& camera,
                    const FrameOptions& options, const gpu::FrameUniforms& uniforms);
   void recordPass(VkCommandBuffer command_buffer, PassKind kind, bool clear_depth);
+  // `uses` plus what every module taking part in `pass` declares for it.
+  std::vector<ResourceUse> moduleUses(uint32_t pass, const FrameContext& frame,
+                                      std::vector<ResourceUse> uses);
 
   const Device& device_;
   MemoryAllocator& allocator_;
@@ -82,6 +89,11 @@ class FramePipeline {
   std::vector<int> draw_orders_;                        // modules_[i]'s, ascending
   std::unique_ptr<LightClusters> lights_;
   std::unique_ptr<ShadowMaps> shadows_;
+
+  FrameGraph graph_;
+  ResourceId color_id_ = 0, depth_id_ = 0, targets_readback_id_ = 0, shadow_map_id_ = 0,
+             light_lists_id_ = 0, lights_readback_id_ = 0, cull_draws_id_ = 0, counters_id_ = 0,
+             counters_readback_id_ = 0;
 };
 
 // The uniforms for a camera and options (sun normalised, default look from scene_look.hpp).

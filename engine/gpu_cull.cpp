@@ -186,14 +186,11 @@ void recordCull(VkCommandBuffer command_buffer, const CullPipeline& pipeline,
     }
     if (phase != gpu::kCullPhaseScatter) computeToCompute(command_buffer);
   }
-  // Draws read the output as commands, counts and instance attributes (vertex shaders may read
-  // it as storage too), the copy below the counts.
-  recordMemoryDependency(
-      command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
-          VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
-      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT |
-          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_TRANSFER_READ_BIT);
+  // The copy below reads the counts; the draws that read the output are later passes, whose
+  // barrier the frame graph derives from "cull.draws" (engine/frame_pipeline.cpp).
+  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                         VK_ACCESS_2_TRANSFER_READ_BIT);
   for (const CullBatch* b : batches) {
     if (b->object_count == 0) continue;
     const VkBufferCopy counts[2] = {{0, 0, 16}, {offsetof(gpu::CullState, drawn_indices), 16, 4}};

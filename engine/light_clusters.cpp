@@ -187,9 +187,6 @@ void LightClusters::recordBuild(VkCommandBuffer command_buffer, VkDescriptorSet 
     vkCmdDispatch(command_buffer, (count + gpu::kClusterBuildGroupSize - 1) / gpu::kClusterBuildGroupSize,
                   1, 1);
   }
-  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 void LightClusters::recordReadback(VkCommandBuffer command_buffer) {
@@ -201,14 +198,9 @@ void LightClusters::recordReadback(VkCommandBuffer command_buffer) {
     indices_readback_ = createBuffer(allocator_, indices_.size, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                      MemoryUsage::Readback);
   }
-  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_READ_BIT);
   const VkBufferCopy counts{0, 0, counts_.size}, indices{0, 0, indices_.size};
   vkCmdCopyBuffer(command_buffer, counts_.buffer, counts_readback_.buffer, 1, &counts);
   vkCmdCopyBuffer(command_buffer, indices_.buffer, indices_readback_.buffer, 1, &indices);
-  recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                         VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
 }
 
 ClusterReadback LightClusters::readback() const {

@@ -2,7 +2,9 @@
 // The one interface every kind of geometry implements. The frame pipeline calls, per frame,
 // each module in draw order (engine/module_registry.hpp), for the passes it declares
 // (passes()):
-//   prepare(frame)      outside rendering: uploads, culling dispatches, per-frame data
+//   prepare(frame)      outside rendering: per-frame data, clears and copies of its own
+//   cull(frame)         kPassCull, when the frame culls: the GPU culling dispatches that write
+//                       the draw lists ("cull.draws") the camera's passes read
 //   depth(pass)         depth only (kPassDepth: the prepass; kPassShadow: each sun shadow
 //                       cascade, PassKind::Shadow, the frame set's view_proj then the cascade's)
 //   color(pass)         shading; after a prepass with depth EQUAL and writes off
@@ -11,6 +13,9 @@
 //                       (compute over what the colour shaders wrote)
 //   detail(pass)        kPassDetail: a graphics pass of its own after that, colour and depth
 //                       loaded; the module brings its own pipelines
+// Each pass is a frame graph pass (engine/frame_graph.hpp): the frame pipeline declares the
+// targets, light lists, shadow maps and draw lists; a module declares what else it reads and
+// writes across passes in declareUses(), and the barriers follow from that.
 // Modules bind their own pipelines and buffers; the frame set (set 0, FrameUniforms) is bound
 // by the frame pipeline before depth/color/transparent, so every module's pipeline layout
 // must start with GpuContext::frame_set_layout. Colour fragment shaders declare
@@ -22,6 +27,7 @@
 
 #include <glm/vec3.hpp>
 
+#include "engine/frame_graph.hpp"
 #include "engine/frustum.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/renderer.hpp"
@@ -100,6 +106,8 @@ enum PassBits : uint32_t {
   kPassTransparent = 1u << 3,
   kPassAfterColor = 1u << 4,
   kPassDetail = 1u << 5,
+  kPassCull = 1u << 6,
+  kPassPrepare = 1u << 7,  // for declareUses only: prepare() always runs
 };
 inline constexpr uint32_t kOpaquePasses = kPassDepth | kPassShadow | kPassColor | kPassTransparent;
 
@@ -112,6 +120,11 @@ class RenderModule {
   virtual uint32_t passes() const { return kOpaquePasses; }
   // Default: static geometry has nothing to do per frame.
   virtual void prepare(FrameContext& frame) {}
+  virtual void cull(FrameContext& frame) {}
+  // The module's own resources it touches in `pass` (one PassBits bit), named for the frame
+  // graph: e.g. a buffer cleared in prepare and written by its colour shaders. Called before
+  // the pass records (for kPassPrepare, before prepare(): decide from frame.options).
+  virtual void declareUses(uint32_t pass, const FrameContext& frame, FrameUses& uses) const {}
   virtual void depth(PassContext& pass) = 0;
   virtual void color(PassContext& pass) = 0;
   virtual void transparent(PassContext& pass) {}

@@ -21,12 +21,8 @@ struct RenderTargets {
 RenderTargets createRenderTargets(MemoryAllocator& allocator, VkExtent2D extent);
 void destroyRenderTargets(MemoryAllocator& allocator, RenderTargets& targets);
 
-// Records: both targets from UNDEFINED (contents are cleared anyway) to their attachment layouts,
-// after the previous frame's readback copies.
-void recordTargetsForRendering(VkCommandBuffer command_buffer, const RenderTargets& targets);
-
-// Records: both targets (in their attachment layouts after rendering) -> readback buffers,
-// including the barriers before the copies and the one that makes the copies host-visible.
+// Records: both targets, in TRANSFER_SRC_OPTIMAL, -> readback buffers. The frame graph puts
+// them in that layout and makes the copies host-visible.
 void recordReadback(VkCommandBuffer command_buffer, const RenderTargets& targets);
 
 }  // namespace polis

@@ -6,7 +6,6 @@
 #include <cstddef>
 #include <cstring>
 
-#include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/render_targets.hpp"
 #include "engine/vk_check.hpp"
@@ -108,7 +107,6 @@ void ShadowMaps::destroyMap() {
   image_ = VK_NULL_HANDLE;
   memory_ = {};
   size_ = layers_ = 0;
-  sampled_layout_ = false;
 }
 
 bool ShadowMaps::ensure(const ShadowOptions& options) {
@@ -191,6 +189,8 @@ void ShadowMaps::copyFrameBindings(VkDescriptorSet frame_set) const {
   vkUpdateDescriptorSets(device_.device, 0, nullptr, uint32_t(copies.size()), copies.data());
 }
 
+VkImageSubresourceRange ShadowMaps::range() const { return layers(0, layers_); }
+
 void ShadowMaps::record(VkCommandBuffer command_buffer,
                         std::span<const std::unique_ptr<RenderModule>> modules,
                         const gpu::FrameUniforms& frame, const ShadowCascades& cascades,
@@ -211,26 +211,7 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
                        1.0f + 2.0f * std::clamp(softness, 0.0f, 1.0f), 1.0f / float(size_));
   std::memcpy(uniforms_.data, &u, sizeof(u));
 
-  const VkImageLayout from =
-      sampled_layout_ ? VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL : VK_IMAGE_LAYOUT_UNDEFINED;
-  if (count == 0) {
-    // Nothing to draw, but the colour shaders' binding must be in its layout.
-    if (!sampled_layout_)
-      recordImageBarrier(
-          command_buffer,
-          imageBarrier(image_, layers(0, layers_), from, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
-                       VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                       VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
-    sampled_layout_ = true;
-    return;
-  }
-  // The previous frame's samples are done (frames are synchronous); contents are redrawn.
-  recordImageBarrier(command_buffer,
-                     imageBarrier(image_, layers(0, layers_), VK_IMAGE_LAYOUT_UNDEFINED,
-                                  VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                                  VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0, kDepthStages,
-                                  VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT |
-                                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT));
+  if (count == 0) return;
   const VkExtent2D extent{size_, size_};
   for (uint32_t i = 0; i < count; ++i) {
     gpu::FrameUniforms cascade_frame = frame;
@@ -262,13 +243,6 @@ void ShadowMaps::record(VkCommandBuffer command_buffer,
       if (module->passes() & kPassShadow) module->depth(pass);
     vkCmdEndRendering(command_buffer);
   }
-  recordImageBarrier(
-      command_buffer,
-      imageBarrier(image_, layers(0, layers_), VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
-                   VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT));
-  sampled_layout_ = true;
 }
 
 }  // namespace polis

@@ -40,9 +40,15 @@ class ShadowMaps {
   // frame set's last update: drivers may read every descriptor of a bound set (lavapipe does).
   void copyFrameBindings(VkDescriptorSet frame_set) const;
 
+  // The map for the frame graph: every cascade's layer. ensure() returning true means a new
+  // image (or the first).
+  VkImage image() const { return image_; }
+  VkImageSubresourceRange range() const;
+
   // Writes this frame's ShadowUniforms and, when cascades.count > 0, records one depth pass per
-  // cascade: every module's depth() into its layer, the image left for sampling by fragment
-  // shaders. Outside rendering; binds descriptor set 0, which the caller rebinds afterwards.
+  // cascade: every module's depth() into its layer (the frame graph puts the image in depth
+  // attachment layout before and in the sampled layout for the colour pass). Outside
+  // rendering; binds descriptor set 0, which the caller rebinds afterwards.
   // softness: 0 clear sky .. 1 overcast (wider filter). cull_casters: modules skip pieces
   // wholly outside a cascade's box (PassContext::casters).
   void record(VkCommandBuffer command_buffer,
@@ -69,7 +75,6 @@ class ShadowMaps {
   VkImageView array_view_ = VK_NULL_HANDLE;  // all layers, for sampling
   std::vector<VkImageView> layer_views_;     // one per cascade, for rendering
   uint32_t size_ = 0, layers_ = 0;
-  bool sampled_layout_ = false;  // the image is in SHADER_READ_ONLY_OPTIMAL
 };
 
 }  // namespace polis

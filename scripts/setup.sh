@@ -8,6 +8,8 @@ packages=(
   # Vulkan: loader, headers, lavapipe (CPU device for CI), validation layers, shader compiler
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
+  # descriptor set layouts from the shaders' SPIR-V (engine/shader_reflection)
+  libspirv-cross-c-shared-dev
   # OSM import
   libosmium2-dev libprotozero-dev libexpat1-dev libbz2-dev zlib1g-dev liblz4-dev
   # geometry, projections, maths

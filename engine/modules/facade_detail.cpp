@@ -253,10 +253,6 @@ void FacadeDetail::clearRequests(VkCommandBuffer command_buffer) {
   vkCmdFillBuffer(command_buffer, hash_.buffer, 0, VK_WHOLE_SIZE, 0);
   vkCmdFillBuffer(command_buffer, requests_.buffer, 0, sizeof(gpu::DetailRequestHeader), 0);
   vkCmdFillBuffer(command_buffer, counters_.buffer, 0, VK_WHOLE_SIZE, 0);
-  recordMemoryDependency(
-      command_buffer, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-      VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
 }
 
 void FacadeDetail::bindForColor(VkCommandBuffer command_buffer, VkPipelineLayout layout) {

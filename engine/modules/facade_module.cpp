@@ -158,7 +158,9 @@ class FacadeModuleImpl final : public FacadeModule {
     proxy_count_ = 0;
     if (proxies_this_frame_ && proxy_pipeline_ && drawsDetail()) gatherProxies(frame.command_buffer);
     culled_ = frame.options.cull;
-    if (!culled_) return;
+  }
+
+  void cull(FrameContext& frame) override {
     std::vector<const CullBatch*> batches;
     for (const Piece& piece : pieces_) batches.push_back(&piece.cull);
     recordCull(frame.command_buffer, cull_pipeline_, batches,
@@ -176,7 +178,34 @@ class FacadeModuleImpl final : public FacadeModule {
   }
 
   uint32_t passes() const override {
-    return kOpaquePasses | (drawsDetail() ? kPassAfterColor | kPassDetail : 0u);
+    return kOpaquePasses | kPassCull | (drawsDetail() ? kPassAfterColor | kPassDetail : 0u);
+  }
+
+  // The requests the colour shaders write for detail cells, compacted after the colour pass
+  // into the detail draws; the proxies' walls, copied in prepare for the colour pass.
+  void declareUses(uint32_t pass, const FrameContext& frame, FrameUses& uses) const override {
+    const bool detail = grammar_ && frame.options.facade_grammars && detail_->hasAssets();
+    if (!detail) return;
+    switch (pass) {
+      case kPassPrepare:
+        uses.add("facade.requests", Access::TransferWrite);
+        if (frame.options.facade_detail_proxies && proxy_pipeline_)
+          uses.add("facade.proxies", Access::TransferWrite);
+        break;
+      case kPassColor:
+        uses.add("facade.requests", Access::FragmentWrite);
+        uses.add("facade.proxies", Access::VertexRead);
+        break;
+      case kPassAfterColor:
+        uses.add("facade.requests", Access::ComputeWrite);
+        uses.add("facade.detail_draws", Access::ComputeWrite);
+        break;
+      case kPassDetail:
+        uses.add("facade.detail_draws", Access::IndirectRead);
+        break;
+      default:
+        break;
+    }
   }
 
   // Geometry that exists only where the colour pass found it visible (Krecklau et al. 2013).
@@ -483,17 +512,13 @@ class FacadeModuleImpl final : public FacadeModule {
                                   VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                   MemoryUsage::DeviceLocal);
     }
-    // The last frame's proxies read the buffer this copy overwrites.
-    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, 0,
-                           VK_PIPELINE_STAGE_2_COPY_BIT, 0);
+    // The last frame's proxies read the buffer this copy overwrites, this frame's colour pass
+    // what it writes: "facade.proxies" (declareUses).
     for (size_t p = 0; p < pieces_.size(); ++p) {
       if (copies[p].empty()) continue;
       vkCmdCopyBuffer(command_buffer, pieces_[p].instances.buffer, proxy_walls_.buffer,
                       static_cast<uint32_t>(copies[p].size()), copies[p].data());
     }
-    recordMemoryDependency(command_buffer, VK_PIPELINE_STAGE_2_COPY_BIT,
-                           VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT,
-                           VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT);
   }
 
   void drawProxies(PassContext& pass) {

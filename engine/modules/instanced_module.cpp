@@ -76,6 +76,9 @@ class InstancedModule final : public RenderModule {
   // One cull pass for both passes: they draw the same instances at the same levels.
   void prepare(FrameContext& frame) override {
     culled_ = frame.options.cull;
+  }
+
+  void cull(FrameContext& frame) override {
     if (!culled_) return;
     std::vector<const CullBatch*> batches;
     for (const ModelDraw& draw : draws_) batches.push_back(&draw.cull);
@@ -84,6 +87,7 @@ class InstancedModule final : public RenderModule {
     recordCull(frame.command_buffer, cull_pipeline_, batches, view);
   }
 
+  uint32_t passes() const override { return kOpaquePasses | kPassCull; }
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
 

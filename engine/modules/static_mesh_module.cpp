@@ -94,6 +94,9 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
   void prepare(FrameContext& frame) override {
     collectRetired();
     culled_ = cull_label_ && frame.options.cull;
+  }
+
+  void cull(FrameContext& frame) override {
     if (!culled_) return;
     std::vector<const CullBatch*> batches;
     for (const Piece& piece : pieces_) batches.push_back(&piece.cull);
@@ -103,6 +106,7 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
                             frame.options.building_lod_distances_m[1]};
     recordCull(frame.command_buffer, cull_pipeline_, batches, view);
   }
+  uint32_t passes() const override { return kOpaquePasses | (cull_label_ ? kPassCull : 0u); }
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
 

@@ -36,12 +36,16 @@ class TerrainModule final : public RenderModule {
   // depends on it.
   void prepare(FrameContext& frame) override {
     culled_ = frame.options.cull;
+  }
+
+  void cull(FrameContext& frame) override {
     if (!culled_) return;
     const CullBatch* batches[] = {&cull_};
     recordCull(frame.command_buffer, cull_pipeline_, batches,
                cullView(frame.uniforms.view_proj, frame.camera.position));
   }
 
+  uint32_t passes() const override { return kOpaquePasses | kPassCull; }
   void depth(PassContext& pass) override { draw(pass); }
   void color(PassContext& pass) override { draw(pass); }
 
