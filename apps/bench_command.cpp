@@ -11,6 +11,7 @@
 #include "scene/city_inputs.hpp"
 #include "scene/facade_budget.hpp"
 #include "apps/flight_bench.hpp"
+#include "engine/modules/facade_module.hpp"
 #include "scene/facade_shader.hpp"
 #include "apps/light_bench.hpp"
 #include "scene/session.hpp"
@@ -56,10 +57,10 @@ void sampleMode(Renderer& renderer, const Camera& camera, FrameOptions options, 
   result.color_invocations = stats.color_fragment_invocations;
   result.color_shaded = stats.color_shaded_fragments;
   result.covered_pixels = stats.covered_pixels;
-  result.facade_evaluations = stats.facade_evaluations;
-  result.detail_instances = stats.facade_detail_instances;
-  result.proxy_fragments = stats.facade_proxy_fragments;
-  result.proxy_evaluations = stats.facade_proxy_evaluations;
+  result.facade_evaluations = stats.statistic(kFacadeEvaluations);
+  result.detail_instances = uint32_t(stats.statistic(kFacadeDetailInstances));
+  result.proxy_fragments = stats.statistic(kFacadeProxyFragments);
+  result.proxy_evaluations = stats.statistic(kFacadeProxyEvaluations);
   result.culling = stats.culling;
 }
 
@@ -312,9 +313,9 @@ int runBench(const BenchArgs& args) {
         flat_modes(cameras.size()), flat_alone_modes(cameras.size());
     std::vector<std::vector<double>> pair_ratios(cameras.size());
     FrameOptions no_proxies = options;  // what conservative detail visibility costs
-    no_proxies.facade_detail_proxies = false;
+    no_proxies.modules.set(FacadeFrameOptions{.detail_proxies = false});
     FrameOptions flat = options;
-    flat.facade_grammars = false;
+    flat.modules.set(FacadeFrameOptions{.grammars = false});
     for (std::size_t v = 0; v < cameras.size(); ++v) {
       const Camera& camera = cameras[v].second;
       sampleMode(*renderer, camera, options, 0, grammar_modes[v]);

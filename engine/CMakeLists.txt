@@ -20,6 +20,7 @@ add_library(polis_engine STATIC
   render_targets.cpp
   barriers.cpp
   frame_graph.cpp
+  shader_reflection.cpp
   frame_pipeline.cpp
   cluster_math.cpp
   shadow_cascades.cpp
@@ -64,3 +65,8 @@ find_library(MESHOPTIMIZER_LIBRARY meshoptimizer REQUIRED)
 find_path(MESHOPTIMIZER_INCLUDE_DIR meshoptimizer.h REQUIRED)
 target_include_directories(polis_engine PRIVATE ${MESHOPTIMIZER_INCLUDE_DIR})
 target_link_libraries(polis_engine PRIVATE ${MESHOPTIMIZER_LIBRARY})
+# Descriptor set layouts from the shaders' SPIR-V (engine/shader_reflection.hpp): Debian's
+# SPIRV-Cross C API (libspirv-cross-c-shared-dev).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(SPIRV_CROSS_C REQUIRED IMPORTED_TARGET spirv-cross-c-shared)
+target_link_libraries(polis_engine PRIVATE PkgConfig::SPIRV_CROSS_C)

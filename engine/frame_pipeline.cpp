@@ -11,6 +11,7 @@
 #include "engine/device.hpp"
 #include "engine/atmosphere_uniforms.hpp"
 #include "engine/scene_look.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/staging.hpp"
 #include "engine/tonemap.hpp"
 #include "engine/vk_check.hpp"
@@ -22,15 +23,21 @@ constexpr uint32_t kMaxExtent = 16384;
 constexpr uint32_t kMaxTimedPasses = 11;
 constexpr uint32_t kDepthStatistics = 0;
 constexpr uint32_t kColorStatistics = 1;
+constexpr std::string_view kFrameSetShaders[] = {
+    "mesh.vert",          "mesh.frag",           "ground.frag",           "instanced.vert",
+    "facade.vert",        "facade_flat.frag",    "facade_proxy.vert",     "facade_detail.vert",
+    "facade_detail.frag", "facade_detail_depth.frag", "lamp_glow.vert",   "lamp_glow.frag",
+    "sky.vert",           "sky.frag",            "precipitation.vert",    "precipitation.frag",
+    "fill_reference.vert", "fill_reference.frag", "light_clusters.comp"};
 
 
 // The sun's cascades, or none: at night, with the sun below the horizon (the moon is no shadow
-// caster here), and in the modes that shade nothing (terminal ids, the fill reference).
+// caster here), in the fill reference and when a module's mode shades nothing (terminal ids).
 ShadowCascades frameShadowCascades(const Camera& camera, const FrameOptions& options,
-                                   const gpu::FrameUniforms& uniforms) {
+                                   const gpu::FrameUniforms& uniforms, bool no_shadows) {
   const bool sun_up = options.atmosphere ? options.atmosphere->sun_direction.z > 0.0f
                                          : options.night < 1.0f && options.sun_direction.z > 0.0f;
-  if (!sun_up || options.facade_terminal_ids || (options.fill_reference && options.prepass))
+  if (!sun_up || no_shadows || (options.fill_reference && options.prepass))
     return {};
   ShadowOptions shadows = options.shadows;
   shadows.map_size = shadowMapSize(shadows, options.width, options.height);
@@ -67,8 +74,7 @@ gpu::FrameUniforms makeFrameUniforms(const Camera& camera, const FrameOptions& o
   uniforms.viewport = glm::vec4(float(options.width), float(options.height),
                                 1.0f / float(options.width), 1.0f / float(options.height));
   uniforms.flags =
-      glm::uvec4((options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u) |
-                     (options.facade_terminal_ids ? gpu::kFrameFlagFacadeTerminals : 0u),
+      glm::uvec4(options.pipeline_statistics ? gpu::kFrameFlagCountFragments : 0u,
                  glm::floatBitsToUint(options.local_hour), glm::floatBitsToUint(night), 0);
   uniforms.weather = glm::vec4(0, 0, 0, 1);
   if (options.atmosphere) applyAtmosphere(uniforms, frameAtmosphere(camera, *options.atmosphere));
@@ -79,28 +85,14 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
     : device_(device),
       allocator_(allocator),
       staging_(staging),
-      gpu_{device, allocator, staging, VK_NULL_HANDLE, VK_NULL_HANDLE, kColorFormat, kDepthFormat} {
+      gpu_{device, allocator, staging, VK_NULL_HANDLE, VK_NULL_HANDLE, {}, kColorFormat, kDepthFormat} {
   VkDevice vk = device.device;
 
-  // The light bindings serve the cluster build (compute) and every colour shader.
-  constexpr VkShaderStageFlags kLightStages = VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT;
-  const VkDescriptorSetLayoutBinding bindings[] = {
-      {gpu::kFrameUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-       VK_SHADER_STAGE_VERTEX_BIT | kLightStages, nullptr},
-      {gpu::kFrameCountersBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {gpu::kLightsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
-      {gpu::kClusterCountsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
-      {gpu::kClusterIndicesBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, kLightStages, nullptr},
-      {gpu::kShadowUniformsBinding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {gpu::kShadowMapBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-  };
-  VkDescriptorSetLayoutCreateInfo set_info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set_info.bindingCount = 7;
-  set_info.pBindings = bindings;
-  VK_CHECK(vkCreateDescriptorSetLayout(vk, &set_info, nullptr, &frame_set_layout_));
+  // The frame set as the shaders that bind it declare it: every graphics shader's set 0 and
+  // the light cluster build's (grammar facade shaders composed at run time include the same
+  // shared headers as facade_flat.frag).
+  frame_set_bindings_ = reflectShaders(kFrameSetShaders).sets.at(gpu::kFrameSet);
+  frame_set_layout_ = createSetLayout(vk, frame_set_bindings_);
 
   VkPipelineLayoutCreateInfo layout_info{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout_info.setLayoutCount = 1;
@@ -108,20 +100,11 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
   VK_CHECK(vkCreatePipelineLayout(vk, &layout_info, nullptr, &frame_layout_));
   gpu_.frame_set_layout = frame_set_layout_;
   gpu_.frame_layout = frame_layout_;
+  gpu_.frame_set_bindings = frame_set_bindings_;
 
-  const VkDescriptorPoolSize pool_sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2},
-                                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4},
-                                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1}};
-  VkDescriptorPoolCreateInfo pool_info{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool_info.maxSets = 1;
-  pool_info.poolSizeCount = 3;
-  pool_info.pPoolSizes = pool_sizes;
-  VK_CHECK(vkCreateDescriptorPool(vk, &pool_info, nullptr, &descriptor_pool_));
-  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  allocate.descriptorPool = descriptor_pool_;
-  allocate.descriptorSetCount = 1;
-  allocate.pSetLayouts = &frame_set_layout_;
-  VK_CHECK(vkAllocateDescriptorSets(vk, &allocate, &frame_set_));
+  DescriptorSets frame_sets = allocateDescriptorSets(vk, frame_set_layout_, frame_set_bindings_, 1);
+  descriptor_pool_ = frame_sets.pool;
+  frame_set_ = frame_sets.sets[0];
 
   uniforms_ = createBuffer(allocator_, sizeof(gpu::FrameUniforms),
                            VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUsage::Upload);
@@ -131,24 +114,14 @@ FramePipeline::FramePipeline(const Device& device, MemoryAllocator& allocator, S
                            MemoryUsage::DeviceLocal);
   counters_readback_ = createBuffer(allocator_, sizeof(gpu::FrameCounters),
                                     VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
-  const VkDescriptorBufferInfo uniforms_info{uniforms_.buffer, 0, sizeof(gpu::FrameUniforms)};
-  const VkDescriptorBufferInfo counters_info{counters_.buffer, 0, sizeof(gpu::FrameCounters)};
-  VkWriteDescriptorSet writes[2]{{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET},
-                                 {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET}};
-  writes[0].dstSet = frame_set_;
-  writes[0].dstBinding = gpu::kFrameUniformsBinding;
-  writes[0].descriptorCount = 1;
-  writes[0].descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-  writes[0].pBufferInfo = &uniforms_info;
-  writes[1].dstSet = frame_set_;
-  writes[1].dstBinding = gpu::kFrameCountersBinding;
-  writes[1].descriptorCount = 1;
-  writes[1].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-  writes[1].pBufferInfo = &counters_info;
-  vkUpdateDescriptorSets(vk, 2, writes, 0, nullptr);
+  writeBufferDescriptor(vk, frame_set_, frame_set_bindings_, gpu::kFrameUniformsBinding,
+                        uniforms_.buffer, sizeof(gpu::FrameUniforms));
+  writeBufferDescriptor(vk, frame_set_, frame_set_bindings_, gpu::kFrameCountersBinding,
+                        counters_.buffer, sizeof(gpu::FrameCounters));
   lights_ = std::make_unique<LightClusters>(device, allocator_, frame_layout_);
   lights_->updateDescriptors(frame_set_, true);
-  shadows_ = std::make_unique<ShadowMaps>(device, allocator_, frame_set_layout_, frame_layout_);
+  shadows_ = std::make_unique<ShadowMaps>(device, allocator_, frame_set_layout_, frame_set_bindings_,
+                                          frame_layout_);
 
   VkCommandPoolCreateInfo command_pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
   command_pool.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -373,7 +346,8 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
         "clusters");
 
   // The sun's depth before anything samples it; every module's depth() per cascade.
-  const ShadowCascades cascades = frameShadowCascades(camera, options, uniforms);
+  const ShadowCascades cascades =
+      frameShadowCascades(camera, options, uniforms, frame_requests_.no_shadows);
   const float cloud = options.atmosphere ? options.atmosphere->weather.cloud_cover : 0.0f;
   if (cascades.count > 0) {
     graph_.addPass("shadows",
@@ -493,6 +467,9 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
   ensureTargets({options.width, options.height});
 
   gpu::FrameUniforms uniforms = makeFrameUniforms(camera, options);
+  frame_requests_ = {};
+  for (const auto& module : modules_) module->frameRequests(options, frame_requests_);
+  uniforms.flags.x |= frame_requests_.uniform_flags;
   lights_->ensureGrid(options.clusters);
   const uint32_t lights_on =
       options.lights == LightMode::Off
@@ -562,10 +539,10 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
     result.color_fragment_invocations = readStatistics(vk, statistics_, kColorStatistics, 1)[0];
     const auto* counters = static_cast<const gpu::FrameCounters*>(counters_readback_.data);
     result.color_shaded_fragments = counters->shaded_fragments;
-    result.facade_evaluations = counters->facade_evaluations;
-    result.facade_proxy_fragments = counters->proxy_fragments;
-    result.facade_proxy_evaluations = counters->proxy_evaluations;
   }
+  // The counters' figures are only written when pipeline_statistics; modules know it.
+  const auto* counters = static_cast<const gpu::FrameCounters*>(counters_readback_.data);
+  for (const auto& module : modules_) module->reportStatistics(*counters, options, result.statistics);
   return result;
 }
 

@@ -64,6 +64,7 @@ class FramePipeline {
   StagingRing& staging_;
   GpuContext gpu_;
 
+  std::vector<VkDescriptorSetLayoutBinding> frame_set_bindings_;  // reflected from the shaders
   VkDescriptorSetLayout frame_set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout frame_layout_ = VK_NULL_HANDLE;
   VkDescriptorPool descriptor_pool_ = VK_NULL_HANDLE;
@@ -84,6 +85,7 @@ class FramePipeline {
   // polis bench's fill-limit reference: one trivial full-screen shade in place of the modules'.
   VkPipeline fill_reference_pipeline_ = VK_NULL_HANDLE;
   bool fill_reference_frame_ = false;
+  RenderModule::FrameRequests frame_requests_;  // this frame's, from every module
 
   std::vector<std::unique_ptr<RenderModule>> modules_;  // sorted by draw order
   std::vector<int> draw_orders_;                        // modules_[i]'s, ascending

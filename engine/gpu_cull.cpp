@@ -8,6 +8,7 @@
 
 #include "engine/barriers.hpp"
 #include "engine/device.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/fatal.hpp"
 #include "engine/frustum.hpp"
 #include "engine/pipeline.hpp"
@@ -22,7 +23,6 @@ static_assert(sizeof(gpu::CullObject) == 32);
 static_assert(sizeof(gpu::CullState) == 112 + 4 * (16 + 80));
 static_assert(offsetof(gpu::CullState, drawn_indices) == 96);
 static_assert(sizeof(gpu::CullParams) == 128);
-constexpr uint32_t kBindings = 5;
 
 Buffer storage(MemoryAllocator& allocator, VkDeviceSize size, VkBufferUsageFlags extra) {
   return createBuffer(allocator, std::max<VkDeviceSize>(size, 16),
@@ -40,19 +40,17 @@ void computeToCompute(VkCommandBuffer command_buffer) {
 
 CullPipeline createCullPipeline(VkDevice device) {
   CullPipeline p;
-  VkDescriptorSetLayoutBinding bindings[kBindings];
-  for (uint32_t i = 0; i < kBindings; ++i)
-    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-  VkDescriptorSetLayoutCreateInfo set{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  set.bindingCount = kBindings;
-  set.pBindings = bindings;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &set, nullptr, &p.set_layout));
-  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::CullParams)};
+  constexpr std::string_view kShader[] = {"cull.comp"};
+  const ShaderInterface shader = reflectShaders(kShader);
+  p.bindings = shader.sets.at(0);
+  ENGINE_REQUIRE(shader.push_constants.size == sizeof(gpu::CullParams),
+                 "cull.comp: its push constants are not gpu::CullParams");
+  p.set_layout = createSetLayout(device, p.bindings);
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout.setLayoutCount = 1;
   layout.pSetLayouts = &p.set_layout;
   layout.pushConstantRangeCount = 1;
-  layout.pPushConstantRanges = &push;
+  layout.pPushConstantRanges = &shader.push_constants;
   VK_CHECK(vkCreatePipelineLayout(device, &layout, nullptr, &p.layout));
   VkComputePipelineCreateInfo compute{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   compute.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
@@ -116,31 +114,16 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
   std::memset(b.readback.data, 0, 32);
 
   VkDevice device = gpu.device.device;
-  const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kBindings};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.maxSets = 1;
-  pool.poolSizeCount = 1;
-  pool.pPoolSizes = &size;
-  VK_CHECK(vkCreateDescriptorPool(device, &pool, nullptr, &b.pool));
-  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  allocate.descriptorPool = b.pool;
-  allocate.descriptorSetCount = 1;
-  allocate.pSetLayouts = &pipeline.set_layout;
-  VK_CHECK(vkAllocateDescriptorSets(device, &allocate, &b.set));
-  const VkBuffer buffers[kBindings] = {b.objects.buffer, b.source, b.output.buffer, b.state.buffer,
-                                       b.groups.buffer};
-  VkDescriptorBufferInfo infos[kBindings];
-  VkWriteDescriptorSet writes[kBindings];
-  for (uint32_t i = 0; i < kBindings; ++i) {
-    infos[i] = {buffers[i], 0, VK_WHOLE_SIZE};
-    writes[i] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    writes[i].dstSet = b.set;
-    writes[i].dstBinding = i;
-    writes[i].descriptorCount = 1;
-    writes[i].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    writes[i].pBufferInfo = &infos[i];
-  }
-  vkUpdateDescriptorSets(device, kBindings, writes, 0, nullptr);
+  DescriptorSets sets = allocateDescriptorSets(device, pipeline.set_layout, pipeline.bindings, 1);
+  b.pool = sets.pool;
+  b.set = sets.sets[0];
+  const std::pair<uint32_t, VkBuffer> buffers[] = {{gpu::kCullObjectsBinding, b.objects.buffer},
+                                                   {gpu::kCullSourceBinding, b.source},
+                                                   {gpu::kCullOutputBinding, b.output.buffer},
+                                                   {gpu::kCullStateBinding, b.state.buffer},
+                                                   {gpu::kCullGroupsBinding, b.groups.buffer}};
+  for (const auto& [binding, buffer] : buffers)
+    writeBufferDescriptor(device, b.set, pipeline.bindings, binding, buffer);
   return b;
 }
 

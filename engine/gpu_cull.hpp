@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
@@ -28,6 +29,7 @@ struct MemoryAllocator;
 
 // One compute pipeline; a module holds one for all its batches.
 struct CullPipeline {
+  std::vector<VkDescriptorSetLayoutBinding> bindings;  // cull.comp's set 0, reflected
   VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
   VkPipelineLayout layout = VK_NULL_HANDLE;
   VkPipeline pipeline = VK_NULL_HANDLE;

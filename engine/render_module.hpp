@@ -23,6 +23,7 @@
 // so that FrameResult::color_shaded_fragments covers every module.
 #include <vulkan/vulkan.h>
 
+#include <span>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -46,6 +47,8 @@ struct GpuContext {
   StagingRing& staging;  // uploads; the frame pipeline waits for them before drawing
   VkDescriptorSetLayout frame_set_layout;
   VkPipelineLayout frame_layout;  // set 0 only: for modules with no resources of their own
+  // The frame set's bindings as the shaders declare them (engine/shader_reflection.hpp).
+  std::span<const VkDescriptorSetLayoutBinding> frame_set_bindings;
   VkFormat color_format;
   VkFormat depth_format;
 };
@@ -131,6 +134,17 @@ class RenderModule {
   // After the frame finished on the GPU: modules that cull add what they drew of how many
   // (read back from the cull pass); ends in FrameResult::culling.
   virtual void reportCulling(std::vector<CullCount>& counts) const {}
+  // What the module's options ask of the whole frame, before it is recorded.
+  struct FrameRequests {
+    uint32_t uniform_flags = 0;  // into FrameUniforms::flags.x (shaders/shared/frame_data.h)
+    bool no_shadows = false;     // skip the sun's shadow cascades
+  };
+  virtual void frameRequests(const FrameOptions& options, FrameRequests& requests) const {}
+  // After the frame finished on the GPU: figures the module owns, named "<module>.<figure>",
+  // into FrameResult::statistics. `counters` is the frame set's counter block, written by the
+  // shaders only when options.pipeline_statistics.
+  virtual void reportStatistics(const gpu::FrameCounters& counters, const FrameOptions& options,
+                                std::vector<ModuleStatistic>& out) const {}
   virtual void afterColor(FrameContext& frame) {}
   virtual void detail(PassContext& pass) {}
 };

@@ -180,9 +180,7 @@ class VulkanRenderer final : public Renderer {
     // The flat quad is sized once the city stopped growing, not once per streamed piece.
     if (ground_stale_ && !has_terrain_) replaceFlatGround();
     ground_stale_ = false;
-    FrameResult result = frame_->render(camera, options);
-    if (facades_) result.facade_detail_instances = facades_->lastDetailInstances();
-    return result;
+    return frame_->render(camera, options);
   }
 
   RenderModule* findModule(std::string_view name) override { return frame_->findModule(name); }

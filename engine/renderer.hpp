@@ -7,6 +7,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "engine/input/detail_mesh.hpp"
@@ -15,6 +16,7 @@
 #include "engine/input/mesh.hpp"
 #include "engine/input/walls.hpp"
 #include "engine/light_options.hpp"
+#include "engine/module_options.hpp"
 #include "engine/module_registry.hpp"
 #include "engine/shadow_options.hpp"
 #include "environment/atmosphere.hpp"
@@ -62,15 +64,8 @@ struct FrameOptions {
   // (engine/range_lod.hpp, built at upload) beyond these distances, eye to a building's bounds.
   float building_lod_distances_m[2] = {600, 1500};
   bool pipeline_statistics = false;  // fragment invocations per pass + shaded-fragment count
-  // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours:
-  // for tests comparing the GPU evaluation with grammar/'s CPU evaluator.
-  bool facade_terminal_ids = false;
-  // Grammar facades with detail meshes: proxy volumes also ask for protruding detail whose wall
-  // is not on screen (silhouettes, the image's edge). false: only visible wall pixels ask.
-  bool facade_detail_proxies = true;
-  // false: walls drawn flat this frame although a grammar shader is set (no detail either),
-  // so a benchmark can alternate grammar and flat frames without rebuilding pipelines.
-  bool facade_grammars = true;
+  // Options owned by modules, by type (engine/module_options.hpp), e.g. FacadeFrameOptions.
+  ModuleOptions modules;
   // The fill-limit reference of polis bench: the depth prepass of every module, then one
   // trivial full-screen shade instead of the colour pass (needs prepass); the image is grey.
   bool fill_reference = false;
@@ -85,7 +80,7 @@ struct FrameOptions {
   bool read_clusters = false;  // FrameResult::clusters: the build pass's lists (clustered only)
   glm::vec3 sun_direction{0.4f, -0.5f, 0.75f};  // towards the sun, local frame, normalised inside
   // Cascaded sun shadow maps (engine/shadow_cascades.hpp); skipped at night, with the sun below
-  // the horizon and for terminal ids or the fill reference.
+  // the horizon, for the fill reference and when a module asks (RenderModule::frameRequests).
   ShadowOptions shadows;
   // Sun, moon and weather (apps/environment_args.hpp): when set, the light, ambient and haze
   // come from it pre-exposed (sun_direction and the night dimming above are ignored for
@@ -110,6 +105,11 @@ struct CullCount {
   uint64_t indices_drawn = 0;
 };
 
+struct ModuleStatistic {
+  std::string name;
+  uint64_t value = 0;
+};
+
 struct FrameResult {
   uint32_t width = 0, height = 0;
   std::vector<uint8_t> rgba;                // sRGB-encoded RGBA8, row-major, top row first
@@ -121,16 +121,20 @@ struct FrameResult {
   // (early depth test passed, helpers excluded). Unlike the pipeline statistic it shows the
   // prepass's effect on every device: lavapipe's statistic counts rasterised fragments.
   uint64_t color_shaded_fragments = 0;
-  // When pipeline_statistics: grammar evaluations in the colour pass (flat walls: wall pixels).
-  uint64_t facade_evaluations = 0;
-  uint32_t facade_detail_instances = 0;  // detail meshes drawn (one per visible asset cell)
-  // When pipeline_statistics: the detail proxy volumes' fragments and grammar evaluations,
-  // the extra shading that conservative detail visibility costs.
-  uint64_t facade_proxy_fragments = 0;
-  uint64_t facade_proxy_evaluations = 0;
+  // Figures modules measured this frame, named "<module>.<figure>" by the module that owns
+  // them (RenderModule::reportStatistics), in module order; e.g. the facade module's
+  // "facade.evaluations" (kFacadeEvaluations in engine/modules/facade_module.hpp).
+  std::vector<ModuleStatistic> statistics;
   std::vector<CullCount> culling;  // per module that culls, in module order
   uint32_t lights_on = 0;          // local lights switched on and shaded this frame
   ClusterReadback clusters;        // when read_clusters
+
+  // The module statistic called `name`; 0 when no module reported it this frame.
+  uint64_t statistic(std::string_view name) const {
+    for (const ModuleStatistic& s : statistics)
+      if (s.name == name) return s.value;
+    return 0;
+  }
 };
 
 // Buildings for Renderer::appendBuildings and friends: their roofs and floors as a mesh whose

@@ -7,6 +7,7 @@
 #include <cstring>
 
 #include "engine/device.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/render_targets.hpp"
 #include "engine/vk_check.hpp"
 #include "shaders/shared/shadow_data.h"
@@ -32,8 +33,13 @@ VkImageSubresourceRange layers(uint32_t first, uint32_t count) {
 }  // namespace
 
 ShadowMaps::ShadowMaps(const Device& device, MemoryAllocator& allocator,
-                       VkDescriptorSetLayout frame_set_layout, VkPipelineLayout frame_layout)
-    : device_(device), allocator_(allocator), frame_layout_(frame_layout) {
+                       VkDescriptorSetLayout frame_set_layout,
+                       std::span<const VkDescriptorSetLayoutBinding> frame_set_bindings,
+                       VkPipelineLayout frame_layout)
+    : device_(device),
+      allocator_(allocator),
+      frame_layout_(frame_layout),
+      frame_set_bindings_(frame_set_bindings.begin(), frame_set_bindings.end()) {
   VkDevice vk = device.device;
   // Bilinear comparison where the format allows it: each tap then filters 2x2 texels.
   VkFormatProperties format{};
@@ -58,33 +64,14 @@ ShadowMaps::ShadowMaps(const Device& device, MemoryAllocator& allocator,
     buffer = createBuffer(allocator_, sizeof(gpu::FrameUniforms),
                           VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, MemoryUsage::Upload);
 
-  // Each set as the frame set: 2 uniform buffers, 4 storage buffers, the map.
-  const VkDescriptorPoolSize pool_sizes[] = {
-      {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * kMaxShadowCascades},
-      {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 4 * kMaxShadowCascades},
-      {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kMaxShadowCascades}};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.maxSets = kMaxShadowCascades;
-  pool.poolSizeCount = 3;
-  pool.pPoolSizes = pool_sizes;
-  VK_CHECK(vkCreateDescriptorPool(vk, &pool, nullptr, &pool_));
-  std::array<VkDescriptorSetLayout, kMaxShadowCascades> set_layouts;
-  set_layouts.fill(frame_set_layout);
-  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  allocate.descriptorPool = pool_;
-  allocate.descriptorSetCount = kMaxShadowCascades;
-  allocate.pSetLayouts = set_layouts.data();
-  VK_CHECK(vkAllocateDescriptorSets(vk, &allocate, cascade_sets_.data()));
-  for (uint32_t i = 0; i < kMaxShadowCascades; ++i) {
-    const VkDescriptorBufferInfo info{cascade_uniforms_[i].buffer, 0, sizeof(gpu::FrameUniforms)};
-    VkWriteDescriptorSet write{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    write.dstSet = cascade_sets_[i];
-    write.dstBinding = gpu::kFrameUniformsBinding;
-    write.descriptorCount = 1;
-    write.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    write.pBufferInfo = &info;
-    vkUpdateDescriptorSets(vk, 1, &write, 0, nullptr);
-  }
+  // Each cascade's set is a frame set (its own uniforms, the rest copied from the frame's).
+  DescriptorSets sets =
+      allocateDescriptorSets(vk, frame_set_layout, frame_set_bindings, kMaxShadowCascades);
+  pool_ = sets.pool;
+  std::copy(sets.sets.begin(), sets.sets.end(), cascade_sets_.begin());
+  for (uint32_t i = 0; i < kMaxShadowCascades; ++i)
+    writeBufferDescriptor(vk, cascade_sets_[i], frame_set_bindings, gpu::kFrameUniformsBinding,
+                          cascade_uniforms_[i].buffer, sizeof(gpu::FrameUniforms));
 }
 
 ShadowMaps::~ShadowMaps() {
@@ -175,15 +162,15 @@ void ShadowMaps::updateDescriptors(VkDescriptorSet frame_set) const {
 }
 
 void ShadowMaps::copyFrameBindings(VkDescriptorSet frame_set) const {
-  constexpr uint32_t kFirst = gpu::kFrameCountersBinding, kLast = gpu::kShadowMapBinding;
   std::vector<VkCopyDescriptorSet> copies;
   for (VkDescriptorSet set : cascade_sets_)
-    for (uint32_t binding = kFirst; binding <= kLast; ++binding) {
+    for (const VkDescriptorSetLayoutBinding& binding : frame_set_bindings_) {
+      if (binding.binding == gpu::kFrameUniformsBinding) continue;  // the cascade's own
       VkCopyDescriptorSet copy{VK_STRUCTURE_TYPE_COPY_DESCRIPTOR_SET};
       copy.srcSet = frame_set;
-      copy.srcBinding = copy.dstBinding = binding;
+      copy.srcBinding = copy.dstBinding = binding.binding;
       copy.dstSet = set;
-      copy.descriptorCount = 1;
+      copy.descriptorCount = binding.descriptorCount;
       copies.push_back(copy);
     }
   vkUpdateDescriptorSets(device_.device, 0, nullptr, uint32_t(copies.size()), copies.data());

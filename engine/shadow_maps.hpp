@@ -24,7 +24,9 @@ class ShadowMaps {
   // frame_set_layout: the frame set's layout (with the shadow bindings); frame_layout: a
   // pipeline layout of that set alone, for binding the cascades' sets.
   ShadowMaps(const Device& device, MemoryAllocator& allocator,
-             VkDescriptorSetLayout frame_set_layout, VkPipelineLayout frame_layout);
+             VkDescriptorSetLayout frame_set_layout,
+             std::span<const VkDescriptorSetLayoutBinding> frame_set_bindings,
+             VkPipelineLayout frame_layout);
   ~ShadowMaps();
   ShadowMaps(const ShadowMaps&) = delete;
   ShadowMaps& operator=(const ShadowMaps&) = delete;
@@ -62,6 +64,7 @@ class ShadowMaps {
   const Device& device_;
   MemoryAllocator& allocator_;
   VkPipelineLayout frame_layout_;
+  std::vector<VkDescriptorSetLayoutBinding> frame_set_bindings_;
   VkSampler sampler_ = VK_NULL_HANDLE;
   VkDescriptorPool pool_ = VK_NULL_HANDLE;
   Buffer uniforms_;  // gpu::ShadowUniforms, host-written before each submit

@@ -33,8 +33,13 @@ VkPipeline createAtmospherePipeline(GpuContext& gpu, const UniformBlock& block, 
   return pipeline;
 }
 
+namespace {
+constexpr std::string_view kSkyShaders[] = {"sky.vert", "sky.frag", "precipitation.vert",
+                                            "precipitation.frag"};
+}  // namespace
+
 AtmosphereModule::AtmosphereModule(GpuContext& gpu)
-    : gpu_(gpu), block_(createUniformBlock(gpu, sizeof(gpu::SkyUniforms))) {}
+    : gpu_(gpu), block_(createUniformBlock(gpu, sizeof(gpu::SkyUniforms), kSkyShaders)) {}
 
 AtmosphereModule::~AtmosphereModule() {
   vkDestroyPipeline(gpu_.device.device, pipeline_, nullptr);

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "engine/barriers.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/device.hpp"
 #include "engine/pipeline.hpp"
 #include "engine/staging.hpp"
@@ -26,18 +27,6 @@ Buffer storage(MemoryAllocator& allocator, VkDeviceSize size, VkBufferUsageFlags
   return createBuffer(allocator, size,
                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | extra,
                       MemoryUsage::DeviceLocal);
-}
-
-VkDescriptorSetLayout storageSetLayout(VkDevice device, uint32_t count, VkShaderStageFlags stages) {
-  std::vector<VkDescriptorSetLayoutBinding> bindings(count);
-  for (uint32_t i = 0; i < count; ++i)
-    bindings[i] = {i, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, stages, nullptr};
-  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  info.bindingCount = count;
-  info.pBindings = bindings.data();
-  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-  return layout;
 }
 
 void writeSet(VkDevice device, VkDescriptorSet set, std::span<const Buffer* const> buffers) {
@@ -64,22 +53,18 @@ void computeBarrier(VkCommandBuffer command_buffer) {
 }
 
 // Set 1 of the facade colour pipelines: the request buffers, the baked far LOD, the icons.
-VkDescriptorSetLayout detailColorSetLayout(VkDevice device) {
-  const VkDescriptorSetLayoutBinding bindings[] = {
-      {gpu::kDetailHashBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
-       nullptr},
-      {gpu::kDetailRequestsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {gpu::kDetailBakeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-      {gpu::kDetailIconsBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-       VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
-  VkDescriptorSetLayoutCreateInfo info{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-  info.bindingCount = 4;
-  info.pBindings = bindings;
-  VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-  VK_CHECK(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout));
-  return layout;
+// Their shaders are composed at run time (scene/facade_shader), so there is no embedded
+// SPIR-V to reflect at start-up; FacadeModule checks each shader it is given against these
+// (checkDetailSet).
+std::vector<VkDescriptorSetLayoutBinding> detailColorBindings() {
+  return {{gpu::kDetailHashBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+          {gpu::kDetailRequestsBinding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+          {gpu::kDetailBakeBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+          {gpu::kDetailIconsBinding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
+           VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}};
 }
 
 void writeSamplers(VkDevice device, VkDescriptorSet set, const FacadeTextures& textures) {
@@ -117,24 +102,20 @@ FacadeDetail::FacadeDetail(GpuContext& gpu)
                            MemoryUsage::Readback);
   std::memset(readback_.data, 0, sizeof(gpu::DetailRequestHeader));
 
-  color_set_layout_ = detailColorSetLayout(device);
-  compact_set_layout_ = storageSetLayout(device, 5, VK_SHADER_STAGE_COMPUTE_BIT);
-  const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 7},
-                                        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 2}};
-  VkDescriptorPoolCreateInfo pool{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-  pool.maxSets = 2;
-  pool.poolSizeCount = 2;
-  pool.pPoolSizes = sizes;
-  VK_CHECK(vkCreateDescriptorPool(device, &pool, nullptr, &pool_));
-  const VkDescriptorSetLayout layouts[] = {color_set_layout_, compact_set_layout_};
-  VkDescriptorSet sets[2];
-  VkDescriptorSetAllocateInfo allocate{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-  allocate.descriptorPool = pool_;
-  allocate.descriptorSetCount = 2;
-  allocate.pSetLayouts = layouts;
-  VK_CHECK(vkAllocateDescriptorSets(device, &allocate, sets));
-  color_set_ = sets[0];
-  compact_set_ = sets[1];
+  color_bindings_ = detailColorBindings();
+  color_set_layout_ = createSetLayout(device, color_bindings_);
+  DescriptorSets color_sets = allocateDescriptorSets(device, color_set_layout_, color_bindings_, 1);
+  pool_ = color_sets.pool;
+  color_set_ = color_sets.sets[0];
+  constexpr std::string_view kCompact[] = {"facade_detail_compact.comp"};
+  compact_interface_ = reflectShaders(kCompact);
+  ENGINE_REQUIRE(compact_interface_.push_constants.size == 8,
+                 "facade_detail_compact.comp: push constants are not {phase, asset count}");
+  compact_set_layout_ = createSetLayout(device, compact_interface_.set(0));
+  DescriptorSets compact_sets =
+      allocateDescriptorSets(device, compact_set_layout_, compact_interface_.set(0), 1);
+  compact_pool_ = compact_sets.pool;
+  compact_set_ = compact_sets.sets[0];
   const Buffer* color_buffers[] = {&hash_, &requests_};
   writeSet(device, color_set_, color_buffers);
   writeSamplers(device, color_set_, *textures_);
@@ -150,6 +131,7 @@ FacadeDetail::~FacadeDetail() {
   vkDestroyPipeline(device, color_pipeline_, nullptr);
   vkDestroyPipelineLayout(device, compact_layout_, nullptr);
   vkDestroyDescriptorPool(device, pool_, nullptr);
+  vkDestroyDescriptorPool(device, compact_pool_, nullptr);
   vkDestroyDescriptorSetLayout(device, color_set_layout_, nullptr);
   vkDestroyDescriptorSetLayout(device, compact_set_layout_, nullptr);
   for (Buffer* b : {&hash_, &requests_, &asset_draws_, &commands_, &counters_, &instances_,
@@ -159,12 +141,11 @@ FacadeDetail::~FacadeDetail() {
 
 void FacadeDetail::createPipelines() {
   VkDevice device = gpu_.device.device;
-  const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, 8};
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout.setLayoutCount = 1;
   layout.pSetLayouts = &compact_set_layout_;
   layout.pushConstantRangeCount = 1;
-  layout.pPushConstantRanges = &push;
+  layout.pPushConstantRanges = &compact_interface_.push_constants;
   VK_CHECK(vkCreatePipelineLayout(device, &layout, nullptr, &compact_layout_));
   VkComputePipelineCreateInfo compute{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
   compute.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};

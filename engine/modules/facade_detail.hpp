@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/render_module.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/modules/facade_textures.hpp"
 #include "engine/resources.hpp"
 #include "engine/input/detail_mesh.hpp"
@@ -28,6 +29,7 @@ class FacadeDetail {
 
   // Set 1 of the facade colour pipelines (fragment stage: hash set and requests).
   VkDescriptorSetLayout colorSetLayout() const { return color_set_layout_; }
+  std::span<const VkDescriptorSetLayoutBinding> colorBindings() const { return color_bindings_; }
   // assets[i] is asset id i + 1 (the grammar library's asset order); nullptr: absent. Uploads
   // through the staging ring. At most kDetailMaxAssets - 1 assets.
   void setAssets(std::span<const DetailMesh* const> assets);
@@ -49,13 +51,16 @@ class FacadeDetail {
 
   GpuContext& gpu_;
   std::unique_ptr<FacadeTextures> textures_;
+  std::vector<VkDescriptorSetLayoutBinding> color_bindings_;  // set 1 of the facade shaders
   VkDescriptorSetLayout color_set_layout_ = VK_NULL_HANDLE;
   VkDescriptorSetLayout compact_set_layout_ = VK_NULL_HANDLE;
   VkPipelineLayout compact_layout_ = VK_NULL_HANDLE;
   VkPipeline compact_pipeline_ = VK_NULL_HANDLE;
   VkPipeline depth_pipeline_ = VK_NULL_HANDLE;
   VkPipeline color_pipeline_ = VK_NULL_HANDLE;
-  VkDescriptorPool pool_ = VK_NULL_HANDLE;
+  VkDescriptorPool pool_ = VK_NULL_HANDLE;          // the colour set's
+  VkDescriptorPool compact_pool_ = VK_NULL_HANDLE;  // the compaction's
+  ShaderInterface compact_interface_;               // facade_detail_compact.comp, reflected
   VkDescriptorSet color_set_ = VK_NULL_HANDLE;
   VkDescriptorSet compact_set_ = VK_NULL_HANDLE;
   Buffer hash_, requests_, asset_draws_, commands_, counters_, instances_, readback_;

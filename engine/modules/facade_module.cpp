@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdio>
 #include <map>
+#include <string>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <optional>
 
-#include "engine/barriers.hpp"
 #include "engine/device.hpp"
 #include "engine/fatal.hpp"
 #include "engine/frustum.hpp"
@@ -16,6 +17,7 @@
 #include "engine/modules/facade_detail.hpp"
 #include "shaders/shared/facade_detail.h"
 #include "engine/retired_pieces.hpp"
+#include "engine/shader_reflection.hpp"
 #include "engine/staging.hpp"
 #include "engine/vk_check.hpp"
 
@@ -150,8 +152,9 @@ class FacadeModuleImpl final : public FacadeModule {
   // instances through the same facade.vert, so their depth is bit-identical.
   void prepare(FrameContext& frame) override {
     collectRetired();
-    proxies_this_frame_ = frame.options.facade_detail_proxies;
-    grammar_this_frame_ = frame.options.facade_grammars;
+    const FacadeFrameOptions& options = frame.options.modules.get<FacadeFrameOptions>();
+    proxies_this_frame_ = options.detail_proxies;
+    grammar_this_frame_ = options.grammars;
     eye_ = glm::vec3(frame.camera.position);
     frustum_ = frustumFromViewProjection(frame.uniforms.view_proj);
     if (drawsDetail()) detail_->clearRequests(frame.command_buffer);
@@ -177,6 +180,12 @@ class FacadeModuleImpl final : public FacadeModule {
     counts.push_back(count);
   }
 
+  void frameRequests(const FrameOptions& frame, FrameRequests& requests) const override {
+    if (!frame.modules.get<FacadeFrameOptions>().terminal_ids) return;
+    requests.uniform_flags |= gpu::kFrameFlagFacadeTerminals;
+    requests.no_shadows = true;  // ids, not light: nothing may darken the comparison
+  }
+
   uint32_t passes() const override {
     return kOpaquePasses | kPassCull | (drawsDetail() ? kPassAfterColor | kPassDetail : 0u);
   }
@@ -184,12 +193,13 @@ class FacadeModuleImpl final : public FacadeModule {
   // The requests the colour shaders write for detail cells, compacted after the colour pass
   // into the detail draws; the proxies' walls, copied in prepare for the colour pass.
   void declareUses(uint32_t pass, const FrameContext& frame, FrameUses& uses) const override {
-    const bool detail = grammar_ && frame.options.facade_grammars && detail_->hasAssets();
+    const FacadeFrameOptions& options = frame.options.modules.get<FacadeFrameOptions>();
+    const bool detail = grammar_ && options.grammars && detail_->hasAssets();
     if (!detail) return;
     switch (pass) {
       case kPassPrepare:
         uses.add("facade.requests", Access::TransferWrite);
-        if (frame.options.facade_detail_proxies && proxy_pipeline_)
+        if (options.detail_proxies && proxy_pipeline_)
           uses.add("facade.proxies", Access::TransferWrite);
         break;
       case kPassColor:
@@ -224,6 +234,16 @@ class FacadeModuleImpl final : public FacadeModule {
     detail_->setAssets(assets);
   }
   std::vector<uint8_t> bakedDetailAsset(uint32_t id) override { return detail_->bakedAsset(id); }
+  void reportStatistics(const gpu::FrameCounters& counters, const FrameOptions& options,
+                        std::vector<ModuleStatistic>& out) const override {
+    if (options.pipeline_statistics) {
+      out.push_back({std::string(kFacadeEvaluations), counters.facade_evaluations});
+      out.push_back({std::string(kFacadeProxyFragments), counters.proxy_fragments});
+      out.push_back({std::string(kFacadeProxyEvaluations), counters.proxy_evaluations});
+    }
+    out.push_back({std::string(kFacadeDetailInstances), lastDetailInstances()});
+  }
+
   uint32_t lastDetailInstances() const override {
     return drawsDetail() ? std::min(detail_->lastRequestCount(), gpu::kDetailMaxInstances) : 0;
   }
@@ -309,11 +329,24 @@ class FacadeModuleImpl final : public FacadeModule {
 
   void setColorShader(std::span<const uint32_t> fragment_spirv,
                       std::span<const uint32_t> grammar_for_bin) override {
+    checkComposedShader(fragment_spirv, "facade colour shader");
     // No frame is in flight between render() calls, so the old pipelines can go now.
     destroyGrammarPipelines();
     grammar_spirv_.assign(fragment_spirv.begin(), fragment_spirv.end());
     grammar_for_bin_.assign(grammar_for_bin.begin(), grammar_for_bin.end());
     grammar_ = !fragment_spirv.empty();
+  }
+
+  // Shaders composed at run time (scene/facade_shader) against the layout built here: a
+  // mismatch is a composition defect, better named now than as a device fault later.
+  void checkComposedShader(std::span<const uint32_t> spirv, const char* what) const {
+    if (spirv.empty()) return;
+    const std::span<const VkDescriptorSetLayoutBinding> layouts[] = {gpu_.frame_set_bindings,
+                                                                      detail_->colorBindings()};
+    const std::string problem = interfaceMismatch(reflectSpirv(spirv, what), layouts);
+    if (problem.empty()) return;
+    std::fprintf(stderr, "polis: %s: %s\n", what, problem.c_str());
+    ENGINE_FATAL("a composed facade shader does not fit the facade pipeline layout");
   }
 
   void setProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
@@ -323,6 +356,7 @@ class FacadeModuleImpl final : public FacadeModule {
     proxy_pipeline_ = VK_NULL_HANDLE;
     proxy_ = {depth_m, lod_m};
     if (fragment_spirv.empty() || depth_m <= 0 || lod_m <= 0) return;
+    checkComposedShader(fragment_spirv, "facade proxy shader");
     GraphicsPipelineDesc desc;
     desc.vertex = createShaderModule(device, "facade_proxy.vert");
     VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};

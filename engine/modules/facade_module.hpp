@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <string_view>
 #include <vector>
 
 #include "engine/input/detail_mesh.hpp"
@@ -19,6 +20,29 @@ namespace polis {
 // (kFacadeAnyGrammar), each wall picks its own.
 inline constexpr uint32_t kFacadeGrammarConstantId = 0;
 inline constexpr uint32_t kFacadeAnyGrammar = 0xFFFFFFFFu;
+
+// The module's figures in FrameResult::statistics. With pipeline_statistics: grammar
+// evaluations in the colour pass (flat walls: wall pixels), and the detail proxy volumes'
+// fragments and evaluations (the extra shading conservative detail visibility costs).
+// Always: detail meshes drawn (one per visible asset cell).
+inline constexpr std::string_view kFacadeEvaluations = "facade.evaluations";
+inline constexpr std::string_view kFacadeProxyFragments = "facade.proxy_fragments";
+inline constexpr std::string_view kFacadeProxyEvaluations = "facade.proxy_evaluations";
+inline constexpr std::string_view kFacadeDetailInstances = "facade.detail_instances";
+
+// The facade module's per-frame options, in FrameOptions::modules.
+struct FacadeFrameOptions {
+  // Grammar facades write terminal ids (red = id & 255, green = id >> 8) instead of colours,
+  // and the frame draws no sun shadows: for tests comparing the GPU evaluation with grammar/'s
+  // CPU evaluator.
+  bool terminal_ids = false;
+  // Grammar facades with detail meshes: proxy volumes also ask for protruding detail whose wall
+  // is not on screen (silhouettes, the image's edge). false: only visible wall pixels ask.
+  bool detail_proxies = true;
+  // false: walls drawn flat this frame although a grammar shader is set (no detail either),
+  // so a benchmark can alternate grammar and flat frames without rebuilding pipelines.
+  bool grammars = true;
+};
 
 class FacadeModule : public RenderModule {
  public:

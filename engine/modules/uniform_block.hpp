@@ -5,6 +5,9 @@
 #include <vulkan/vulkan.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
 
 #include "engine/render_module.hpp"
 #include "engine/resources.hpp"
@@ -19,8 +22,11 @@ struct UniformBlock {
   Buffer buffer;                                      // mapped: write through buffer.data
 };
 
-// `size` bytes at binding 0 of set 1, visible to the vertex and fragment stages.
-UniformBlock createUniformBlock(GpuContext& gpu, size_t size);
+inline constexpr uint32_t kUniformBlockSet = 1;
+// `size` bytes at binding 0 of set 1, for the embedded `shaders` that declare it there (their
+// SPIR-V gives the layout's stages).
+UniformBlock createUniformBlock(GpuContext& gpu, size_t size,
+                                std::span<const std::string_view> shaders);
 void destroyUniformBlock(GpuContext& gpu, UniformBlock& block);
 // Binds set 1 (the frame pipeline has bound set 0).
 void bindUniformBlock(VkCommandBuffer command_buffer, const UniformBlock& block);

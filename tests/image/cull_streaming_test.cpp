@@ -12,6 +12,7 @@
 #include "scene/gpu_city.hpp"
 #include "cull_support.hpp"
 #include "engine/frame_pipeline.hpp"
+#include "engine/modules/facade_module.hpp"
 
 namespace polis {
 namespace {
@@ -59,8 +60,8 @@ TEST(CullStreaming, StreamedTilesWithFacadeDetailMatchNoCullAndCpuReference) {
     options.cull = false;
     const FrameResult all = renderer->render(camera, options);
     EXPECT_EQ(differingPixels(culled, all), 0u);
-    EXPECT_EQ(culled.facade_detail_instances, all.facade_detail_instances);
-    some_detail = some_detail || culled.facade_detail_instances > 0;
+    EXPECT_EQ(culled.statistic(kFacadeDetailInstances), all.statistic(kFacadeDetailInstances));
+    some_detail = some_detail || culled.statistic(kFacadeDetailInstances) > 0;
 
     some_culled = expectBuildingsAndWallsMatchReference(mesh, camera, options, culled) || some_culled;
   }

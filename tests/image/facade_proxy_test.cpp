@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include "engine/modules/facade_module.hpp"
 #include "scene/facade_shader.hpp"
 #include "scene/session.hpp"
 #include "engine/renderer.hpp"
@@ -54,9 +55,9 @@ Views renderViews() {
   options.height = kHeight;
   options.pipeline_statistics = true;
   v.with_proxies = renderer->render(camera, options);
-  options.facade_detail_proxies = false;
+  options.modules.set(FacadeFrameOptions{.detail_proxies = false});
   v.without_proxies = renderer->render(camera, options);
-  options.facade_detail_proxies = true;
+  options.modules.set(FacadeFrameOptions{});
   // Twice the image at the same focal length: the small image is its central quarter.
   const double half = kFovDeg * M_PI / 360.0;
   camera.fov_deg = 2.0 * std::atan(2.0 * std::tan(half)) * 180.0 / M_PI;
@@ -91,20 +92,21 @@ TEST(FacadeProxies, ProtrudingDetailAtTheImageEdgeDoesNotPop) {
   const std::size_t with = differingPixels(v.with_proxies, v.wide);
   const std::size_t without = differingPixels(v.without_proxies, v.wide);
   std::printf(
-      "detail instances: %u with proxies, %u without; pixels missing detail: %zu with, %zu "
+      "detail instances: %llu with proxies, %llu without; pixels missing detail: %zu with, %zu "
       "without\nproxy cost: %llu fragments, %llu grammar evaluations (walls: %llu evaluations, "
       "%llu shaded fragments)\n",
-      v.with_proxies.facade_detail_instances, v.without_proxies.facade_detail_instances, with,
-      without, (unsigned long long)v.with_proxies.facade_proxy_fragments,
-      (unsigned long long)v.with_proxies.facade_proxy_evaluations,
-      (unsigned long long)v.with_proxies.facade_evaluations,
+      (unsigned long long)v.with_proxies.statistic(kFacadeDetailInstances),
+      (unsigned long long)v.without_proxies.statistic(kFacadeDetailInstances), with,
+      without, (unsigned long long)v.with_proxies.statistic(kFacadeProxyFragments),
+      (unsigned long long)v.with_proxies.statistic(kFacadeProxyEvaluations),
+      (unsigned long long)v.with_proxies.statistic(kFacadeEvaluations),
       (unsigned long long)v.with_proxies.color_shaded_fragments);
   // The view must show the problem: without proxies detail is missing at the edge.
   EXPECT_GT(without, 200u);
   EXPECT_LE(with * 20, without);
-  EXPECT_GT(v.with_proxies.facade_detail_instances, v.without_proxies.facade_detail_instances);
-  EXPECT_EQ(v.without_proxies.facade_proxy_fragments, 0u);
-  EXPECT_GT(v.with_proxies.facade_proxy_fragments, 0u);
+  EXPECT_GT(v.with_proxies.statistic(kFacadeDetailInstances), v.without_proxies.statistic(kFacadeDetailInstances));
+  EXPECT_EQ(v.without_proxies.statistic(kFacadeProxyFragments), 0u);
+  EXPECT_GT(v.with_proxies.statistic(kFacadeProxyFragments), 0u);
 }
 
 }  // namespace

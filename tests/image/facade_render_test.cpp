@@ -11,6 +11,7 @@
 #include <glm/mat4x4.hpp>
 #include <gtest/gtest.h>
 
+#include "engine/modules/facade_module.hpp"
 #include "scene/facade_shader.hpp"
 #include "apps/image_output.hpp"
 #include "scene/session.hpp"
@@ -72,10 +73,9 @@ FacadeRender render(const std::string& view, bool terminal_ids, float night = 0,
   options.pipeline_statistics = walls.statistics;
   options.width = kWidth;
   options.height = kHeight;
-  options.facade_terminal_ids = terminal_ids;
+  options.modules.set(FacadeFrameOptions{.terminal_ids = terminal_ids, .detail_proxies = proxies});
   options.night = night;
   options.local_hour = hour;
-  options.facade_detail_proxies = proxies;
   r.frame = renderer->render(r.camera, options);
   r.validation_messages = renderer->validationMessageCount();
   return r;
@@ -169,9 +169,9 @@ TEST(FacadeImage, GrammarRunsOncePerVisibleWallPixel) {
     SCOPED_TRACE(view);
     const FacadeRender grammar = render(view, false, 0, 12, false, {.grammars = true, .statistics = true});
     const FacadeRender flat = render(view, false, 0, 12, false, {.grammars = false, .statistics = true});
-    EXPECT_GT(flat.frame.facade_evaluations, 10000u);
-    EXPECT_EQ(grammar.frame.facade_evaluations, flat.frame.facade_evaluations);
-    EXPECT_LT(grammar.frame.facade_evaluations, grammar.frame.color_shaded_fragments);
+    EXPECT_GT(flat.frame.statistic(kFacadeEvaluations), 10000u);
+    EXPECT_EQ(grammar.frame.statistic(kFacadeEvaluations), flat.frame.statistic(kFacadeEvaluations));
+    EXPECT_LT(grammar.frame.statistic(kFacadeEvaluations), grammar.frame.color_shaded_fragments);
     EXPECT_EQ(grammar.validation_messages, 0u);
   }
 }
@@ -245,11 +245,12 @@ TEST(FacadeImage, DetailRequestsMatchTheVisibleAssetCells) {
         if (glm::distance(glm::dvec3(world), r.camera.position) > a->entry.lod_distance_m) continue;
         cells.insert({hit->frame - mesh.facades.data(), e.cell_key});
       }
-    std::printf("%s: %u detail instances drawn, %zu asset cells visible on the CPU\n",
-                view.c_str(), r.frame.facade_detail_instances, cells.size());
+    std::printf("%s: %llu detail instances drawn, %zu asset cells visible on the CPU\n",
+                view.c_str(), (unsigned long long)r.frame.statistic(kFacadeDetailInstances),
+                cells.size());
     ASSERT_GT(cells.size(), 20u) << view;
     // Cells seen only through a pixel at their very edge may round either way.
-    EXPECT_NEAR(double(r.frame.facade_detail_instances), double(cells.size()),
+    EXPECT_NEAR(double(r.frame.statistic(kFacadeDetailInstances)), double(cells.size()),
                 0.03 * double(cells.size()) + 2.0)
         << view;
   }
@@ -358,7 +359,7 @@ TEST(FacadeImage, ChurchNear) { expectFacadeGolden("facades_church", "church"); 
 TEST(FacadeImage, LibraryGrammarsDistantBaked) {
   expectFacadeGolden("facades_distant", "distant");
   const FacadeRender r = render("distant", false);
-  EXPECT_EQ(r.frame.facade_detail_instances, 0u);
+  EXPECT_EQ(r.frame.statistic(kFacadeDetailInstances), 0u);
 }
 
 }  // namespace

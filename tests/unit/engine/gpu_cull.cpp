@@ -50,7 +50,7 @@ class GpuCullTest : public ::testing::Test {
   void SetUp() override {
     context_ = createVulkanContext({.validate = true, .gpu_name = {}});
     gpu_ = std::make_unique<GpuContext>(GpuContext{context_->device, context_->allocator,
-                                                   context_->staging, VK_NULL_HANDLE, VK_NULL_HANDLE,
+                                                   context_->staging, VK_NULL_HANDLE, VK_NULL_HANDLE, {},
                                                    VK_FORMAT_UNDEFINED, VK_FORMAT_UNDEFINED});
     pipeline_ = createCullPipeline(context_->device.device);
     VkCommandPoolCreateInfo pool{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
