@@ -15,6 +15,26 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 
+# One clang build for the unit tests and the fuzz targets (preset "sanitize"): AddressSanitizer
+# and UndefinedBehaviorSanitizer on every target, and libFuzzer's coverage instrumentation
+# (fuzzer-no-link) on every project library, so campaigns see the code they fuzz. Header-only
+# third-party code (libosmium, glm, toml++, nlohmann-json) is compiled into our objects and so
+# instrumented too; shared libraries (GDAL, expat, CGAL's GMP) are not.
+option(POLIS_SANITIZE "ASan + UBSan + fuzzing coverage on every target (clang only)" OFF)
+if(POLIS_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "POLIS_SANITIZE needs clang (the sanitize preset sets it)")
+  endif()
+  # vptr checks need RTTI of every polymorphic class; Debian's glslang is built without it.
+  add_compile_options(-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize=vptr
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(POLIS_SANITIZED=1)  # tests/support/time_limits.hpp
+endif()
+# With the sanitizers: the libraries, the unit tests that need no device and the fuzz targets,
+# not the app, the image tests or the viewer (lavapipe under ASan would take the CI's time).
+option(POLIS_SANITIZE_CPU_ONLY "Only what runs without a Vulkan device (with POLIS_SANITIZE)" OFF)
+
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 
 find_package(Threads REQUIRED)
@@ -30,7 +50,9 @@ if(POLIS_WITH_VULKAN)
   add_subdirectory(shaders)
   add_subdirectory(engine)
   add_subdirectory(scene)
-  add_subdirectory(apps)
+  if(NOT POLIS_SANITIZE_CPU_ONLY)
+    add_subdirectory(apps)
+  endif()
 endif()
 
 include(cmake/layering.cmake)

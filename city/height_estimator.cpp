@@ -126,7 +126,8 @@ double HeightEstimator::estimate(const HeightSample& q) const {
     h = defaultHeightForType(q.type);
   } else {
     std::sort(candidates.begin(), candidates.end());
-    if (candidates.size() > m_options.max_neighbours) candidates.resize(m_options.max_neighbours);
+    // At least one neighbour stays: max_neighbours 0 would leave the median nothing to take.
+    candidates.resize(std::min(candidates.size(), std::max<std::size_t>(m_options.max_neighbours, 1)));
     std::vector<std::pair<double, double>> value_weight;
     value_weight.reserve(candidates.size());
     const double q_area = std::max(q.footprint_m2, 1.0);

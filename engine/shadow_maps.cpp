@@ -23,9 +23,6 @@ static_assert(offsetof(gpu::ShadowUniforms, params) == 320);
 constexpr uint32_t kIdleMapSize = 64;
 constexpr uint32_t kMaxMapSize = 8192;
 
-constexpr VkPipelineStageFlags2 kDepthStages =
-    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-
 VkImageSubresourceRange layers(uint32_t first, uint32_t count) {
   return {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, first, count};
 }

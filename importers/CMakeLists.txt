@@ -27,6 +27,11 @@ add_library(polis_importers STATIC
   facade_placement.cpp
 )
 target_include_directories(polis_importers SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS})
+if(POLIS_SANITIZE)
+  # A third-party finding that is not ours to fix: see the file.
+  target_compile_options(polis_importers PRIVATE
+    -fsanitize-ignorelist=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer_ignorelist.txt)
+endif()
 target_link_libraries(polis_importers
   PUBLIC polis_records
   PRIVATE ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB)

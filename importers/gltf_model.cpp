@@ -15,6 +15,24 @@
 namespace polis {
 namespace {
 
+// An accessor whose index, buffer view and buffer exist (tinygltf checks the index accessor
+// only; attribute indices and views are ours to check). An empty reason: usable.
+std::string accessorProblem(const tinygltf::Model& model, int index, const char* what) {
+  if (index < 0 || index >= static_cast<int>(model.accessors.size()))
+    return std::string(what) + " accessor " + std::to_string(index) + " does not exist";
+  const tinygltf::Accessor& a = model.accessors[index];
+  if (a.bufferView < 0) return {};  // all zeros by the spec: readElement returns defaults
+  if (a.bufferView >= static_cast<int>(model.bufferViews.size()))
+    return std::string(what) + " accessor " + std::to_string(index) + " names buffer view " +
+           std::to_string(a.bufferView) + ", which does not exist";
+  const tinygltf::BufferView& v = model.bufferViews[a.bufferView];
+  if (v.buffer < 0 || v.buffer >= static_cast<int>(model.buffers.size()))
+    return std::string(what) + " accessor " + std::to_string(index) + ": buffer view " +
+           std::to_string(a.bufferView) + " names buffer " + std::to_string(v.buffer) +
+           ", which does not exist";
+  return {};
+}
+
 // Reads element `i` of a float or normalised-integer accessor as up to 4 floats.
 glm::vec4 readElement(const tinygltf::Model& model, const tinygltf::Accessor& accessor,
                       std::size_t i) {
@@ -53,6 +71,7 @@ glm::vec4 readElement(const tinygltf::Model& model, const tinygltf::Accessor& ac
 }
 
 uint32_t readIndex(const tinygltf::Model& model, const tinygltf::Accessor& accessor, std::size_t i) {
+  if (accessor.bufferView < 0) return 0;
   const tinygltf::BufferView& view = model.bufferViews[accessor.bufferView];
   const tinygltf::Buffer& buffer = model.buffers[view.buffer];
   const int size = tinygltf::GetComponentSizeInBytes(accessor.componentType);
@@ -109,10 +128,22 @@ glm::mat4 localTransform(const tinygltf::Node& node) {
 }
 
 void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& primitive,
-                     const glm::mat4& transform, ModelMesh& out) {
+                     const glm::mat4& transform, ModelMesh& out, std::vector<std::string>& problems) {
   if (primitive.mode != TINYGLTF_MODE_TRIANGLES) return;
   const auto position_it = primitive.attributes.find("POSITION");
   if (position_it == primitive.attributes.end()) return;
+  // A primitive with a dangling reference is skipped whole, with the reason kept for the
+  // model's warning; the others still load.
+  std::string problem = accessorProblem(model, position_it->second, "POSITION");
+  for (const char* name : {"NORMAL", "TEXCOORD_0"})
+    if (const auto it = primitive.attributes.find(name); problem.empty() && it != primitive.attributes.end())
+      problem = accessorProblem(model, it->second, name);
+  if (problem.empty() && primitive.indices >= 0)
+    problem = accessorProblem(model, primitive.indices, "index");
+  if (!problem.empty()) {
+    problems.push_back(problem);
+    return;
+  }
   const tinygltf::Accessor& positions = model.accessors[position_it->second];
   auto accessorOf = [&](const char* name) -> const tinygltf::Accessor* {
     const auto it = primitive.attributes.find(name);
@@ -167,15 +198,15 @@ void appendPrimitive(const tinygltf::Model& model, const tinygltf::Primitive& pr
 }
 
 void appendNode(const tinygltf::Model& model, int node_index, const glm::mat4& parent,
-                ModelMesh& out, int depth) {
+                ModelMesh& out, int depth, std::vector<std::string>& problems) {
   // Node graphs are trees by the spec; the depth limit guards against cyclic files.
   if (node_index < 0 || node_index >= static_cast<int>(model.nodes.size()) || depth > 64) return;
   const tinygltf::Node& node = model.nodes[node_index];
   const glm::mat4 transform = parent * localTransform(node);
   if (node.mesh >= 0 && node.mesh < static_cast<int>(model.meshes.size()))
     for (const auto& primitive : model.meshes[node.mesh].primitives)
-      appendPrimitive(model, primitive, transform, out);
-  for (int child : node.children) appendNode(model, child, transform, out, depth + 1);
+      appendPrimitive(model, primitive, transform, out, problems);
+  for (int child : node.children) appendNode(model, child, transform, out, depth + 1, problems);
 }
 
 }  // namespace
@@ -193,13 +224,17 @@ std::optional<ModelMesh> loadGltfModel(const std::filesystem::path& file,
     return std::nullopt;
   }
   ModelMesh mesh;
+  std::vector<std::string> problems;
   const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (scene < static_cast<int>(model.scenes.size())) {
-    for (int node : model.scenes[scene].nodes) appendNode(model, node, glm::mat4(1), mesh, 0);
+    for (int node : model.scenes[scene].nodes) appendNode(model, node, glm::mat4(1), mesh, 0, problems);
   } else {
     for (int i = 0; i < static_cast<int>(model.nodes.size()); ++i)
-      appendNode(model, i, glm::mat4(1), mesh, 0);
+      appendNode(model, i, glm::mat4(1), mesh, 0, problems);
   }
+  if (!problems.empty())
+    diagnostics.warn("bad-model", file.string(),
+                     std::to_string(problems.size()) + " primitive(s) skipped; first: " + problems.front());
   if (mesh.indices.empty()) {
     diagnostics.warn("bad-model", file.string(), "no triangles in the default scene");
     return std::nullopt;

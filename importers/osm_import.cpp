@@ -77,14 +77,36 @@ std::optional<std::string> readAll(osmium::io::Reader& reader, double progress_b
                                    double progress_end, const OsmImportOptions& options,
                                    Consume&& consume) {
   const double size = static_cast<double>(std::max<std::size_t>(reader.file_size(), 1));
+  // Where a read stopped, for the warning: what was read, the last element and how far into
+  // the file the reader had got (it reads ahead of the parser, so that is an upper bound).
+  uint64_t elements = 0;
+  osmium::item_type last_type = osmium::item_type::undefined;
+  osmium::object_id_type last_id = 0;
+  auto lost = [&](const char* what) {
+    const std::size_t offset = reader.offset(), total = reader.file_size();
+    std::string where = std::string(what) + " after " + std::to_string(elements) + " elements";
+    if (last_type != osmium::item_type::undefined)
+      where += " (the last read: " + std::string(osmium::item_type_to_name(last_type)) + " " +
+               std::to_string(last_id) + ")";
+    if (total > 0)
+      where += ", the reader at byte " + std::to_string(offset) + " of " + std::to_string(total) +
+               " (" + std::to_string(int(100.0 * double(total - std::min(offset, total)) / double(total))) +
+               " % of the file not reached)";
+    return where;
+  };
   while (true) {
     osmium::memory::Buffer buffer;
     try {
       buffer = reader.read();
     } catch (const std::exception& e) {
-      return std::string(e.what());
+      return std::string(e.what()) + "; " + lost("stopped");
     }
     if (!buffer) break;
+    for (const osmium::OSMObject& object : buffer.select<osmium::OSMObject>()) {
+      ++elements;
+      last_type = object.type();
+      last_id = object.id();
+    }
     consume(buffer);
     if (options.progress) {
       const double share = std::min(1.0, static_cast<double>(reader.offset()) / size);
@@ -94,7 +116,7 @@ std::optional<std::string> readAll(osmium::io::Reader& reader, double progress_b
   try {
     reader.close();
   } catch (const std::exception& e) {
-    return std::string(e.what());
+    return std::string(e.what()) + "; " + lost("stopped at the end");
   }
   return std::nullopt;
 }

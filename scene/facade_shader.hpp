@@ -50,7 +50,7 @@ FacadeShader buildFacadeShader(const grammar::Library& library,
                                const FacadeAssetLibrary* assets = nullptr);
 
 class Renderer;
-struct Diagnostics;
+class Diagnostics;
 
 // Where the standard grammars live (found like data files: the source tree has them).
 inline constexpr const char* kGrammarLibraryName = "grammar/library";

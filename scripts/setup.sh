@@ -8,6 +8,8 @@ packages=(
   # Vulkan: loader, headers, lavapipe (CPU device for CI), validation layers, shader compiler
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools glslang-dev spirv-tools
+  # the sanitizer build of the unit tests and fuzz targets (preset "sanitize")
+  clang libclang-rt-14-dev
   # descriptor set layouts from the shaders' SPIR-V (engine/shader_reflection)
   libspirv-cross-c-shared-dev
   # OSM import

@@ -2,8 +2,15 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One executable per test file: tests/unit/<target>/<name>.cpp links polis_<target>.
+# Extra arguments: the test files to build (names without .cpp); none: every file of the area.
 function(polis_unit_tests area library)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/*.cpp)
+  if(ARGN)
+    set(sources)
+    foreach(name ${ARGN})
+      list(APPEND sources ${CMAKE_CURRENT_SOURCE_DIR}/unit/${area}/${name}.cpp)
+    endforeach()
+  endif()
   foreach(source ${sources})
     get_filename_component(name ${source} NAME_WE)
     set(target test_${area}_${name})
@@ -25,7 +32,11 @@ polis_unit_tests(importers polis_importers)
 polis_unit_tests(city polis_city)
 polis_unit_tests(grammar polis_grammar)
 polis_unit_tests(environment polis_environment)
-if(POLIS_WITH_VULKAN)
+if(POLIS_WITH_VULKAN AND POLIS_SANITIZE_CPU_ONLY)
+  # The engine's CPU side: no device is created by these.
+  polis_unit_tests(engine polis_engine camera frame_graph frustum mesh_lod module_options
+                   offset_allocator shader_reflection shadow_cascades tonemap)
+elseif(POLIS_WITH_VULKAN)
   polis_unit_tests(engine polis_engine)
   polis_unit_tests(scene polis_scene)
   add_subdirectory(image)

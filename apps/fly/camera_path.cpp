@@ -62,7 +62,9 @@ std::string cameraPathJson(const CameraPath& path) {
   return j.dump(1) + "\n";
 }
 
-CameraPath parseCameraPath(const std::string& text, const std::string& source) {
+namespace {
+
+CameraPath parseCameraPathJson(const std::string& text, const std::string& source) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
@@ -112,6 +114,18 @@ CameraPath parseCameraPath(const std::string& text, const std::string& source) {
     path.poses.push_back(p);
   }
   return path;
+}
+
+}  // namespace
+
+CameraPath parseCameraPath(const std::string& text, const std::string& source) {
+  // Whatever else the JSON library refuses (a number too large for a double, a key of the
+  // wrong type) is the file's fault too: named, never an uncaught exception.
+  try {
+    return parseCameraPathJson(text, source);
+  } catch (const nlohmann::json::exception& e) {
+    throw CameraPathError(source + ": not a valid camera path: " + e.what());
+  }
 }
 
 CameraPath loadCameraPath(const std::filesystem::path& file) {

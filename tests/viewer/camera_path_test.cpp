@@ -108,6 +108,16 @@ TEST(CameraPath, BadPosesNameTheElement) {
   EXPECT_NE(errorOf(pitch).find("poses[0].pitch_deg"), std::string::npos) << errorOf(pitch);
 }
 
+// Found by fuzz_camera_path: a number too large for a double made the JSON library throw an
+// exception the reader did not expect, and `polis fly --path` would have terminated.
+TEST(CameraPath, WhatTheJsonLibraryRefusesIsACameraPathError) {
+  const std::string overflow =
+      R"({"format": "polis-camera-path", "version": 3e333333333333, "poses": []})";
+  EXPECT_NE(errorOf(overflow).find("p.json"), std::string::npos) << errorOf(overflow);
+  const std::string wrong_type = R"({"format": 5, "version": 1, "poses": []})";
+  EXPECT_NE(errorOf(wrong_type).find("p.json"), std::string::npos) << errorOf(wrong_type);
+}
+
 TEST(CameraPath, MissingFileNamesIt) {
   try {
     loadCameraPath("/nonexistent/polis/path.json");

@@ -13,6 +13,7 @@
 
 #include "city/ground_layers.hpp"
 #include "importers/osm_import.hpp"
+#include "../../support/time_limits.hpp"
 
 namespace polis {
 namespace {
@@ -124,7 +125,7 @@ TEST_F(AachenGround, GroundMeshBuildsQuickly) {
               diagnostics.count());
   diagnostics.print(stdout, 10);
   // A guard against pathological slow-downs, not a benchmark: bench/ measures the speed.
-  EXPECT_LT(cpu, 6.0);
+  EXPECT_LT(cpu, 6.0 * test::kTimeScale);
   const std::size_t warnings = diagnostics.count();
   EXPECT_GT(mesh.stats.crossings, 300u);
   EXPECT_GT(mesh.stats.stop_lines, 400u);
@@ -157,7 +158,7 @@ TEST_F(AachenGround, DrapedGroundMeshFollowsTerrain) {
   const double cpu = cpuSeconds() - cpu_start;
   std::printf("aachen draped ground mesh: %.3f s wall, %.3f s cpu, %zu triangles\n", seconds, cpu,
               mesh.indices.size() / 3);
-  EXPECT_LT(cpu, 12.0);
+  EXPECT_LT(cpu, 12.0 * test::kTimeScale);
   // Areas and water lie on the terrain; roads too, except bridge decks (checked elsewhere).
   for (const auto& d : mesh.draws) {
     if (d.layer != GroundLayer::Areas && d.layer != GroundLayer::Water) continue;

@@ -80,5 +80,21 @@ TEST(HeightEstimator, NoNeighboursFallsBackToTypeDefaultAndClampsByType) {
   EXPECT_LE(estimator.estimate({99, {50, 10}, 20, "garage"}), heightRangeForType("garage").second);
 }
 
+// Degenerate inputs: no known building at all, one, and a neighbour limit of zero.
+TEST(HeightEstimator, EmptyAndTinyInputsGiveTypeHeights) {
+  HeightSample query{42, {5, 5}, 100, "house"};
+  const HeightEstimator none({}, {});
+  EXPECT_GT(none.estimate(query), 0.0);
+  const HeightEstimator one({{1, {0, 0}, 100, "house"}}, {7.0});
+  EXPECT_GT(one.estimate(query), 0.0);
+  HeightEstimatorOptions zero;
+  zero.max_neighbours = 0;
+  const HeightEstimator limited({{1, {0, 0}, 100, "house"}, {2, {10, 0}, 100, "house"}}, {7.0, 9.0},
+                                zero);
+  const double h = limited.estimate(query);
+  EXPECT_GT(h, 0.0);
+  EXPECT_LT(h, 30.0);
+}
+
 }  // namespace
 }  // namespace polis

@@ -13,6 +13,7 @@
 
 #include "../importers/dem_test_files.hpp"
 #include "importers/footprint_geometry.hpp"
+#include "../../support/time_limits.hpp"
 
 namespace polis {
 namespace {
@@ -227,7 +228,7 @@ TEST(TerrainRealData, MonacoChunksAreQuickAndSane) {
       "triangles, spacing %.1f m, z %.1f .. %.1f m\n",
       load_s, chunks.size(), build_s, vertices, triangles, terrain.spacingM(), lowest, highest);
   EXPECT_FALSE(terrain.isFlat());
-  EXPECT_LT(load_s + build_s, 1.0);
+  EXPECT_LT(load_s + build_s, 1.0 * test::kTimeScale);
   EXPECT_NEAR(terrain.spacingM(), 16.0, 1e-9);
   EXPECT_EQ(chunks.size(), 144u);  // 12 × 12 tiles of 256 m
   checkChunks(chunks, terrain);

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "../../support/replay_server.hpp"
+#include "../../support/time_limits.hpp"
 
 namespace polis {
 namespace {
@@ -150,7 +151,7 @@ TEST_F(OpenMeteoTest, ServerThatNeverAnswersTimesOut) {
   const auto start = std::chrono::steady_clock::now();
   const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_LT(seconds, 2.0);
+  EXPECT_LT(seconds, 2.0 * test::kTimeScale);
   EXPECT_EQ(live.source, WeatherSource::Fallback);
   ASSERT_EQ(live.warnings.size(), 1u);
   EXPECT_NE(live.warnings[0].find("timed out"), std::string::npos) << live.warnings[0];

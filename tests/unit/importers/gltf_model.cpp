@@ -65,5 +65,70 @@ TEST(GltfModel, MissingOrBadFileWarns) {
   EXPECT_EQ(diagnostics.count("bad-model"), 2u);
 }
 
+// One triangle: 3 float positions in a base64 buffer (36 bytes), with `attributes` and the
+// accessor and view lists given, to point them at things that do not exist.
+std::filesystem::path writeTriangle(const std::string& name, const std::string& primitives,
+                                    const std::string& accessors, const std::string& views) {
+  // 0,0,0  1,0,0  0,1,0 as little-endian floats.
+  const std::string buffer =
+      "AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA";
+  const auto file = std::filesystem::temp_directory_path() / name;
+  std::ofstream(file) << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0}],)"
+                      << R"("meshes":[{"primitives":[)" << primitives << "]}],"
+                      << R"("accessors":[)" << accessors << "],"
+                      << R"("bufferViews":[)" << views << "],"
+                      << R"("buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,)"
+                      << buffer << R"("}]})";
+  return file;
+}
+
+constexpr const char* kGoodAccessor =
+    R"({"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]})";
+constexpr const char* kGoodView = R"({"buffer":0,"byteLength":36})";
+
+TEST(GltfModel, DanglingReferencesSkipThePrimitiveWithAWarning) {
+  struct Case {
+    const char* what;
+    std::string primitives, accessors, views;
+    const char* expected;
+  };
+  const Case cases[] = {
+      {"position accessor", R"({"attributes":{"POSITION":7}})", kGoodAccessor, kGoodView,
+       "POSITION accessor 7 does not exist"},
+      {"normal accessor", R"({"attributes":{"POSITION":0,"NORMAL":-2}})", kGoodAccessor, kGoodView,
+       "NORMAL accessor -2 does not exist"},
+      {"buffer view",
+       R"({"attributes":{"POSITION":0}})",
+       R"({"bufferView":3,"componentType":5126,"count":3,"type":"VEC3"})", kGoodView,
+       "names buffer view 3"},
+      {"buffer", R"({"attributes":{"POSITION":0}})", kGoodAccessor,
+       R"({"buffer":4,"byteLength":36})", "names buffer 4"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.what);
+    const auto file = writeTriangle("polis_dangling.gltf", c.primitives, c.accessors, c.views);
+    Diagnostics diagnostics;
+    EXPECT_FALSE(loadGltfModel(file, diagnostics));  // no other primitive: no triangles
+    const auto all = diagnostics.all();
+    ASSERT_FALSE(all.empty());
+    bool named = false;
+    for (const Diagnostic& d : all) named = named || d.message.find(c.expected) != std::string::npos;
+    EXPECT_TRUE(named) << all.front().message;
+    std::filesystem::remove(file);
+  }
+}
+
+TEST(GltfModel, TheGoodPrimitivesOfAModelStillLoad) {
+  const auto file = writeTriangle("polis_half_bad.gltf",
+                                  R"({"attributes":{"POSITION":0}},{"attributes":{"POSITION":9}})",
+                                  kGoodAccessor, kGoodView);
+  Diagnostics diagnostics;
+  const auto mesh = loadGltfModel(file, diagnostics);
+  ASSERT_TRUE(mesh);
+  EXPECT_EQ(mesh->indices.size(), 3u);
+  EXPECT_EQ(diagnostics.count("bad-model"), 1u);
+  std::filesystem::remove(file);
+}
+
 }  // namespace
 }  // namespace polis

@@ -404,5 +404,44 @@ TEST(OsmImport, TruncatedXmlWarnsInsteadOfThrowing) {
   EXPECT_EQ(diagnostics.count("truncated-input"), 1u) << allWarnings(diagnostics);
 }
 
+// A bad coordinate stops libosmium's XML parser (expat cannot resume after an error): the
+// warning says how far the read got, so a user knows how much of the file is missing.
+TEST(OsmImport, ABadCoordinateSaysHowMuchOfTheFileWasLost) {
+  std::ifstream in(kOsmDir / "building_parts.osm", std::ios::binary);
+  std::string xml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t at = xml.rfind("lat=\"");  // the last node's
+  ASSERT_NE(at, std::string::npos);
+  xml.replace(at, 5, "lat=\"north");
+  const auto path = tempFile("bad_coordinate.osm");
+  std::ofstream(path, std::ios::binary) << xml;
+  Diagnostics diagnostics;
+  OsmImportResult result;
+  EXPECT_NO_THROW(result = importOsm(path, {}, diagnostics));
+  std::filesystem::remove(path);
+  EXPECT_TRUE(result.truncated);
+  ASSERT_EQ(diagnostics.count("truncated-input"), 1u) << allWarnings(diagnostics);
+  for (const Diagnostic& d : diagnostics.all())
+    if (d.kind == "truncated-input") {
+      EXPECT_NE(d.message.find("elements"), std::string::npos) << d.message;
+      EXPECT_NE(d.message.find("% of the file not reached"), std::string::npos) << d.message;
+    }
+}
+
+// Found by fuzz_osm_pbf: a PBF whose second blob header has no type string made libosmium
+// call strncmp with a null pointer (importers/sanitizer_ignorelist.txt). The file is refused
+// blob by blob with a counted warning, never a crash.
+TEST(OsmImport, APbfBlobHeaderWithoutTypeIsAWarning) {
+  Diagnostics diagnostics;
+  OsmImportResult result;
+  try {
+    result = importOsm(kOsmDir / "blob_header_without_type.osm.pbf", {}, diagnostics);
+    EXPECT_TRUE(result.truncated);
+    EXPECT_EQ(diagnostics.count("truncated-input"), 1u) << allWarnings(diagnostics);
+  } catch (const OsmImportError& e) {
+    EXPECT_NE(std::string(e.what()).find("blob_header_without_type"), std::string::npos);
+  }
+  EXPECT_TRUE(result.buildings.empty());
+}
+
 }  // namespace
 }  // namespace polis
