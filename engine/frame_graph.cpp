@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "engine/barriers.hpp"
 #include "engine/fatal.hpp"
 #include "engine/timestamps.hpp"
 
@@ -154,19 +155,18 @@ PassBarriers FrameGraph::schedule(const std::vector<ResourceUse>& uses) {
     // A discard transitions from UNDEFINED even in the same layout (the driver may drop the
     // contents), unless nothing ever touched the image.
     const bool transition = image && (state.layout != info.layout || (use.discard && previous != 0));
+    // One barrier of this use on the resource: an image barrier (a layout change or not), or
+    // a share of the pass's global memory barriers.
+    auto addBarrier = [&](VkPipelineStageFlags2 src_stage, VkAccessFlags2 src_access,
+                          VkImageLayout old_layout) {
+      if (image)
+        barriers.images.push_back(imageBarrier(state.image, state.range, old_layout, info.layout,
+                                               src_stage, src_access, info.stages, info.access));
+      else
+        addMemory(src_stage, src_access, info.stages, info.access);
+    };
     if (transition) {
-      VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-      b.srcStageMask = previous;
-      b.srcAccessMask = state.write_access;
-      b.dstStageMask = info.stages;
-      b.dstAccessMask = info.access;
-      b.oldLayout = use.discard ? VK_IMAGE_LAYOUT_UNDEFINED : state.layout;
-      b.newLayout = info.layout;
-      b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-      b.image = state.image;
-      b.subresourceRange = state.range;
-      barriers.images.push_back(b);
+      addBarrier(previous, state.write_access, use.discard ? VK_IMAGE_LAYOUT_UNDEFINED : state.layout);
       state.layout = info.layout;
       state.write_stages = 0;
       state.write_access = 0;
@@ -180,45 +180,12 @@ PassBarriers FrameGraph::schedule(const std::vector<ResourceUse>& uses) {
       const bool available = state.visible_stages != 0;
       const VkPipelineStageFlags2 source =
           state.read_stages | (available ? 0 : state.write_stages);
-      const VkAccessFlags2 source_access = available ? 0 : state.write_access;
-      if (source != 0) {
-        if (image) {
-          VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-          b.srcStageMask = source;
-          b.srcAccessMask = source_access;
-          b.dstStageMask = info.stages;
-          b.dstAccessMask = info.access;
-          b.oldLayout = state.layout;
-          b.newLayout = state.layout;
-          b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-          b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-          b.image = state.image;
-          b.subresourceRange = state.range;
-          barriers.images.push_back(b);
-        } else {
-          addMemory(source, source_access, info.stages, info.access);
-        }
-      }
+      if (source != 0) addBarrier(source, available ? 0 : state.write_access, state.layout);
     } else if (state.write_stages != 0 &&
                !(contains(state.visible_stages, info.stages) &&
                  contains(state.visible_access, info.access))) {
       // Read after write, not yet visible to this reader.
-      if (image) {
-        VkImageMemoryBarrier2 b{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2};
-        b.srcStageMask = state.write_stages;
-        b.srcAccessMask = state.write_access;
-        b.dstStageMask = info.stages;
-        b.dstAccessMask = info.access;
-        b.oldLayout = state.layout;
-        b.newLayout = state.layout;
-        b.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-        b.image = state.image;
-        b.subresourceRange = state.range;
-        barriers.images.push_back(b);
-      } else {
-        addMemory(state.write_stages, state.write_access, info.stages, info.access);
-      }
+      addBarrier(state.write_stages, state.write_access, state.layout);
       state.visible_stages |= info.stages;
       state.visible_access |= info.access;
     }

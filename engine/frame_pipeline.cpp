@@ -319,10 +319,8 @@ void FramePipeline::recordFrame(VkCommandBuffer command_buffer, const Camera& ca
     return std::any_of(modules_.begin(), modules_.end(),
                        [&](const auto& m) { return (m->passes() & bit) != 0; });
   };
+  // The images were bound where they are (re)created: ensureTargets, shadows_->ensure.
   graph_.beginFrame();
-  graph_.bindImage(color_id_, targets_.color.image, wholeImage(VK_IMAGE_ASPECT_COLOR_BIT));
-  graph_.bindImage(depth_id_, targets_.depth.image, wholeImage(VK_IMAGE_ASPECT_DEPTH_BIT));
-  graph_.bindImage(shadow_map_id_, shadows_->image(), shadows_->range());
 
   // First part: what the modules decide per frame (their passes() may follow the options).
   graph_.addPass("prepare", moduleUses(kPassPrepare, frame, {}), [&](VkCommandBuffer) {

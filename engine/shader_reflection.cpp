@@ -183,9 +183,7 @@ DescriptorSets allocateDescriptorSets(VkDevice device, VkDescriptorSetLayout lay
   for (const VkDescriptorSetLayoutBinding& b : bindings) {
     auto it = std::find_if(sizes.begin(), sizes.end(),
                            [&](const VkDescriptorPoolSize& s) { return s.type == b.descriptorType; });
-    if (it == sizes.end()) sizes.push_back({b.descriptorType, 0});
-    it = std::find_if(sizes.begin(), sizes.end(),
-                      [&](const VkDescriptorPoolSize& s) { return s.type == b.descriptorType; });
+    if (it == sizes.end()) it = sizes.insert(sizes.end(), {b.descriptorType, 0});
     it->descriptorCount += b.descriptorCount * sets;
   }
   DescriptorSets out;

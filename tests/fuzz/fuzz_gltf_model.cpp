@@ -1,33 +1,15 @@
 // Tree and furniture models (importers/gltf_model, glTF and GLB through tinygltf): a mesh whose
 // indices all name its vertices, or nullopt with a counted "bad-model" warning. The first byte
 // picks the container of the rest: even, a .gltf text; odd, a .glb.
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <string>
 
+#include "fuzz_temp_file.hpp"
 #include "importers/gltf_model.hpp"
-
-namespace {
-
-// One file per container: the loader picks the parser by the extension.
-std::filesystem::path inputFile(const uint8_t* data, size_t size, bool binary) {
-  const std::filesystem::path file =
-      std::filesystem::temp_directory_path() /
-      ("polis-fuzz-model-" + std::to_string(getpid()) + (binary ? ".glb" : ".gltf"));
-  std::ofstream(file, std::ios::binary | std::ios::trunc)
-      .write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(size));
-  return file;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
-  const auto file = inputFile(data + 1, size - 1, (data[0] & 1) != 0);
+  const auto file = fuzzInputFile(data + 1, size - 1, (data[0] & 1) ? ".glb" : ".gltf");
   polis::Diagnostics diagnostics;
   auto mesh = polis::loadGltfModel(file, diagnostics);
   if (!mesh) {
