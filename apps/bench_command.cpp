@@ -330,7 +330,7 @@ int runBench(const BenchArgs& args) {
         if (!g.empty() && !f.empty() && f.back() > 0) pair_ratios[v].push_back(g.back() / f.back());
       }
     }
-    renderer->setFacadeShader({});
+    renderer->module<FacadeModule>().setColorShader({});
     for (std::size_t v = 0; v < cameras.size(); ++v)
       sampleMode(*renderer, cameras[v].second, options, args.frames, flat_alone_modes[v]);
     for (std::size_t v = 0; v < cameras.size(); ++v) {

@@ -32,6 +32,8 @@ add_library(polis_engine STATIC
   modules/mesh_buffers.cpp
   modules/static_mesh_module.cpp
   modules/culled_ranges.cpp
+  modules/module_slot.cpp
+  modules/buildings_module.cpp
   modules/ground_module.cpp
   modules/terrain_module.cpp
   frustum.cpp
@@ -41,6 +43,7 @@ add_library(polis_engine STATIC
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
   modules/facade_module.cpp
+  modules/facade_slot.cpp
   modules/facade_detail.cpp
   modules/facade_textures.cpp
   one_shot.cpp

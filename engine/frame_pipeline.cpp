@@ -462,6 +462,7 @@ FrameResult FramePipeline::render(const Camera& camera, const FrameOptions& opti
                      options.height <= kMaxExtent,
                  "FramePipeline::render: width and height must be in [1, 16384]");
   VkDevice vk = device_.device;
+  for (const auto& module : modules_) module->update();
   ensureTargets({options.width, options.height});
 
   gpu::FrameUniforms uniforms = makeFrameUniforms(camera, options);

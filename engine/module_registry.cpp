@@ -5,17 +5,12 @@
 namespace polis {
 namespace {
 
-// The engine's modules, one line each.
+// The modules the renderer creates itself, one line each; every other module type registers
+// with its own kRegistration line.
 constexpr std::array kEngineModules{
     ModuleRegistration{"sky", draw_order::kSky},
     ModuleRegistration{"precipitation", draw_order::kPrecipitation},
     ModuleRegistration{"lamp_glow", draw_order::kLampGlow},
-    ModuleRegistration{"buildings", draw_order::kBuildings},
-    ModuleRegistration{"facades", draw_order::kFacades},
-    ModuleRegistration{"ground", draw_order::kFlatGround},
-    ModuleRegistration{"terrain", draw_order::kTerrain},
-    ModuleRegistration{"ground layers", draw_order::kGroundLayers},
-    ModuleRegistration{"trees", draw_order::kInstances},
 };
 
 }  // namespace

@@ -2,6 +2,8 @@
 // The one interface every kind of geometry implements. The frame pipeline calls, per frame,
 // each module in draw order (engine/module_registry.hpp), for the passes it declares
 // (passes()):
+//   update()            before the frame records, the last frame finished: replace buffers,
+//                       stage uploads (the frame waits for them on the GPU)
 //   prepare(frame)      outside rendering: per-frame data, clears and copies of its own
 //   cull(frame)         kPassCull, when the frame culls: the GPU culling dispatches that write
 //                       the draw lists ("cull.draws") the camera's passes read
@@ -122,6 +124,7 @@ class RenderModule {
   // after-colour stage and the detail pass run only when some module declares them.
   virtual uint32_t passes() const { return kOpaquePasses; }
   // Default: static geometry has nothing to do per frame.
+  virtual void update() {}
   virtual void prepare(FrameContext& frame) {}
   virtual void cull(FrameContext& frame) {}
   // The module's own resources it touches in `pass` (one PassBits bit), named for the frame

@@ -10,11 +10,7 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/input/detail_mesh.hpp"
-#include "engine/input/image.hpp"
 #include "engine/input/lights.hpp"
-#include "engine/input/mesh.hpp"
-#include "engine/input/walls.hpp"
 #include "engine/light_options.hpp"
 #include "engine/module_options.hpp"
 #include "engine/module_registry.hpp"
@@ -137,43 +133,6 @@ struct FrameResult {
   }
 };
 
-// Buildings for Renderer::appendBuildings and friends: their roofs and floors as a mesh whose
-// objects are the buildings (culled one by one, simplified by distance), and their walls.
-struct BuildingsInput {
-  MeshInput mesh;
-  WallsInput walls;
-};
-
-// The ground for Renderer::setGround. Both pointers need only stay valid during the call.
-struct GroundInput {
-  // A relief whose objects are its chunks; nullptr: the flat quad under the buildings.
-  const MeshInput* terrain = nullptr;
-  // Ground layers draped on that ground (a city's areas, water, roads, paths, markings,
-  // bridges); nullptr or no index: none. Each draw is lifted towards the camera by its rank
-  // in draw order (ground_layers_module.hpp).
-  const LayeredMeshInput* layers = nullptr;
-};
-
-// One placed copy of an instanced model.
-struct InstancePlacement {
-  glm::vec3 position{0};       // local metres: where the model's origin (its base) goes
-  float height_m = 1;          // vertical scale
-  float horizontal_scale_m = 1;  // scale across
-  float rotation_rad = 0;      // about +Z
-};
-
-// A model drawn many times (trees): MeshVertex geometry normalised to a base at the origin,
-// 1 unit tall, Z-up; uv and object are ignored. The spans need only stay valid during
-// Renderer::setInstances.
-struct InstancedMesh {
-  std::span<const MeshVertex> vertices;
-  std::span<const uint32_t> indices;
-  std::span<const InstancePlacement> instances;
-  // Beyond these distances (m, eye to the instance's bounds) the renderer draws the mesh's
-  // simplified levels 1 and 2 (engine/mesh_lod.hpp, built at setInstances).
-  float lod_distances_m[2] = {120, 300};
-};
-
 // Device memory by what it holds (engine/memory.hpp MemoryKind), in bytes requested.
 struct GpuMemoryReport {
   struct Kind {
@@ -193,50 +152,6 @@ class Renderer {
   virtual ~Renderer() = default;
 
   virtual std::string deviceName() const = 0;
-  // Uploads buildings through the staging ring (chunked, no per-upload queue wait): replaces
-  // the buildings module and, unless setGround gave terrain, a flat ground quad sized to the
-  // buildings' bounds.
-  virtual void setBuildings(const BuildingsInput& buildings) = 0;
-  // Streaming form of setBuildings: beginBuildings() drops the current buildings, then each
-  // appendBuildings() uploads one piece (whole buildings) through the staging ring without
-  // waiting, while the caller goes on generating the rest.
-  virtual void beginBuildings() = 0;
-  virtual void appendBuildings(const BuildingsInput& buildings) = 0;
-  // Tiled form: the buildings become the piece called `key` (a tile), replacing the piece of
-  // that key in the draw order; an empty mesh and no wall removes it. Replaced buffers are
-  // destroyed once the GPU finished copying into them (no host wait). Returns the device
-  // bytes allocated for the piece (buffers, culling data), what a memory budget has to count.
-  virtual uint64_t setBuildingsPiece(uint64_t key, const BuildingsInput& buildings) = 0;
-  virtual void removeBuildingsPiece(uint64_t key) = 0;
-  // Facade colour shader for every wall: SPIR-V of a fragment shader built on
-  // shaders/shared/facade_inputs.glsl (a compiled grammar library, see scene/facade_shader).
-  // Empty: flat walls in their colour. Kept across beginBuildings(); takes effect at once.
-  // grammar_for_bin: the grammar the walls of each bin (WallsInput) are drawn with, by the
-  // shader specialized to it; bins beyond the table, or all when it is empty, pick their
-  // grammar in the shader.
-  virtual void setFacadeShader(std::span<const uint32_t> fragment_spirv,
-                               std::span<const uint32_t> grammar_for_bin = {}) = 0;
-  // The sign icon atlas facade shaders sample (RGBA8, straight alpha); copied, kept across
-  // beginBuildings(). Until given: one transparent texel.
-  virtual void setFacadeSignAtlas(const ImageRgba8& atlas) = 0;
-  // Proxy volumes for detail that protrudes (see engine/modules/facade_module.hpp): a fragment
-  // shader composed with the colour shader's grammars, the slab depth and the farthest LOD
-  // distance of a protruding asset. Empty: none. Kept across beginBuildings().
-  virtual void setFacadeProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m,
-                                    float lod_m) = 0;
-  // Detail meshes the grammar shader instances over visible cells: assets[i] is the library's
-  // asset id i + 1, nullptr when absent. Copied; kept across beginBuildings().
-  virtual void setFacadeAssets(std::span<const DetailMesh* const> assets) = 0;
-  // The far LOD the renderer baked from asset id (1-based) at setFacadeAssets: kDetailBakeSize^2
-  // RGBA8 texels, coverage of frames, wood, stone and metal (facade_textures.hpp). Empty
-  // before buildings exist. For tests.
-  virtual std::vector<uint8_t> bakedFacadeAsset(uint32_t id) = 0;
-  // Replaces the ground: terrain instead of the flat quad, and the ground layers on it.
-  // Uploads like setBuildings; may be called before or after it.
-  virtual void setGround(const GroundInput& ground) = 0;
-  // Replaces every instanced model (trees) with `meshes`: one instanced draw per mesh in the
-  // depth and colour passes. An empty span removes them. Uploads like setBuildings.
-  virtual void setInstances(std::span<const InstancedMesh> meshes) = 0;
   // The scene's local lights, copied; each frame shades those `on` switches on at
   // FrameOptions::night, local_hour and weekday (no switch: all). `extra` lights are always
   // on (benchmarks' synthetic lights). Replaces the previous lights.
@@ -257,8 +172,9 @@ class Renderer {
 
   // A render module of type T: created with T(GpuContext&) on first use and placed in draw
   // order by its one registration line, `static constexpr ModuleRegistration kRegistration`;
-  // its data reaches it through T's own methods, so a new module needs no setter here. Kept
-  // until removeModule(T::kRegistration.name).
+  // its data reaches it through T's own methods (the engine's: BuildingsModule, FacadeModule,
+  // FlatGroundModule, TerrainModule, GroundLayersModule, InstancesModule in engine/modules/),
+  // so no module has a setter here. Kept until removeModule(T::kRegistration.name).
   template <typename T>
   T& module();
   // The module called `name`, or nullptr.

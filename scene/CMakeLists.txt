@@ -8,6 +8,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(polis_scene STATIC
   scene_file.cpp
   city_inputs.cpp
+  city_modules.cpp
   data_paths.cpp
   memory_usage.cpp
   session.cpp

@@ -130,7 +130,7 @@ std::unique_ptr<BakedCity> loadBakedCityOnGpu(Renderer& renderer, const SourceAr
   session.city.mesh.bounds_min = city->manifest.bounds_min;
   session.city.mesh.bounds_max = city->manifest.bounds_max;
 
-  renderer.beginBuildings();
+  beginBuildings(renderer);
   if (city->manifest.base_file.empty())
     session.diagnostics.warn("bad-tile", dir.string(), "no base file (shard 0 not baked): bare ground");
   else

@@ -86,15 +86,15 @@ BuildingsUpload buildingsUpload(const CityMesh& mesh, const CityMeshRange& range
 }
 
 void setCity(Renderer& renderer, const CityMesh& mesh) {
-  renderer.setBuildings(buildingsUpload(mesh, wholeMesh(mesh)).input());
+  setBuildings(renderer, buildingsUpload(mesh, wholeMesh(mesh)).input());
 }
 
 void appendCity(Renderer& renderer, const CityMesh& mesh, const CityMeshRange& range) {
-  renderer.appendBuildings(buildingsUpload(mesh, range).input());
+  appendBuildings(renderer, buildingsUpload(mesh, range).input());
 }
 
 uint64_t setCityPiece(Renderer& renderer, uint64_t key, const CityMesh& mesh) {
-  return renderer.setBuildingsPiece(key, buildingsUpload(mesh, wholeMesh(mesh)).input());
+  return setBuildingsPiece(renderer, key, buildingsUpload(mesh, wholeMesh(mesh)).input());
 }
 
 void setCityGround(Renderer& renderer, const std::vector<TerrainChunk>& terrain,
@@ -127,7 +127,7 @@ void setCityGround(Renderer& renderer, const std::vector<TerrainChunk>& terrain,
       draws.push_back({d.first_index, d.index_count, d.layer == GroundLayer::Structures});
     ground = {layers->vertices, layers->indices, draws, layers->bounds_min, layers->bounds_max};
   }
-  renderer.setGround({terrain.empty() ? nullptr : &relief, layers ? &ground : nullptr});
+  setGround(renderer, {terrain.empty() ? nullptr : &relief, layers ? &ground : nullptr});
 }
 
 Light engineLight(const LightSource& light) {

@@ -10,7 +10,10 @@
 #include "city/ground_layers.hpp"
 #include "city/light_sources.hpp"
 #include "city/terrain.hpp"
+#include "engine/input/detail_mesh.hpp"
+#include "engine/input/image.hpp"
 #include "engine/renderer.hpp"
+#include "scene/city_modules.hpp"
 #include "grammar/facade_attributes.hpp"
 #include "importers/facade_assets.hpp"
 

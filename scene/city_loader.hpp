@@ -131,7 +131,7 @@ LocalBounds cityExtent(const OsmImportResult& import);
 // One line: estimated heights and inferred roofs; a second: terrain and ground timings.
 std::string generationSummary(const LoadedCity& city);
 
-// The city's trees and street furniture to the renderer, in one setInstances call.
+// The city's trees and street furniture to the renderer, in one InstancesModule::set call.
 void uploadInstances(Renderer& renderer, const LoadedCity& city);
 
 }  // namespace polis

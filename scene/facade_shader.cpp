@@ -10,6 +10,7 @@
 
 #include "scene/data_paths.hpp"
 #include "city/shop_icon_atlas.hpp"
+#include "engine/modules/facade_module.hpp"
 #include "engine/renderer.hpp"
 #include "grammar/compile_diagnostics.hpp"
 #include "grammar/glsl_codegen.hpp"
@@ -278,9 +279,9 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
     std::fprintf(stderr, "facades: %zu grammars, %zu terminals; shader %s in %.2f s\n",
                  result.library.grammars.size(), result.library.terminals.size(),
                  shader.cache_hit ? "from cache" : "compiled", shader.seconds);
-  renderer.setFacadeShader(shader.spirv, shader.grammar_for_class);
-  renderer.setFacadeSignAtlas(shopSignAtlas());
-  renderer.setFacadeProxyShader(shader.proxy_spirv, shader.proxy_reach.depth_m,
+  renderer.module<FacadeModule>().setColorShader(shader.spirv, shader.grammar_for_class);
+  renderer.module<FacadeModule>().setSignAtlas(shopSignAtlas());
+  renderer.module<FacadeModule>().setProxyShader(shader.proxy_spirv, shader.proxy_reach.depth_m,
                                 shader.proxy_reach.lod_m);
   std::vector<DetailMesh> details;
   details.reserve(result.library.assets.size());
@@ -290,7 +291,7 @@ bool useFacadeGrammars(Renderer& renderer, const std::vector<std::filesystem::pa
   }
   std::vector<const DetailMesh*> meshes;
   for (const DetailMesh& d : details) meshes.push_back(d.indices.empty() ? nullptr : &d);
-  renderer.setFacadeAssets(meshes);
+  renderer.module<FacadeModule>().setDetailAssets(meshes);
   return true;
 }
 

@@ -1,7 +1,7 @@
 #pragma once
 // The street furniture models named by the catalogue (assets/furniture/catalogue.toml): glTF
 // found through the data lookup, or the built-in meshes of city/furniture_mesh.hpp; and their
-// instanced draws, which go to the renderer in the same setInstances call as the trees.
+// instanced draws, which go to the renderer in the same InstancesModule::set call as the trees.
 #include <array>
 #include <filesystem>
 #include <vector>
@@ -9,6 +9,7 @@
 #include "city/city_mesh.hpp"
 #include "city/furniture_catalogue.hpp"
 #include "city/street_furniture.hpp"
+#include "engine/modules/instanced_module.hpp"
 #include "engine/renderer.hpp"
 #include "importers/diagnostics.hpp"
 
@@ -35,7 +36,7 @@ FurnitureStyles placementStyles(const FurnitureCatalogue& catalogue,
                                 const FurnitureModelMeshes& models);
 
 // The draws for `furniture`; `meshes` point into `placements` and `models`, so both must
-// outlive the setInstances call that takes them.
+// outlive the InstancesModule::set call that takes them.
 struct FurnitureDraws {
   std::array<std::vector<InstancePlacement>, kFurnitureKindCount> placements;
   std::vector<InstancedMesh> meshes;

@@ -16,11 +16,11 @@ std::unique_ptr<Session> loadCityOnGpu(Renderer& renderer, const SourceArgs& sou
     return std::chrono::duration<double>(Clock::now() - since).count();
   };
   UploadTimes times;
-  renderer.beginBuildings();
+  beginBuildings(renderer);
   // Tiles from the parser thread by default (--tile-size); whole-file pieces with 0.
   const CityTileSinks tiles{
       [&](uint64_t key, const CityMesh& mesh) { setCityPiece(renderer, key, mesh); },
-      [&](uint64_t key) { renderer.removeBuildingsPiece(key); }};
+      [&](uint64_t key) { removeBuildingsPiece(renderer, key); }};
   auto session = openSession(
       source, exit_code,
       [&](const CityMesh& mesh, const CityMeshRange& range) { appendCity(renderer, mesh, range); },

@@ -106,7 +106,7 @@ bool TileLoader::load(Slot& slot, DecodedTile tile) {
 }
 
 void TileLoader::unload(Slot& slot) {
-  for (uint32_t batch : slot.batches) m_renderer.removeBuildingsPiece(tilePieceKey(slot.tile, batch));
+  for (uint32_t batch : slot.batches) removeBuildingsPiece(m_renderer, tilePieceKey(slot.tile, batch));
   slot.batches.clear();
   slot.state = Slot::State::Absent;
   --m_stats.resident;

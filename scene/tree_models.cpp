@@ -55,7 +55,7 @@ void uploadTrees(Renderer& renderer, const TreeModelMeshes& models,
     meshes.push_back({models.vertices[kind], models.indices[kind], placements[kind]});
   }
   meshes.insert(meshes.end(), also.begin(), also.end());
-  renderer.setInstances(meshes);
+  renderer.module<InstancesModule>().set(meshes);
 }
 
 }  // namespace polis

@@ -8,6 +8,7 @@
 
 #include "city/city_mesh.hpp"
 #include "city/vegetation.hpp"
+#include "engine/modules/instanced_module.hpp"
 #include "engine/renderer.hpp"
 #include "importers/diagnostics.hpp"
 

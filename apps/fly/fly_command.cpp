@@ -16,6 +16,7 @@
 #include "apps/fly/fly_ui.hpp"
 #include "scene/gpu_city.hpp"
 #include "apps/image_output.hpp"
+#include "engine/modules/facade_module.hpp"
 #include "engine/vulkan_context.hpp"
 #include "engine/window_surface.hpp"
 
@@ -403,7 +404,7 @@ class FlyLoop {
     if (grammar)
       useFacadeGrammars(renderer_, {}, session.scene.file.parent_path(), session.diagnostics, true);
     else
-      renderer_.setFacadeShader({});
+      renderer_.module<FacadeModule>().setColorShader({});
   }
 
   void moveCamera(const FlyInput& input, int view, double dt_s) {

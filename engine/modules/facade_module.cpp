@@ -95,9 +95,9 @@ struct Piece {
   uint64_t staged_value = 0;    // staging timeline value that completes its copy
 };
 
-class FacadeModuleImpl final : public FacadeModule {
+class FacadeWallsImpl final : public FacadeWalls {
  public:
-  explicit FacadeModuleImpl(GpuContext& gpu)
+  explicit FacadeWallsImpl(GpuContext& gpu)
       : gpu_(gpu), detail_(std::make_unique<FacadeDetail>(gpu)),
         cull_pipeline_(createCullPipeline(gpu.device.device)) {
     // Set 0 frame (compatible with the frame layout, so binding set 1 keeps it), set 1 the
@@ -110,7 +110,7 @@ class FacadeModuleImpl final : public FacadeModule {
     buildFlatPipelines();
   }
 
-  ~FacadeModuleImpl() override {
+  ~FacadeWallsImpl() override {
     for (Piece& piece : pieces_) destroyPiece(piece);
     retired_.destroyAll([&](Piece& piece) { destroyPiece(piece); });
     destroyBuffer(gpu_.allocator, proxy_walls_);
@@ -257,7 +257,7 @@ class FacadeModuleImpl final : public FacadeModule {
     const std::span<const gpu::FacadeInstance> walls = input.walls;
     ENGINE_REQUIRE(input.bin_count >= 1 && input.bin_count <= kMaxBins &&
                        (input.bins.empty() || input.bins.size() == walls.size()),
-                   "FacadeModule: bin_count in [1, kCullMaxBins], a bin per wall or none");
+                   "FacadeWalls: bin_count in [1, kCullMaxBins], a bin per wall or none");
     auto binOf = [&](uint32_t i) {
       return input.bins.empty() ? 0u : std::min<uint32_t>(input.bins[i], input.bin_count - 1);
     };
@@ -590,8 +590,8 @@ class FacadeModuleImpl final : public FacadeModule {
 
 }  // namespace
 
-std::unique_ptr<FacadeModule> createFacadeModule(GpuContext& gpu) {
-  return std::make_unique<FacadeModuleImpl>(gpu);
+std::unique_ptr<FacadeWalls> createFacadeWalls(GpuContext& gpu) {
+  return std::make_unique<FacadeWallsImpl>(gpu);
 }
 
 }  // namespace polis

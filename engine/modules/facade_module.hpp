@@ -5,6 +5,7 @@
 // passes draw the walls the frame's cull pass kept (engine/gpu_cull.hpp), compacted in order.
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string_view>
 #include <vector>
@@ -12,6 +13,9 @@
 #include "engine/input/detail_mesh.hpp"
 #include "engine/input/image.hpp"
 #include "engine/input/walls.hpp"
+#include "engine/module_registry.hpp"
+#include "engine/modules/buildings_module.hpp"
+#include "engine/modules/module_slot.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
@@ -44,7 +48,8 @@ struct FacadeFrameOptions {
   bool grammars = true;
 };
 
-class FacadeModule : public RenderModule {
+// The walls and their shaders, as one content of the facade module (below).
+class FacadeWalls : public RenderModule {
  public:
   // Uploads one piece of walls through gpu.staging without waiting (a streamed city arrives in
   // pieces; each is its own buffer and draw).
@@ -78,6 +83,46 @@ class FacadeModule : public RenderModule {
 };
 
 // gpu must outlive the module.
-std::unique_ptr<FacadeModule> createFacadeModule(GpuContext& gpu);
+std::unique_ptr<FacadeWalls> createFacadeWalls(GpuContext& gpu);
+
+// The registered facade module: its walls are replaced whole by clear() (a new city) while
+// the shaders, the sign atlas and the detail assets it was given stay.
+class FacadeModule final : public ModuleSlot {
+ public:
+  static constexpr ModuleRegistration kRegistration{"facades", draw_order::kFacades};
+  explicit FacadeModule(GpuContext& gpu) : ModuleSlot(gpu, kRegistration.name.data()) {}
+  // Drops every wall.
+  void clear();
+  // As FacadeWalls's, after a clear() when there are no walls yet.
+  void append(const WallsInput& walls);
+  // Returns the device bytes allocated for the piece.
+  uint64_t setPiece(uint64_t key, const WallsInput& walls);
+  void removePiece(uint64_t key);
+  // See FacadeWalls; each takes effect at once and stays across clear(). Empty spans: the flat
+  // shader, no proxies.
+  void setColorShader(std::span<const uint32_t> fragment_spirv,
+                      std::span<const uint32_t> grammar_for_bin = {});
+  void setProxyShader(std::span<const uint32_t> fragment_spirv, float depth_m, float lod_m);
+  void setSignAtlas(const ImageRgba8& atlas);
+  // Copied: assets[i] is asset id i + 1, nullptr when absent.
+  void setDetailAssets(std::span<const DetailMesh* const> assets);
+  // The far LOD baked from asset `id` (1-based); empty before any wall was given. For tests.
+  std::vector<uint8_t> bakedDetailAsset(uint32_t id);
+  // The walls' corners given since the last clear().
+  const GrowingBounds& bounds() const { return bounds_; }
+
+ private:
+  FacadeWalls* currentWalls() const;  // nullptr while empty
+  FacadeWalls& walls();              // created empty when needed
+  void applyDetailAssets();
+
+  std::vector<uint32_t> color_spirv_;  // empty: flat walls
+  std::vector<uint32_t> grammar_for_bin_;
+  std::optional<ImageRgba8> sign_atlas_;
+  std::vector<uint32_t> proxy_spirv_;  // empty: no detail proxy volumes
+  float proxy_depth_m_ = 0, proxy_lod_m_ = 0;
+  std::vector<DetailMesh> detail_assets_;  // by asset id - 1; no index: absent
+  GrowingBounds bounds_;
+};
 
 }  // namespace polis

@@ -17,9 +17,9 @@ struct RankedDraw {
   bool casts = false;  // stands above the ground (bridges): in the sun's shadow maps
 };
 
-class GroundLayersModule final : public RenderModule {
+class RankedLayers final : public RenderModule {
  public:
-  GroundLayersModule(GpuContext& gpu, const LayeredMeshInput& layers)
+  RankedLayers(GpuContext& gpu, const LayeredMeshInput& layers)
       : gpu_(gpu),
         pipelines_(createCityVertexPipelines(gpu, "mesh.frag", {kBiasConstantPerRank, kBiasSlopePerRank})),
         mesh_(uploadMesh(gpu, layers.vertices, layers.indices)) {
@@ -32,7 +32,7 @@ class GroundLayersModule final : public RenderModule {
     }
   }
 
-  ~GroundLayersModule() override {
+  ~RankedLayers() override {
     destroyMeshBuffers(gpu_.allocator, mesh_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
   }
@@ -69,7 +69,18 @@ class GroundLayersModule final : public RenderModule {
 }  // namespace
 
 std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu, const LayeredMeshInput& layers) {
-  return std::make_unique<GroundLayersModule>(gpu, layers);
+  return std::make_unique<RankedLayers>(gpu, layers);
+}
+
+void GroundLayersModule::set(const LayeredMeshInput& layers) {
+  const MemoryKindScope kind(gpu_.allocator, MemoryKind::GroundLayers);
+  if (layers.indices.empty()) {
+    replace(nullptr);
+    return;
+  }
+  bounds_min_ = layers.bounds_min;
+  bounds_max_ = layers.bounds_max;
+  replace(createGroundLayersModule(gpu_, layers));
 }
 
 }  // namespace polis

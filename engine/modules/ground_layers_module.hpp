@@ -19,7 +19,11 @@
 
 #include <memory>
 
+#include <glm/vec3.hpp>
+
 #include "engine/input/mesh.hpp"
+#include "engine/module_registry.hpp"
+#include "engine/modules/module_slot.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
@@ -37,5 +41,19 @@ inline constexpr float kBiasSlopePerRank = 1.0f / 64.0f;
 // Uploads layers.vertices and layers.indices through gpu.staging. gpu must outlive the module.
 std::unique_ptr<RenderModule> createGroundLayersModule(GpuContext& gpu,
                                                        const LayeredMeshInput& layers);
+
+class GroundLayersModule final : public ModuleSlot {
+ public:
+  static constexpr ModuleRegistration kRegistration{"ground layers", draw_order::kGroundLayers};
+  explicit GroundLayersModule(GpuContext& gpu) : ModuleSlot(gpu, kRegistration.name.data()) {}
+  // Replaces the layers; no index: none.
+  void set(const LayeredMeshInput& layers);
+  // The bounds of the layers last set (meaningful unless empty()).
+  glm::vec3 boundsMin() const { return bounds_min_; }
+  glm::vec3 boundsMax() const { return bounds_max_; }
+
+ private:
+  glm::vec3 bounds_min_{0}, bounds_max_{0};
+};
 
 }  // namespace polis

@@ -7,11 +7,6 @@
 #include "engine/scene_look.hpp"
 
 namespace polis {
-namespace {
-
-// Ground vertices carry this building index: "not a building".
-
-}  // namespace
 
 std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec3& bounds_min,
                                                  const glm::vec3& bounds_max) {
@@ -27,6 +22,21 @@ std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec
                                            corner(x0, y1)};
   const std::array<uint32_t, 6> indices{0, 1, 2, 0, 2, 3};  // counter-clockwise seen from above
   return createStaticMeshModule(gpu, "ground", "ground.frag", nullptr, vertices, indices);
+}
+
+void FlatGroundModule::cover(const glm::vec3& bounds_min, const glm::vec3& bounds_max) {
+  stale_ = stale_ || empty() || bounds_min != min_ || bounds_max != max_;
+  min_ = bounds_min;
+  max_ = bounds_max;
+}
+
+void FlatGroundModule::update() {
+  if (stale_) {
+    const MemoryKindScope kind(gpu_.allocator, MemoryKind::Terrain);
+    replace(createGroundModule(gpu_, min_, max_));
+    stale_ = false;
+  }
+  ModuleSlot::update();
 }
 
 }  // namespace polis

@@ -1,8 +1,10 @@
 #pragma once
-// Ground: one flat quad under the city, a stand-in until the terrain module exists.
+// Ground: one flat quad under the city, where there is no terrain.
 #include <glm/vec3.hpp>
 #include <memory>
 
+#include "engine/module_registry.hpp"
+#include "engine/modules/module_slot.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
@@ -17,5 +19,19 @@ inline constexpr float kGroundMarginM = 2000.0f;
 // larger extent). gpu must outlive the module.
 std::unique_ptr<RenderModule> createGroundModule(GpuContext& gpu, const glm::vec3& bounds_min,
                                                  const glm::vec3& bounds_max);
+
+// The quad over a box that may change often while a city streams in: the quad is rebuilt
+// once per frame at most, when the box changed since (update()), not once per streamed piece.
+class FlatGroundModule final : public ModuleSlot {
+ public:
+  static constexpr ModuleRegistration kRegistration{"ground", draw_order::kFlatGround};
+  explicit FlatGroundModule(GpuContext& gpu) : ModuleSlot(gpu, kRegistration.name.data()) {}
+  void cover(const glm::vec3& bounds_min, const glm::vec3& bounds_max);
+  void update() override;
+
+ private:
+  glm::vec3 min_{0}, max_{0};
+  bool stale_ = false;
+};
 
 }  // namespace polis

@@ -50,9 +50,9 @@ gpu::CullObject instanceBounds(const InstancePlacement& p, const ModelExtent& e)
           glm::vec4(p.position.x + r, p.position.y + r, z1, 0)};
 }
 
-class InstancedModule final : public RenderModule {
+class InstancedDraws final : public RenderModule {
  public:
-  InstancedModule(GpuContext& gpu, const char* name, std::span<const InstancedMesh> meshes)
+  InstancedDraws(GpuContext& gpu, const char* name, std::span<const InstancedMesh> meshes)
       : gpu_(gpu), name_(name), cull_pipeline_(createCullPipeline(gpu.device.device)) {
     for (const InstancedMesh& mesh : meshes) {
       if (mesh.indices.empty() || mesh.vertices.empty() || mesh.instances.empty()) continue;
@@ -61,7 +61,7 @@ class InstancedModule final : public RenderModule {
     if (!draws_.empty()) pipelines_ = createPipelines();
   }
 
-  ~InstancedModule() override {
+  ~InstancedDraws() override {
     for (ModelDraw& draw : draws_) {
       destroyMeshBuffers(gpu_.allocator, draw.mesh);
       destroyBuffer(gpu_.allocator, draw.instances);
@@ -193,7 +193,12 @@ class InstancedModule final : public RenderModule {
 
 std::unique_ptr<RenderModule> createInstancedModule(GpuContext& gpu, const char* name,
                                                     std::span<const InstancedMesh> meshes) {
-  return std::make_unique<InstancedModule>(gpu, name, meshes);
+  return std::make_unique<InstancedDraws>(gpu, name, meshes);
+}
+
+void InstancesModule::set(std::span<const InstancedMesh> meshes) {
+  const MemoryKindScope kind(gpu_.allocator, MemoryKind::Instances);
+  replace(meshes.empty() ? nullptr : createInstancedModule(gpu_, name(), meshes));
 }
 
 }  // namespace polis

@@ -12,9 +12,9 @@ namespace {
 // mistake would leave a hole in the ground.
 constexpr float kBoundsMarginM = 1.0f;
 
-class TerrainModule final : public RenderModule {
+class TerrainChunks final : public RenderModule {
  public:
-  TerrainModule(GpuContext& gpu, const MeshInput& terrain)
+  TerrainChunks(GpuContext& gpu, const MeshInput& terrain)
       : gpu_(gpu), pipelines_(createCityVertexPipelines(gpu, "mesh.frag")),
         cull_pipeline_(createCullPipeline(gpu.device.device)) {
     mesh_ = uploadMesh(gpu, terrain.vertices, terrain.indices);
@@ -23,7 +23,7 @@ class TerrainModule final : public RenderModule {
                                    terrain.objects, kBoundsMarginM);
   }
 
-  ~TerrainModule() override {
+  ~TerrainChunks() override {
     destroyMeshBuffers(gpu_.allocator, mesh_);
     destroyCullBatch(gpu_.allocator, gpu_.device.device, cull_);
     destroyPassPipelines(gpu_.device.device, pipelines_);
@@ -78,7 +78,12 @@ class TerrainModule final : public RenderModule {
 }  // namespace
 
 std::unique_ptr<RenderModule> createTerrainModule(GpuContext& gpu, const MeshInput& terrain) {
-  return std::make_unique<TerrainModule>(gpu, terrain);
+  return std::make_unique<TerrainChunks>(gpu, terrain);
+}
+
+void TerrainModule::set(const MeshInput& terrain) {
+  const MemoryKindScope kind(gpu_.allocator, MemoryKind::Terrain);
+  replace(createTerrainModule(gpu_, terrain));
 }
 
 }  // namespace polis

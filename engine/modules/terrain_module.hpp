@@ -8,9 +8,19 @@
 #include <memory>
 
 #include "engine/input/mesh.hpp"
+#include "engine/module_registry.hpp"
+#include "engine/modules/module_slot.hpp"
 #include "engine/render_module.hpp"
 
 namespace polis {
+
+class TerrainModule final : public ModuleSlot {
+ public:
+  static constexpr ModuleRegistration kRegistration{"terrain", draw_order::kTerrain};
+  explicit TerrainModule(GpuContext& gpu) : ModuleSlot(gpu, kRegistration.name.data()) {}
+  // Replaces the relief; each of terrain.objects is a chunk. Uploads through gpu.staging.
+  void set(const MeshInput& terrain);
+};
 
 // Uploads the mesh through gpu.staging; each of terrain.objects is a chunk. gpu must outlive
 // the module.

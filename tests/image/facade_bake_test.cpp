@@ -13,6 +13,7 @@
 #include "grammar/compile_diagnostics.hpp"
 #include "grammar/library.hpp"
 #include "importers/facade_assets.hpp"
+#include "engine/modules/facade_module.hpp"
 #include "engine/renderer.hpp"
 #include "grammar/terminal_info.hpp"
 #include "shaders/shared/facade_detail.h"
@@ -78,13 +79,13 @@ TEST(FacadeBake, BakedFarLodIsTheMeshSeenFromTheFront) {
   std::vector<const DetailMesh*> detail_meshes;
   for (const DetailMesh& d : details) detail_meshes.push_back(d.indices.empty() ? nullptr : &d);
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->beginBuildings();
-  renderer->setFacadeAssets(detail_meshes);
+  beginBuildings(*renderer);
+  renderer->module<FacadeModule>().setDetailAssets(detail_meshes);
   const uint32_t size = gpu::kDetailBakeSize;
   std::size_t checked_assets = 0;
   for (std::size_t i = 0; i < meshes.size(); ++i) {
     if (!meshes[i]) continue;
-    const std::vector<uint8_t> baked = renderer->bakedFacadeAsset(uint32_t(i + 1));
+    const std::vector<uint8_t> baked = renderer->module<FacadeModule>().bakedDetailAsset(uint32_t(i + 1));
     ASSERT_EQ(baked.size(), std::size_t(size) * size * 4);
     std::size_t agree = 0, covered = 0;
     for (uint32_t row = 0; row < size; ++row)

@@ -131,7 +131,7 @@ TEST(ImageRender, StreamedCityMatchesOneUpload) {
   const FrameResult expected = whole->render(*camera, options);
 
   auto streamed = Renderer::create({.validate = true, .gpu_name = {}});
-  streamed->beginBuildings();
+  beginBuildings(*streamed);
   Diagnostics diagnostics;
   std::size_t pieces = 0;
   buildCity(session->city.import.buildings, "block", diagnostics, nullptr, nullptr,

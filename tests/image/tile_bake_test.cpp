@@ -14,6 +14,7 @@
 
 #include "apps/bake_command.hpp"
 #include "scene/baked_city.hpp"
+#include "scene/city_modules.hpp"
 #include "scene/gpu_city.hpp"
 #include "scene/session.hpp"
 #include "scene/tile_loader.hpp"
@@ -282,7 +283,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
   Diagnostics diagnostics;
 
-  renderer->beginBuildings();
+  beginBuildings(*renderer);
   const uint64_t empty = buildingsLive(*renderer);
   uint64_t all_bytes = 0;
   {
@@ -295,7 +296,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
     EXPECT_GT(all_bytes, loader.stats().resident_manifest_bytes);
   }
 
-  renderer->beginBuildings();
+  beginBuildings(*renderer);
   TileLoaderOptions half;
   half.budget_bytes = all_bytes / 2;
   TileLoader loader(*renderer, dir, *manifest, half, diagnostics);
@@ -305,7 +306,7 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
   expectNearestWithinBudget(loader, half.budget_bytes, "east");
   EXPECT_GT(loader.stats().unloaded, 0u);
 
-  renderer->beginBuildings();
+  beginBuildings(*renderer);
   TileLoaderOptions frames;
   frames.upload_bytes_per_frame = 1;  // one tile per frame
   TileLoader streaming(*renderer, dir, *manifest, frames, diagnostics);

@@ -80,10 +80,10 @@ struct Render {
 Render render(const SourceArgs& source, bool tiled) {
   Render r;
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
-  renderer->beginBuildings();
+  beginBuildings(*renderer);
   const CityTileSinks sinks{
       [&](uint64_t key, const CityMesh& mesh) { setCityPiece(*renderer, key, mesh); },
-      [&](uint64_t key) { renderer->removeBuildingsPiece(key); }};
+      [&](uint64_t key) { removeBuildingsPiece(*renderer, key); }};
   int exit_code = 0;
   r.session = openSession(source, exit_code, {}, tiled ? sinks : CityTileSinks{});
   EXPECT_TRUE(r.session) << "exit code " << exit_code;

@@ -92,7 +92,7 @@ TEST(BoundsOverlay, DrawsThroughTheRegistryAndGoesWhenRemoved) {
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
   test::TestMesh city;
   test::addBox(city, {-5, -5, 0}, {5, 5, 10}, {0.5f, 0.45f, 0.4f});
-  renderer->setBuildings(city.input());
+  city.show(*renderer);
   Camera camera;
   camera.position = {8, -30, 12};
   camera.heading_deg = -10;

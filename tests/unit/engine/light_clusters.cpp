@@ -39,7 +39,7 @@ class LightClustersTest : public ::testing::Test {
     renderer_ = Renderer::create({.validate = true, .gpu_name = {}});
     test::TestMesh mesh;
     test::addBox(mesh, {-5, -5, 0}, {5, 5, 10}, {0.5f, 0.5f, 0.5f});
-    renderer_->setBuildings(mesh.input());
+    mesh.show(*renderer_);
     camera_.position = {0, -60, 15};
     camera_.heading_deg = 10;
     camera_.pitch_deg = -12;

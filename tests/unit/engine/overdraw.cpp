@@ -25,7 +25,7 @@ TEST(Overdraw, PrepassShadesEachCoveredPixelOnce) {
   DeviceOptions device_options;
   device_options.validate = true;
   auto renderer = Renderer::create(device_options);
-  renderer->setBuildings(slabRow().input());
+  slabRow().show(*renderer);
 
   Camera camera;
   camera.position = {0, -15, 6};

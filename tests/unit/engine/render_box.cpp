@@ -39,7 +39,7 @@ class RenderBox : public ::testing::Test {
     renderer_ = Renderer::create(options);
     test::TestMesh mesh;
     test::addBox(mesh, {-5, -5, 0}, {5, 5, 10}, kAlbedo);
-    renderer_->setBuildings(mesh.input());
+    mesh.show(*renderer_);
     camera_.position = {0, -30, 5};
     camera_.heading_deg = 0;  // north, at the box's south (-y) face
     camera_.pitch_deg = 0;
@@ -138,7 +138,7 @@ TEST_F(RenderBox, ReportsPassTimingsAndResizes) {
 
 TEST_F(RenderBox, ReplacingTheCityKeepsRendering) {
   test::TestMesh empty;
-  renderer_->setBuildings(empty.input());
+  empty.show(*renderer_);
   const FrameResult frame = renderer_->render(camera_, frame_options_);
   EXPECT_FALSE(near(pixelAt(frame, 64, 127), kSkyColour, 8)) << "ground still there";
   EXPECT_TRUE(near(pixelAt(frame, 64, 60), tonemap(kSkyColour), 2))

@@ -38,7 +38,7 @@ class ShadowRender : public ::testing::Test {
     renderer_ = Renderer::create({.validate = true, .gpu_name = {}});
     test::TestMesh mesh;
     test::addBox(mesh, {-4, -4, 0}, {4, 4, 40}, {0.5f, 0.45f, 0.4f});
-    renderer_->setBuildings(mesh.input());
+    mesh.show(*renderer_);
     camera_.position = {0, 0, 150};
     camera_.heading_deg = 0;
     camera_.pitch_deg = -90;  // straight down, north up in the image

@@ -7,6 +7,9 @@
 
 #include <vector>
 
+#include "engine/modules/buildings_module.hpp"
+#include "engine/modules/facade_module.hpp"
+#include "engine/modules/ground_module.hpp"
 #include "engine/renderer.hpp"
 
 namespace polis::test {
@@ -16,7 +19,17 @@ struct TestMesh {
   std::vector<MeshVertex> vertices;
   std::vector<uint32_t> indices;
   std::vector<MeshRange> objects;
-  BuildingsInput input() const { return {{vertices, indices, objects}, {}}; }
+  MeshInput input() const { return {vertices, indices, objects}; }
+  // The boxes as the renderer's only buildings, no wall, on the flat ground quad under them
+  // (as a city without terrain: scene/city_modules.hpp).
+  void show(Renderer& renderer) const {
+    renderer.module<BuildingsModule>().clear();
+    renderer.module<FacadeModule>().clear();
+    renderer.module<BuildingsModule>().append(input());
+    const GrowingBounds& bounds = renderer.module<BuildingsModule>().bounds();
+    renderer.module<FlatGroundModule>().cover(bounds.empty() ? glm::vec3(0) : bounds.min,
+                                              bounds.empty() ? glm::vec3(0) : bounds.max);
+  }
 };
 
 // Appends an axis-aligned box as object `building`: 6 faces, outward normals, CCW from outside.

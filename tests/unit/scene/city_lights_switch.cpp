@@ -21,7 +21,7 @@ TEST(CityLights, SwitchByNightAndOpeningHours) {
   auto renderer = Renderer::create({.validate = true, .gpu_name = {}});
   test::TestMesh mesh;
   test::addBox(mesh, {-5, -5, 0}, {5, 5, 10}, {0.5f, 0.5f, 0.5f});
-  renderer->setBuildings(mesh.input());
+  setBuildings(*renderer, {mesh.input(), {}});
   Camera camera;
   camera.position = {0, -60, 15};
   camera.heading_deg = 10;
