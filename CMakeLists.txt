@@ -31,6 +31,15 @@ if(POLIS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(POLIS_SANITIZED=1)  # tests/support/time_limits.hpp
 endif()
+option(POLIS_TSAN "ThreadSanitizer on every target (clang only): the threaded loads' tests" OFF)
+if(POLIS_TSAN)
+  if(POLIS_SANITIZE)
+    message(FATAL_ERROR "POLIS_TSAN and POLIS_SANITIZE exclude each other")
+  endif()
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+  add_compile_definitions(POLIS_SANITIZED=1)
+endif()
 # With the sanitizers: the libraries, the unit tests that need no device and the fuzz targets,
 # not the app, the image tests or the viewer (lavapipe under ASan would take the CI's time).
 option(POLIS_SANITIZE_CPU_ONLY "Only what runs without a Vulkan device (with POLIS_SANITIZE)" OFF)
@@ -41,7 +50,9 @@ find_package(Threads REQUIRED)
 find_package(glm REQUIRED)
 
 # Targets follow folders; dependencies point one way:
-# apps -> scene -> engine, city -> importers, grammar -> (libraries); engine -> environment
+# apps -> scene -> engine, city -> importers, grammar -> (libraries); engine -> environment;
+# support (system helpers) below all of them
+add_subdirectory(support)
 add_subdirectory(importers)
 add_subdirectory(grammar)
 add_subdirectory(city)

@@ -11,6 +11,7 @@
 #include "city/facade_asset_generator.hpp"
 #include "city/furniture_assets.hpp"
 #include "city/shop_icon_atlas.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 namespace {
@@ -20,11 +21,8 @@ int writeFiles(const std::filesystem::path& folder, const std::vector<GeneratedA
   std::filesystem::create_directories(folder, ec);
   std::size_t written = 0;
   for (const GeneratedAssetFile& file : files) {
-    const std::filesystem::path path = folder / file.name;
-    std::ofstream out(path, std::ios::binary);
-    out << file.text;
-    if (!out) {
-      std::fprintf(stderr, "error: cannot write %s\n", path.string().c_str());
+    if (const std::string error = writeFileAtomically(folder / file.name, file.text); !error.empty()) {
+      std::fprintf(stderr, "error: %s\n", error.c_str());
       return kExitUnusable;
     }
     ++written;

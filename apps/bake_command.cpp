@@ -6,6 +6,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 
 #include <glm/common.hpp>
@@ -15,6 +16,7 @@
 #include "scene/tile_manifest.hpp"
 #include "city/shop_lights.hpp"
 #include "city/tile_file.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 namespace {
@@ -58,16 +60,14 @@ void growBounds(const CityMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
   }
 }
 
-bool writeFile(const fs::path& file, const std::vector<uint8_t>& bytes) {
-  const fs::path tmp = fs::path(file).concat(".tmp");
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) return false;
-  }
+
+// What a killed bake left half-written (support/atomic_file.hpp's temporaries).
+void removePartialFiles(const fs::path& folder) {
   std::error_code ec;
-  fs::rename(tmp, file, ec);
-  return !ec;
+  for (const auto& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.starts_with(".") && name.find(".partial-") != std::string::npos) fs::remove(entry.path(), ec);
+  }
 }
 
 BaseContent baseOf(const LoadedCity& city) {
@@ -207,6 +207,15 @@ int BakeCommand::run() const {
     std::fprintf(stderr, "error: cannot create %s: %s\n", (dir / "tiles").string().c_str(), ec.message().c_str());
     return kExitUnusable;
   }
+  // The old manifest goes before the first tile is replaced: a bake stopped half-way (killed,
+  // disk full) then leaves no manifest describing a mix of old and new tiles, and the next run
+  // bakes again instead of finding it up to date. What it listed is kept for the clean-up below.
+  std::string error;
+  const fs::path manifest_file = dir / manifestFileName(shard, shard_count);
+  const std::optional<TileManifest> old_manifest = readManifest(manifest_file, error);
+  fs::remove(manifest_file, ec);
+  removePartialFiles(dir);
+  removePartialFiles(dir / "tiles");
   // The whole city's: this shard's tiles from their meshes, the others' from the probe of
   // their buildings (city/building_bounds.hpp), which gives the same numbers.
   const SkippedTiles& others = session->city.streaming.skipped;
@@ -233,8 +242,8 @@ int BakeCommand::run() const {
     entry.pieces = static_cast<uint32_t>(content.pieces.size());
     entry.file = "tiles/" + std::to_string(content.tile.x) + "_" + std::to_string(content.tile.y) + ".ptile";
     const std::vector<uint8_t> bytes = encodeTileFile(content);
-    if (!writeFile(dir / entry.file, bytes)) {
-      std::fprintf(stderr, "error: cannot write %s\n", (dir / entry.file).string().c_str());
+    if (const std::string failed = writeFileAtomically(dir / entry.file, bytes); !failed.empty()) {
+      std::fprintf(stderr, "error: %s\n", failed.c_str());
       return kExitUnusable;
     }
     entry.file_bytes = bytes.size();
@@ -244,8 +253,8 @@ int BakeCommand::run() const {
   if (shard == 0) {
     manifest.base_file = "base.pbase";
     const std::vector<uint8_t> bytes = encodeBaseFile(baseOf(session->city));
-    if (!writeFile(dir / manifest.base_file, bytes)) {
-      std::fprintf(stderr, "error: cannot write %s\n", (dir / manifest.base_file).string().c_str());
+    if (const std::string failed = writeFileAtomically(dir / manifest.base_file, bytes); !failed.empty()) {
+      std::fprintf(stderr, "error: %s\n", failed.c_str());
       return kExitUnusable;
     }
     manifest.base_bytes = bytes.size();
@@ -253,12 +262,10 @@ int BakeCommand::run() const {
   }
   // Tiles this shard wrote before and no longer has (the city shrank) go, so no stale file
   // lies about what the manifest holds.
-  std::string error;
-  const fs::path manifest_file = dir / manifestFileName(shard, shard_count);
-  if (const auto old = readManifest(manifest_file, error)) {
+  if (old_manifest) {
     std::set<std::string> now;
     for (const ManifestTile& t : manifest.tiles) now.insert(t.file);
-    for (const ManifestTile& t : old->tiles)
+    for (const ManifestTile& t : old_manifest->tiles)
       if (!now.count(t.file)) fs::remove(dir / t.file, ec);
   }
   if (!writeManifest(manifest_file, manifest, error)) {

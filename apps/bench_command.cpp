@@ -15,6 +15,7 @@
 #include "scene/facade_shader.hpp"
 #include "apps/light_bench.hpp"
 #include "scene/session.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 
@@ -150,9 +151,10 @@ int runLightBench(const BenchArgs& args, Renderer& renderer, const Session& sess
   report["city_lights"] = lightSummary(session.city.light_stats);
   std::fputs(lightSummary(session.city.light_stats).c_str(), stderr);
   report["light_sweep"] = runLightSweep(renderer, session.city, *camera, options);
-  if (std::filesystem::path(args.out).has_parent_path())
-    std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());
-  std::ofstream(args.out) << report.dump(2) << "\n";
+  if (const std::string error = writeFileAtomically(args.out, report.dump(2) + "\n"); !error.empty()) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return kExitUnusable;
+  }
   std::fprintf(stderr, "wrote %s\n", args.out.c_str());
   return kExitOk;
 }
@@ -175,7 +177,7 @@ int runBench(const BenchArgs& args) {
   auto session = openSession(args.source, exit_code);
   if (!session) return exit_code;
 
-  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
+  auto renderer = Renderer::create({args.device.validate, args.device.gpu, {}, args.device.memory_limit_mib << 20});
   const auto t0 = std::chrono::steady_clock::now();
   setCity(*renderer, session->city.mesh);
   renderer->finishUploads();
@@ -403,9 +405,10 @@ int runBench(const BenchArgs& args) {
                    grammar_mode.detail_instances, budget.asset_cells);
     }
   }
-  if (std::filesystem::path(args.out).has_parent_path())
-    std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());
-  std::ofstream(args.out) << report.dump(2) << "\n";
+  if (const std::string error = writeFileAtomically(args.out, report.dump(2) + "\n"); !error.empty()) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return kExitUnusable;
+  }
   std::fprintf(stderr, "wrote %s\n", args.out.c_str());
   return kExitOk;
 }

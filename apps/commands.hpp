@@ -15,6 +15,7 @@ namespace polis {
 struct DeviceArgs {
   bool validate = false;
   std::string gpu;
+  uint64_t memory_limit_mib = 0;  // --gpu-memory; 0: the device's
 };
 
 struct RenderArgs {

@@ -10,6 +10,7 @@
 
 #include "apps/bench_plot.hpp"
 #include "scene/facade_shader.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 namespace {
@@ -186,9 +187,10 @@ int runFlightBench(const BenchArgs& args, Renderer& renderer, const Session& ses
     }
     std::fprintf(stderr, "wrote %s\n", args.plot.c_str());
   }
-  if (std::filesystem::path(args.out).has_parent_path())
-    std::filesystem::create_directories(std::filesystem::path(args.out).parent_path());
-  std::ofstream(args.out) << report.dump(2) << "\n";
+  if (const std::string error = writeFileAtomically(args.out, report.dump(2) + "\n"); !error.empty()) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
+    return kExitUnusable;
+  }
   std::fprintf(stderr, "wrote %s\n", args.out.c_str());
   return kExitOk;
 }

@@ -8,6 +8,7 @@
 #include "apps/commands.hpp"
 #include "grammar/glsl_codegen.hpp"
 #include "grammar/library.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 namespace {
@@ -45,10 +46,8 @@ int runGlsl(const std::vector<std::string>& files, const std::string& out) {
     std::fputs(glsl.c_str(), stdout);
     return kExitOk;
   }
-  std::ofstream f(out, std::ios::binary);
-  f << glsl;
-  if (!f) {
-    std::fprintf(stderr, "error: cannot write %s\n", out.c_str());
+  if (const std::string error = writeFileAtomically(out, glsl); !error.empty()) {
+    std::fprintf(stderr, "error: %s\n", error.c_str());
     return kExitUnusable;
   }
   return kExitOk;

@@ -1,8 +1,10 @@
 #include "apps/image_output.hpp"
+#include "support/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <stb/stb_easy_font.h>
@@ -82,10 +84,10 @@ void stampAttribution(std::vector<uint8_t>& rgba, uint32_t width, uint32_t heigh
 
 bool writePng(const std::filesystem::path& file, const std::vector<uint8_t>& rgba, uint32_t width,
               uint32_t height, const std::string& copyright, std::string& error) {
-  if (file.has_parent_path()) {
-    std::error_code ec;
-    std::filesystem::create_directories(file.parent_path(), ec);
-  }
+  // Encoded in memory, then written aside and renamed: the PNG writer does not notice a write
+  // that fails half-way (a full disk), so it never writes the file itself.
+  std::vector<unsigned char> encoded;
+  OIIO::Filesystem::IOVecOutput memory(encoded);
   auto out = OIIO::ImageOutput::create(file.string());
   if (!out) {
     error = "cannot create an image writer for " + file.string() + ": " + OIIO::geterror();
@@ -95,12 +97,14 @@ bool writePng(const std::filesystem::path& file, const std::vector<uint8_t>& rgb
   if (!copyright.empty()) spec.attribute("Copyright", copyright);
   spec.attribute("Software", "Polis");
   spec.attribute("oiio:ColorSpace", "sRGB");
-  if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data())) {
-    error = "cannot write " + file.string() + ": " + out->geterror();
+  out->set_ioproxy(&memory);
+  if (!out->open(file.string(), spec) || !out->write_image(OIIO::TypeDesc::UINT8, rgba.data()) ||
+      !out->close()) {
+    error = "cannot encode " + file.string() + ": " + out->geterror();
     return false;
   }
-  out->close();
-  return true;
+  error = writeFileAtomically(file, std::span<const uint8_t>(encoded.data(), encoded.size()));
+  return error.empty();
 }
 
 }  // namespace polis

@@ -1,5 +1,6 @@
 // polis: turn public data into a 3D city and render it.
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 
 #include <CLI/CLI.hpp>
@@ -9,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "apps/fly/fly_command.hpp"
 #include "apps/grammar_command.hpp"
+#include "engine/memory.hpp"
 
 namespace {
 
@@ -60,6 +62,9 @@ void addTileOptions(CLI::App& cmd, polis::SourceArgs& s) {
 void addDeviceOptions(CLI::App& cmd, polis::DeviceArgs& d) {
   cmd.add_flag("--validate", d.validate, "Enable Vulkan validation layers (also POLIS_VALIDATE=1)");
   cmd.add_option("--gpu", d.gpu, "Use the Vulkan device whose name contains NAME");
+  cmd.add_option("--gpu-memory", d.memory_limit_mib,
+                 "Act as if the device had only MIB of memory (try a small device on a large one)")
+      ->check(CLI::Range(uint64_t(64), uint64_t(1) << 20));
 }
 
 // Cascaded sun shadow maps (FrameOptions::shadows).
@@ -77,6 +82,9 @@ void addShadowOptions(CLI::App& cmd, polis::ShadowOptions& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A file size limit (ulimit -f) then fails the write with EFBIG, which the writers report,
+  // instead of killing the process half-way through a file.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"Polis: a living 3D city from public data (OSM, DEMs), rendered with Vulkan."};
   app.require_subcommand(1);
   app.footer("Exit codes: 0 ok, 1 warnings (with --strict), 2 unusable input.\n"
@@ -235,9 +243,16 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? polis::kExitOk : polis::kExitUnusable;
   }
-  if (render_cmd->parsed()) return polis::runRender(render);
-  if (bench_cmd->parsed()) return polis::runBench(bench);
-  if (fly_cmd->parsed()) return polis::runFly(fly);
+  try {
+    if (render_cmd->parsed()) return polis::runRender(render);
+    if (bench_cmd->parsed()) return polis::runBench(bench);
+    if (fly_cmd->parsed()) return polis::runFly(fly);
+  } catch (const polis::GpuMemoryExhausted& e) {
+    // Where nothing could do with less (the whole city in one upload, the frame's targets);
+    // tiled scenes degrade instead (scene/tile_loader.hpp).
+    std::fprintf(stderr, "error: %s; a tiled scene (--tile-size) or a smaller --size needs less\n", e.what());
+    return polis::kExitUnusable;
+  }
   if (heights_cmd->parsed()) return polis::runEvalHeights(eval_heights);
   if (assets.parsed()) return assets.run();
   if (grammar.parsed()) return grammar.run();

@@ -9,6 +9,7 @@
 #include "apps/image_output.hpp"
 #include "scene/session.hpp"
 #include "scene/stage_report.hpp"
+#include "support/atomic_file.hpp"
 
 namespace polis {
 
@@ -45,13 +46,8 @@ bool writeTimingsJson(const std::string& file, const FrameResult& frame, const s
   j["height"] = frame.height;
   j["prepass"] = prepass;
   for (const auto& t : frame.timings) j["passes_ms"][t.name] = t.ms;
-  std::ofstream out(file);
-  if (!out) {
-    error = "cannot write " + file;
-    return false;
-  }
-  out << j.dump(2) << "\n";
-  return true;
+  error = writeFileAtomically(file, j.dump(2) + "\n");
+  return error.empty();
 }
 
 }  // namespace
@@ -70,7 +66,7 @@ int runRender(const RenderArgs& args) {
   }
   // The device first, so building geometry streams into device buffers while the rest of the
   // city is still being generated.
-  auto renderer = Renderer::create({args.device.validate, args.device.gpu});
+  auto renderer = Renderer::create({args.device.validate, args.device.gpu, {}, args.device.memory_limit_mib << 20});
   int exit_code = kExitOk;
   UploadTimes upload;
   const bool time_uploads = args.timings || !args.timings_json.empty();

@@ -34,7 +34,7 @@ inline constexpr std::size_t kTileHeaderBytes = 32;
 
 enum class TileFileKind : uint32_t { Tile = 1, Base = 2 };
 
-// One keyed piece of a tile (Renderer::setCityPiece): the batch number within the tile and
+// One keyed piece of a tile (setCityPiece, scene/city_inputs.hpp): the batch number within the tile and
 // its mesh, indices local to the piece.
 struct TilePiece {
   uint32_t batch = 0;

@@ -94,23 +94,30 @@ CullBatch createCullBatch(GpuContext& gpu, const CullPipeline& pipeline, const C
   b.lod_distances_m = desc.lod_distances_m;
   MemoryAllocator& a = gpu.allocator;
   StagingRing& staging = gpu.staging;
-  b.objects = storage(a, desc.objects.size_bytes(), 0);
-  stageBufferUpload(staging, b.objects.buffer, 0, desc.objects.data(), desc.objects.size_bytes());
-  b.source = desc.source;
-  if (!b.source) {
-    b.payloads = storage(a, desc.payloads.size_bytes(), 0);
-    stageBufferUpload(staging, b.payloads.buffer, 0, desc.payloads.data(), desc.payloads.size_bytes());
-    b.source = b.payloads.buffer;
+  try {
+    b.objects = storage(a, desc.objects.size_bytes(), 0);
+    stageBufferUpload(staging, b.objects.buffer, 0, desc.objects.data(), desc.objects.size_bytes());
+    b.source = desc.source;
+    if (!b.source) {
+      b.payloads = storage(a, desc.payloads.size_bytes(), 0);
+      stageBufferUpload(staging, b.payloads.buffer, 0, desc.payloads.data(), desc.payloads.size_bytes());
+      b.source = b.payloads.buffer;
+    }
+    b.output = storage(a, b.levelOffset(commands ? 1 : b.levels), desc.output_usage);
+    b.state = storage(a, sizeof(gpu::CullState),
+                      VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
+    gpu::CullState initial{};
+    std::copy(desc.command_templates.begin(), desc.command_templates.end(), initial.commands);
+    stageBufferUpload(staging, b.state.buffer, 0, &initial, sizeof(initial));
+    const uint32_t group_count = (b.object_count + gpu::kCullGroupSize - 1) / gpu::kCullGroupSize;
+    b.groups = storage(a, VkDeviceSize(group_count) * 16, 0);
+    b.readback = createBuffer(a, 32, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  } catch (const GpuMemoryExhausted&) {
+    // What was made may be the destination of staged copies: they finish first.
+    waitStaging(staging, flushStaging(staging));
+    destroyCullBatch(a, gpu.device.device, b);
+    throw;
   }
-  b.output = storage(a, b.levelOffset(commands ? 1 : b.levels), desc.output_usage);
-  b.state = storage(a, sizeof(gpu::CullState),
-                    VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT);
-  gpu::CullState initial{};
-  std::copy(desc.command_templates.begin(), desc.command_templates.end(), initial.commands);
-  stageBufferUpload(staging, b.state.buffer, 0, &initial, sizeof(initial));
-  const uint32_t group_count = (b.object_count + gpu::kCullGroupSize - 1) / gpu::kCullGroupSize;
-  b.groups = storage(a, VkDeviceSize(group_count) * 16, 0);
-  b.readback = createBuffer(a, 32, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
   std::memset(b.readback.data, 0, 32);
 
   VkDevice device = gpu.device.device;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <bit>
+#include <cstdio>
+#include <string>
 
 #include "engine/device.hpp"
 #include "engine/vk_check.hpp"
@@ -51,13 +53,32 @@ bool hostVisible(const MemoryAllocator& allocator, uint32_t type) {
   return allocator.properties.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
 }
 
+std::string mib(VkDeviceSize bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f MiB", double(bytes) / double(1 << 20));
+  return text;
+}
+
+[[noreturn]] void exhausted(const MemoryAllocator& allocator, VkDeviceSize size, const char* why) {
+  throw GpuMemoryExhausted(std::string("out of GPU memory (") + why + ") allocating " + mib(size) +
+                           " for " + kMemoryKindNames[static_cast<int>(allocator.current_kind)] + ", " +
+                           mib(allocator.reserved_bytes) + " in use" +
+                           (allocator.limit_bytes ? " of " + mib(allocator.limit_bytes) : std::string()));
+}
+
 VkDeviceMemory allocateDeviceMemory(MemoryAllocator& allocator, VkDeviceSize size, uint32_t type,
                                     void** mapped) {
+  if (allocator.limit_bytes && allocator.reserved_bytes + size > allocator.limit_bytes)
+    exhausted(allocator, size, "the device memory limit");
   VkMemoryAllocateInfo info{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
   info.allocationSize = size;
   info.memoryTypeIndex = type;
   VkDeviceMemory memory = VK_NULL_HANDLE;
-  VK_CHECK(vkAllocateMemory(allocator.device, &info, nullptr, &memory));
+  const VkResult result = vkAllocateMemory(allocator.device, &info, nullptr, &memory);
+  if (result == VK_ERROR_OUT_OF_DEVICE_MEMORY || result == VK_ERROR_OUT_OF_HOST_MEMORY)
+    exhausted(allocator, size, "the driver has none left");
+  VK_CHECK(result);
+  allocator.reserved_bytes += size;
   *mapped = nullptr;
   if (hostVisible(allocator, type))
     VK_CHECK(vkMapMemory(allocator.device, memory, 0, VK_WHOLE_SIZE, 0, mapped));
@@ -77,11 +98,14 @@ void countAllocation(MemoryAllocator& allocator, Allocation& allocation) {
 
 }  // namespace
 
-MemoryAllocator createMemoryAllocator(const Device& device, VkDeviceSize block_size) {
+MemoryAllocator createMemoryAllocator(const Device& device, VkDeviceSize block_size,
+                                      VkDeviceSize limit_bytes) {
   MemoryAllocator allocator;
   allocator.device = device.device;
   allocator.properties = device.memory_properties;
-  VkDeviceSize smallest_heap = UINT64_MAX;
+  allocator.limit_bytes = limit_bytes;
+  // A limit is the heap a small device would have: its blocks are as small as that device's.
+  VkDeviceSize smallest_heap = limit_bytes ? limit_bytes : UINT64_MAX;
   for (uint32_t i = 0; i < allocator.properties.memoryHeapCount; ++i)
     smallest_heap = std::min(smallest_heap, allocator.properties.memoryHeaps[i].size);
   allocator.block_size = std::min(block_size, std::max<VkDeviceSize>(smallest_heap / 8, 1 << 20));
@@ -146,6 +170,7 @@ void freeMemory(MemoryAllocator& allocator, Allocation& allocation) {
   if (!allocation.memory) return;
   if (allocation.block == kDedicatedBlock) {
     vkFreeMemory(allocator.device, allocation.memory, nullptr);
+    allocator.reserved_bytes -= allocation.size;
     --allocator.dedicated_count;
   } else {
     allocator.blocks[allocation.block]->ranges.free(allocation.offset, allocation.size);

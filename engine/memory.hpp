@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
 #include "engine/offset_allocator.hpp"
@@ -68,6 +69,19 @@ struct MemoryAllocator {
   // allocated, whatever it freed meanwhile.
   VkDeviceSize allocated_bytes[kMemoryKindCount] = {};
   VkDeviceSize peak_total_bytes = 0;  // peak of the sum over kinds
+  // Device memory taken from the driver: blocks (kept) and live dedicated allocations.
+  VkDeviceSize reserved_bytes = 0;
+  // When > 0, taking more from the driver than this fails as if the device had no more
+  // (DeviceOptions::memory_limit_bytes): how a small device is tried on any device.
+  VkDeviceSize limit_bytes = 0;
+};
+
+// Device memory ran out: the driver had none left or MemoryAllocator::limit_bytes was reached.
+// what() says what was being allocated and how much was in use. Callers that can make do with
+// less (the tile loader) catch it; the resources of the failed call are already released.
+class GpuMemoryExhausted : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // Allocations made while it lives are counted as `kind`; restores the previous kind.
@@ -94,9 +108,11 @@ struct MemoryStats {
   VkDeviceSize used_bytes = 0;   // handed out from blocks
 };
 
-// block_size shrinks to an eighth of the smallest heap when that heap is small.
+// block_size shrinks to an eighth of the smallest heap when that heap is small; limit_bytes
+// (MemoryAllocator::limit_bytes) counts as a heap of that size.
 MemoryAllocator createMemoryAllocator(const Device& device,
-                                      VkDeviceSize block_size = kMemoryBlockSize);
+                                      VkDeviceSize block_size = kMemoryBlockSize,
+                                      VkDeviceSize limit_bytes = 0);
 // All allocations must have been freed (aborts otherwise: a leak is a bug).
 void destroyMemoryAllocator(MemoryAllocator& allocator);
 

@@ -5,19 +5,24 @@ namespace polis {
 RenderTargets createRenderTargets(MemoryAllocator& allocator, VkExtent2D extent) {
   RenderTargets targets;
   targets.extent = extent;
-  targets.color =
-      createImage2D(allocator, extent, kColorFormat,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                    VK_IMAGE_ASPECT_COLOR_BIT);
-  targets.depth =
-      createImage2D(allocator, extent, kDepthFormat,
-                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                    VK_IMAGE_ASPECT_DEPTH_BIT);
-  const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
-  targets.color_readback =
-      createBuffer(allocator, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
-  targets.depth_readback = createBuffer(allocator, pixels * sizeof(float),
-                                        VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  try {
+    targets.color =
+        createImage2D(allocator, extent, kColorFormat,
+                      VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                      VK_IMAGE_ASPECT_COLOR_BIT);
+    targets.depth =
+        createImage2D(allocator, extent, kDepthFormat,
+                      VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                      VK_IMAGE_ASPECT_DEPTH_BIT);
+    const VkDeviceSize pixels = VkDeviceSize(extent.width) * extent.height;
+    targets.color_readback =
+        createBuffer(allocator, pixels * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+    targets.depth_readback = createBuffer(allocator, pixels * sizeof(float),
+                                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, MemoryUsage::Readback);
+  } catch (const GpuMemoryExhausted&) {
+    destroyRenderTargets(allocator, targets);
+    throw;
+  }
   return targets;
 }
 

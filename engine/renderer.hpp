@@ -30,6 +30,9 @@ struct DeviceOptions {
   // Instance extensions a window system needs for its surface (glfwGetRequiredInstanceExtensions);
   // non-empty also enables VK_KHR_swapchain on the device. Empty: headless, no WSI at all.
   std::vector<std::string> window_extensions;
+  // > 0: the device acts as if it had only this much memory (blocks taken from the driver);
+  // beyond it allocations fail with GpuMemoryExhausted (engine/memory.hpp). 0: the device's.
+  uint64_t memory_limit_bytes = 0;
 };
 
 // Camera in the local frame. heading: compass degrees (0 = looking north, 90 = east);

@@ -17,7 +17,12 @@ Buffer createBuffer(MemoryAllocator& allocator, VkDeviceSize size, VkBufferUsage
   VK_CHECK(vkCreateBuffer(allocator.device, &info, nullptr, &buffer.buffer));
   VkMemoryRequirements requirements;
   vkGetBufferMemoryRequirements(allocator.device, buffer.buffer, &requirements);
-  buffer.allocation = allocateMemory(allocator, requirements, memory, ResourceKind::Linear);
+  try {
+    buffer.allocation = allocateMemory(allocator, requirements, memory, ResourceKind::Linear);
+  } catch (const GpuMemoryExhausted&) {
+    vkDestroyBuffer(allocator.device, buffer.buffer, nullptr);
+    throw;
+  }
   VK_CHECK(vkBindBufferMemory(allocator.device, buffer.buffer, buffer.allocation.memory,
                               buffer.allocation.offset));
   buffer.data = buffer.allocation.mapped;
@@ -52,8 +57,13 @@ Image createImage2D(MemoryAllocator& allocator, VkExtent2D extent, VkFormat form
   VK_CHECK(vkCreateImage(allocator.device, &info, nullptr, &image.image));
   VkMemoryRequirements requirements;
   vkGetImageMemoryRequirements(allocator.device, image.image, &requirements);
-  image.allocation =
-      allocateMemory(allocator, requirements, MemoryUsage::DeviceLocal, ResourceKind::Optimal);
+  try {
+    image.allocation =
+        allocateMemory(allocator, requirements, MemoryUsage::DeviceLocal, ResourceKind::Optimal);
+  } catch (const GpuMemoryExhausted&) {
+    vkDestroyImage(allocator.device, image.image, nullptr);
+    throw;
+  }
   VK_CHECK(vkBindImageMemory(allocator.device, image.image, image.allocation.memory,
                              image.allocation.offset));
 

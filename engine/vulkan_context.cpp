@@ -12,7 +12,8 @@ std::unique_ptr<VulkanContext> createVulkanContext(const DeviceOptions& options,
                                      &context->validation_messages, options.window_extensions);
   context->device = createDevice(pickPhysicalDevice(context->instance.instance, options.gpu_name),
                                  !options.window_extensions.empty());
-  context->allocator = createMemoryAllocator(context->device);
+  context->allocator =
+      createMemoryAllocator(context->device, kMemoryBlockSize, options.memory_limit_bytes);
   const MemoryKindScope kind(context->allocator, MemoryKind::Staging);
   context->staging =
       createStagingRing(context->device, context->allocator, staging_size, staging_chunk);

@@ -1,4 +1,5 @@
 #include "environment/open_meteo.hpp"
+#include "support/atomic_file.hpp"
 
 #include <curl/curl.h>
 
@@ -20,12 +21,16 @@ struct HttpResult {
   bool ok = false;
   std::string body;
   std::string error;
+  bool oversized = false;  // the answer passed kMaxResponseBytes: cut off there
 };
 
 size_t appendBody(char* data, size_t size, size_t count, void* user) {
-  auto* body = static_cast<std::string*>(user);
-  if (body->size() + size * count > kMaxResponseBytes) return 0;  // aborts the transfer
-  body->append(data, size * count);
+  auto* result = static_cast<HttpResult*>(user);
+  if (result->body.size() + size * count > kMaxResponseBytes) {
+    result->oversized = true;
+    return 0;  // aborts the transfer
+  }
+  result->body.append(data, size * count);
   return size * count;
 }
 
@@ -41,7 +46,7 @@ HttpResult httpGet(const std::string& url, const WeatherFetchOptions& options) {
   char message[CURL_ERROR_SIZE]{};
   curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
   curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, appendBody);
-  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &result.body);
+  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &result);
   curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, message);
   curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, options.connect_timeout_ms);
   curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, options.total_timeout_ms);
@@ -49,11 +54,22 @@ HttpResult httpGet(const std::string& url, const WeatherFetchOptions& options) {
   curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
   curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 1L);
   curl_easy_setopt(curl, CURLOPT_MAXREDIRS, 3L);
+  // Web addresses only, also after a redirect (no file:, no other protocol a URL could name),
+  // and the server's certificate checked: libcurl's defaults, stated so no change drops them.
+  curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
+  curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
+  curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
+  curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
+  curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(kMaxResponseBytes));
   curl_easy_setopt(curl, CURLOPT_USERAGENT, "polis/0.1 (city renderer)");
   const CURLcode code = curl_easy_perform(curl);
   long status = 0;
   curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
   curl_easy_cleanup(curl);
+  if (result.oversized || code == CURLE_FILESIZE_EXCEEDED) {
+    result.error = "answer larger than " + std::to_string(kMaxResponseBytes >> 10) + " KiB, cut off";
+    return result;
+  }
   if (code != CURLE_OK) {
     result.error = *message ? message : curl_easy_strerror(code);
     if (code == CURLE_OPERATION_TIMEDOUT) result.error = "timed out: " + result.error;
@@ -104,20 +120,9 @@ std::optional<CachedAnswer> readCache(const std::filesystem::path& file, std::ve
 
 void writeCache(const std::filesystem::path& file, const std::string& response, int64_t now,
                 std::vector<std::string>& warnings) {
-  std::error_code ec;
-  std::filesystem::create_directories(file.parent_path(), ec);
-  // Written aside and renamed, so a concurrent reader never sees half a file.
-  const auto temporary = file.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << nlohmann::json{{"fetched_unix", now}, {"response", response}}.dump() << "\n";
-    if (!out) {
-      warnings.push_back(file.string() + ": weather cache not written");
-      return;
-    }
-  }
-  std::filesystem::rename(temporary, file, ec);
-  if (ec) warnings.push_back(file.string() + ": weather cache not written (" + ec.message() + ")");
+  const std::string error = writeFileAtomically(
+      file, nlohmann::json{{"fetched_unix", now}, {"response", response}}.dump() + "\n");
+  if (!error.empty()) warnings.push_back("weather cache not written: " + error);
 }
 
 std::optional<float> optionalNumber(const nlohmann::json& current, const char* key) {

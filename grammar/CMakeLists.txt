@@ -30,4 +30,4 @@ target_include_directories(polis_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_features(polis_grammar PUBLIC cxx_std_20)
 target_link_libraries(polis_grammar
   PUBLIC polis_facade_vocabulary glm::glm
-  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits)
+  PRIVATE glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits polis_support)

@@ -1,4 +1,5 @@
 #include "grammar/spirv_compiler.hpp"
+#include "support/atomic_file.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -47,18 +48,9 @@ bool readCache(const std::filesystem::path& file, std::vector<uint32_t>& words) 
 }
 
 void writeCache(const std::filesystem::path& dir, const std::string& name, const std::vector<uint32_t>& words) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  // Write then rename, so a concurrent reader never sees half a module.
-  const auto tmp = dir / (name + ".tmp" + std::to_string(reinterpret_cast<uintptr_t>(&words)));
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if (!out) return;
-    out.write(reinterpret_cast<const char*>(words.data()), static_cast<std::streamsize>(words.size() * 4));
-    if (!out) return;
-  }
-  std::filesystem::rename(tmp, dir / name, ec);
-  if (ec) std::filesystem::remove(tmp, ec);
+  // A cache that cannot be written costs the next run a compile, nothing else: no message.
+  writeFileAtomically(dir / name, std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(words.data()),
+                                                          words.size() * sizeof(uint32_t)));
 }
 
 EShLanguage language(ShaderStage s) {

@@ -31,5 +31,5 @@ target_include_directories(polis_scene PUBLIC ${PROJECT_SOURCE_DIR})
 # Data, scenes and grammars are also found beside the sources (a build tree run in place).
 target_compile_definitions(polis_scene PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(polis_scene
-  PUBLIC polis_engine polis_grammar polis_city polis_importers
+  PUBLIC polis_engine polis_grammar polis_city polis_importers polis_support
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

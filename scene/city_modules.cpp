@@ -2,6 +2,7 @@
 
 #include <glm/common.hpp>
 
+#include "engine/memory.hpp"
 #include "engine/modules/buildings_module.hpp"
 #include "engine/modules/facade_module.hpp"
 #include "engine/modules/ground_layers_module.hpp"
@@ -52,8 +53,15 @@ void setBuildings(Renderer& renderer, const BuildingsInput& buildings) {
 }
 
 uint64_t setBuildingsPiece(Renderer& renderer, uint64_t key, const BuildingsInput& buildings) {
-  const uint64_t bytes = renderer.module<BuildingsModule>().setPiece(key, buildings.mesh) +
-                         renderer.module<FacadeModule>().setPiece(key, buildings.walls);
+  uint64_t bytes = 0;
+  try {
+    bytes = renderer.module<BuildingsModule>().setPiece(key, buildings.mesh);
+    bytes += renderer.module<FacadeModule>().setPiece(key, buildings.walls);
+  } catch (const GpuMemoryExhausted&) {
+    // Roofs without their walls (or the old walls under new roofs) would be a wrong city.
+    removeBuildingsPiece(renderer, key);
+    throw;
+  }
   coverFlatGround(renderer);
   return bytes;
 }

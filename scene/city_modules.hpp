@@ -27,7 +27,8 @@ void setBuildings(Renderer& renderer, const BuildingsInput& buildings);
 // The buildings become the piece called `key` (a tile), replacing the piece of that key in
 // the draw order; an empty mesh and no wall removes it. Replaced buffers go once the GPU
 // finished copying into them (no host wait). Returns the device bytes allocated for the piece,
-// what a memory budget counts.
+// what a memory budget counts. When device memory runs out (GpuMemoryExhausted, passed on),
+// the piece of that key is gone from both modules.
 uint64_t setBuildingsPiece(Renderer& renderer, uint64_t key, const BuildingsInput& buildings);
 void removeBuildingsPiece(Renderer& renderer, uint64_t key);
 

@@ -10,6 +10,7 @@
 
 #include "city/city_tiles.hpp"
 #include "city/tile_file.hpp"
+#include "engine/memory.hpp"
 #include "engine/renderer.hpp"
 
 namespace polis {
@@ -63,6 +64,7 @@ TileLoader::TileLoader(Renderer& renderer, const fs::path& dir, const TileManife
   // m_manifest is not moved from here on: the slots point into its tiles.
   for (Slot& s : m_slots) m_order.push_back(&s);
   m_stats.tiles = m_slots.size();
+  m_stats.budget_bytes = m_options.budget_bytes;
 }
 
 glm::dvec2 TileLoader::copyOffset(uint32_t copy) const {
@@ -91,10 +93,26 @@ bool TileLoader::load(Slot& slot, DecodedTile tile) {
   }
   const glm::dvec2 offset = copyOffset(slot.copy);
   slot.device_bytes = 0;
-  for (TilePiece& piece : tile.content.pieces) {
-    if (slot.copy != 0) offsetMesh(piece.mesh, offset);
-    slot.device_bytes += setCityPiece(m_renderer, tilePieceKey(slot.tile, piece.batch), piece.mesh);
-    slot.batches.push_back(piece.batch);
+  try {
+    for (TilePiece& piece : tile.content.pieces) {
+      if (slot.copy != 0) offsetMesh(piece.mesh, offset);
+      slot.device_bytes += setCityPiece(m_renderer, tilePieceKey(slot.tile, piece.batch), piece.mesh);
+      slot.batches.push_back(piece.batch);
+    }
+  } catch (const GpuMemoryExhausted& e) {
+    // The city degrades instead of stopping: this tile stays out, and the budget shrinks to what
+    // fits, so later updates make room by unloading the farthest tiles first.
+    for (uint32_t batch : slot.batches) removeBuildingsPiece(m_renderer, tilePieceKey(slot.tile, batch));
+    slot.batches.clear();
+    slot.device_bytes = 0;
+    m_options.budget_bytes = m_stats.resident_bytes;
+    m_stats.budget_bytes = m_options.budget_bytes;
+    if (m_stats.out_of_memory++ == 0)
+      m_diagnostics.warn("gpu-memory", (m_dir / slot.entry->file).string(),
+                         std::string(e.what()) + "; tile left out, resident tiles limited to " +
+                             std::to_string(m_options.budget_bytes >> 20) + " MiB from here on");
+    m_out_of_memory = true;
+    return false;
   }
   slot.state = Slot::State::Resident;
   ++m_stats.resident;
@@ -153,9 +171,12 @@ std::size_t TileLoader::update(glm::dvec3 eye, bool wait) {
       else if (wait) tile = m_reader.take(index(slot), file, *slot.entry, true);
       else break;  // nearest first: the reader is on it (below)
     }
-    ++loaded;  // a failed file counts too: it changed what the next update sees
     const uint64_t before = m_stats.resident_bytes;
+    m_out_of_memory = false;
     if (load(slot, std::move(*tile))) uploaded += m_stats.resident_bytes - before;
+    // No memory: stop here; the next update makes room under the lowered budget.
+    if (m_out_of_memory) break;
+    ++loaded;  // a failed file counts too: it changed what the next update sees
   }
   if (!read_here) {
     // The next missing tiles in distance order, read while the frames draw; queued reads of

@@ -47,6 +47,10 @@ struct TileLoaderStats {
   std::size_t total_buildings = 0;
   std::size_t loaded = 0, unloaded = 0;  // over the loader's life
   std::size_t read_ahead = 0;  // loads whose file the reader thread had read before it was needed
+  // Loads the device had no memory for (GpuMemoryExhausted): each lowered the resident budget
+  // to what was resident then, so the nearest tiles stay and farther ones give way.
+  std::size_t out_of_memory = 0;
+  uint64_t budget_bytes = 0;  // the budget now
 };
 
 struct TileStatus {
@@ -101,6 +105,7 @@ class TileLoader {
   std::vector<Slot> m_slots;
   std::vector<Slot*> m_order;  // by distance, refreshed each update
   TileLoaderStats m_stats;
+  bool m_out_of_memory = false;  // the last load() found no device memory
   TileReader m_reader;  // last: its thread reads through m_slots' entries until it stops
 };
 

@@ -1,4 +1,5 @@
 #include "scene/tile_manifest.hpp"
+#include "support/atomic_file.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -82,20 +83,9 @@ bool writeManifest(const fs::path& file, const TileManifest& m, std::string& err
                           {"gpu_bytes", t.gpu_bytes}, {"pieces", t.pieces}, {"buildings", t.buildings},
                           {"vertices", t.vertices}, {"indices", t.indices}, {"facades", t.facades},
                           {"bounds", {{"min", vec3Json(t.bounds_min)}, {"max", vec3Json(t.bounds_max)}}}});
-  // Written beside and renamed, so a bake killed half-way never leaves a half manifest.
-  const fs::path tmp = fs::path(file).concat(".tmp");
-  {
-    std::ofstream out(tmp);
-    out << j.dump(1) << "\n";
-    if (!out) {
-      error = "cannot write " + tmp.string();
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(tmp, file, ec);
-  if (ec) error = "cannot rename " + tmp.string() + ": " + ec.message();
-  return !ec;
+  // A bake killed half-way never leaves a half manifest.
+  error = writeFileAtomically(file, j.dump(1) + "\n");
+  return error.empty();
 }
 
 std::optional<TileManifest> readManifest(const fs::path& file, std::string& error) {

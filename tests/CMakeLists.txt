@@ -32,7 +32,12 @@ polis_unit_tests(importers polis_importers)
 polis_unit_tests(city polis_city)
 polis_unit_tests(grammar polis_grammar)
 polis_unit_tests(environment polis_environment)
-if(POLIS_WITH_VULKAN AND POLIS_SANITIZE_CPU_ONLY)
+polis_unit_tests(support polis_support)
+if(POLIS_TSAN)
+  # The loads whose threads hand work to each other (tile streamer, stage threads, the PBF
+  # decoder's pool, the baked-tile reader): scripts/tsan.sh.
+  polis_unit_tests(scene polis_scene threaded_loads)
+elseif(POLIS_WITH_VULKAN AND POLIS_SANITIZE_CPU_ONLY)
   # The engine's CPU side: no device is created by these.
   polis_unit_tests(engine polis_engine camera frame_graph frustum mesh_lod module_options
                    offset_allocator shader_reflection shadow_cascades tonemap)
@@ -48,4 +53,6 @@ elseif(POLIS_WITH_VULKAN)
                    ${CMAKE_CURRENT_SOURCE_DIR}/data/grammar/invalid/recursion.fgr)
   set_tests_properties(cli.grammar_check_library cli.grammar_check_invalid PROPERTIES LABELS "unit;grammar")
 endif()
-add_subdirectory(fuzz)
+if(NOT POLIS_TSAN)
+  add_subdirectory(fuzz)
+endif()

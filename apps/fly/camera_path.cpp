@@ -1,4 +1,5 @@
 #include "apps/fly/camera_path.hpp"
+#include "support/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -137,13 +138,8 @@ CameraPath loadCameraPath(const std::filesystem::path& file) {
 }
 
 void saveCameraPath(const std::filesystem::path& file, const CameraPath& path) {
-  if (file.has_parent_path()) {
-    std::error_code ignored;
-    std::filesystem::create_directories(file.parent_path(), ignored);
-  }
-  std::ofstream out(file, std::ios::binary);
-  out << cameraPathJson(path);
-  if (!out) throw CameraPathError(file.string() + ": cannot write");
+  if (const std::string error = writeFileAtomically(file, cameraPathJson(path)); !error.empty())
+    throw CameraPathError(error);
 }
 
 }  // namespace polis

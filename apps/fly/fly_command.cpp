@@ -497,7 +497,7 @@ int runFly(const FlyArgs& args) {
   if (!plan) return kExitUnusable;
   glfwSetErrorCallback(onGlfwError);
   GlfwLibrary glfw;
-  DeviceOptions device{args.device.validate, args.device.gpu, {}};
+  DeviceOptions device{args.device.validate, args.device.gpu, {}, args.device.memory_limit_mib << 20};
   if (!openGlfw(glfw, device)) return kExitUnusable;
 
   // The device first, so the city streams into it while it is generated (as polis render).

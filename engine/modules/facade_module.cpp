@@ -315,7 +315,13 @@ class FacadeWallsImpl final : public FacadeWalls {
     desc.source = piece.instances.buffer;
     desc.output_usage = VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
     desc.bins = piece.bin_count;
-    piece.cull = createCullBatch(gpu_, cull_pipeline_, desc);
+    try {
+      piece.cull = createCullBatch(gpu_, cull_pipeline_, desc);
+    } catch (const GpuMemoryExhausted&) {
+      waitStaging(gpu_.staging, flushStaging(gpu_.staging));  // the instances' copy first
+      destroyBuffer(gpu_.allocator, piece.instances);
+      throw;
+    }
     piece.staged_value = stagingPendingValue(gpu_.staging);
     return piece;
   }

@@ -15,9 +15,14 @@ MeshBuffers uploadMesh(GpuContext& gpu, std::span<const MeshVertex> vertices,
   mesh.vertices = createBuffer(gpu.allocator, vertices.size_bytes(),
                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                MemoryUsage::DeviceLocal);
-  mesh.indices = createBuffer(gpu.allocator, indices.size_bytes(),
-                              VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                              MemoryUsage::DeviceLocal);
+  try {
+    mesh.indices = createBuffer(gpu.allocator, indices.size_bytes(),
+                                VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                MemoryUsage::DeviceLocal);
+  } catch (const GpuMemoryExhausted&) {
+    destroyBuffer(gpu.allocator, mesh.vertices);  // nothing staged into it yet
+    throw;
+  }
   stageBufferUpload(gpu.staging, mesh.vertices.buffer, 0, vertices.data(), vertices.size_bytes());
   stageBufferUpload(gpu.staging, mesh.indices.buffer, 0, indices.data(), indices.size_bytes());
   mesh.index_count = static_cast<uint32_t>(indices.size());

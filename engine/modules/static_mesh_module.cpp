@@ -146,8 +146,14 @@ class StaticMeshModuleImpl final : public StaticMeshModule {
     const RangeLods lods = buildRangeLods(vertices, indices, objects, lod_levels_);
     Piece piece{key, uploadMesh(gpu_, vertices, lods.indices), {}, 0};
     piece.mesh.index_count = static_cast<uint32_t>(indices.size());
-    piece.cull = createRangeCullBatch(gpu_, cull_pipeline_, vertices, lods.indices, covered,
-                                      kBoundsMarginM, {lods.ranges, lods.levels});
+    try {
+      piece.cull = createRangeCullBatch(gpu_, cull_pipeline_, vertices, lods.indices, covered,
+                                        kBoundsMarginM, {lods.ranges, lods.levels});
+    } catch (const GpuMemoryExhausted&) {
+      waitStaging(gpu_.staging, flushStaging(gpu_.staging));  // the mesh's copies first
+      destroyMeshBuffers(gpu_.allocator, piece.mesh);
+      throw;
+    }
     piece.staged_value = stagingPendingValue(gpu_.staging);
     boundVertices(piece, vertices);
     return piece;

@@ -43,4 +43,5 @@ if(POLIS_WITH_VULKAN)
   polis_fuzz_target(scene_toml polis_scene)
   # The camera-path reader lives with the fly command; its one file is enough here.
   polis_fuzz_target(camera_path polis_engine ${PROJECT_SOURCE_DIR}/apps/fly/camera_path.cpp)
+  target_link_libraries(fuzz_camera_path PRIVATE polis_support)
 endif()

@@ -78,3 +78,12 @@ target_link_libraries(test_image_tile_bake PRIVATE polis_app GTest::gtest GTest:
 target_compile_definitions(test_image_tile_bake PRIVATE
   POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 gtest_discover_tests(test_image_tile_bake PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Faults: a full disk while writing images and tiles, a bake killed half-way.
+add_executable(test_image_faults fault_test.cpp)
+target_link_libraries(test_image_faults PRIVATE GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_faults PRIVATE
+  POLIS_BINARY="$<TARGET_FILE:polis>"
+  POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+add_dependencies(test_image_faults polis)
+gtest_discover_tests(test_image_faults PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

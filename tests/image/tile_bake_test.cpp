@@ -323,5 +323,48 @@ TEST(TileBake, BudgetKeepsTheNearestTilesWithinTheDeviceBytes) {
   fs::remove_all(dir);
 }
 
+// A device with too little memory for the whole city (DeviceOptions::memory_limit_bytes): the
+// loader keeps the nearest tiles that fit, says so once, and the frame draws them; nothing
+// aborts and no validation message comes.
+TEST(TileBake, TooLittleDeviceMemoryKeepsTheNearestTilesThatFit) {
+  const fs::path dir = bake("roof_gallery.toml", "small_device");
+  std::string error;
+  const auto manifest = loadManifests(dir, error);
+  ASSERT_TRUE(manifest) << error;
+  DeviceOptions device{.validate = true, .gpu_name = {}};
+  device.memory_limit_bytes = 64ull << 20;
+  auto renderer = Renderer::create(device);
+  Diagnostics diagnostics;
+  Camera camera;
+  camera.pitch_deg = -60;
+  FrameOptions frame_options;
+  frame_options.width = 96;
+  frame_options.height = 64;
+  renderer->render(camera, frame_options);  // the frame's own resources, as a window's first frame
+  beginBuildings(*renderer);
+  TileLoaderOptions options;
+  options.repeat = 400;  // copies of the city: far more than 64 MiB of tiles
+  TileLoader loader(*renderer, dir, *manifest, options, diagnostics);
+  const glm::vec3 lo = manifest->bounds_min, hi = manifest->bounds_max;
+  const glm::dvec3 eye((lo.x + hi.x) / 2, (lo.y + hi.y) / 2, 60);
+  loader.settle(eye);
+  const TileLoaderStats& stats = loader.stats();
+  std::printf("small device: %zu of %zu tiles resident, %zu out-of-memory loads, budget %llu MiB\n",
+              stats.resident, stats.tiles, stats.out_of_memory,
+              static_cast<unsigned long long>(stats.budget_bytes >> 20));
+  EXPECT_GT(stats.out_of_memory, 0u);
+  EXPECT_GT(stats.resident, 0u);
+  EXPECT_LT(stats.resident, stats.tiles);
+  expectNearestWithinBudget(loader, stats.budget_bytes, "small device");
+  EXPECT_EQ(diagnostics.count("gpu-memory"), 1u);
+  camera.position = eye;
+  EXPECT_GT(renderer->render(camera, frame_options).covered_pixels, 0u);
+  // Moving on: farther tiles give way to the nearer ones, within what the device has.
+  loader.settle(eye + glm::dvec3(hi.x - lo.x, 0, 0) * 3.0);
+  expectNearestWithinBudget(loader, stats.budget_bytes, "moved");
+  EXPECT_EQ(renderer->validationMessageCount(), 0u);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace polis

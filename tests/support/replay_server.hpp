@@ -16,11 +16,12 @@
 namespace polis::test {
 
 // One-thread HTTP/1.0 server: answers every request with `status` and `body`, or with nothing
-// when `hang` (the connection stays open until the server stops).
+// when `hang` (the connection stays open until the server stops), or, with `trickle_ms`, one
+// byte of the answer every trickle_ms (a server that never finishes in time).
 class ReplayServer {
  public:
-  ReplayServer(int status, std::string body, bool hang = false)
-      : status_(status), body_(std::move(body)), hang_(hang) {
+  ReplayServer(int status, std::string body, bool hang = false, int trickle_ms = 0)
+      : status_(status), body_(std::move(body)), hang_(hang), trickle_ms_(trickle_ms) {
     listener_ = socket(AF_INET, SOCK_STREAM, 0);
     sockaddr_in address{};
     address.sin_family = AF_INET;
@@ -65,7 +66,14 @@ class ReplayServer {
       } else {
         const std::string response = "HTTP/1.0 " + std::to_string(status_) + " X\r\nContent-Type: application/json\r\nContent-Length: " +
                                      std::to_string(body_.size()) + "\r\n\r\n" + body_;
-        send(client, response.data(), response.size(), MSG_NOSIGNAL);
+        if (trickle_ms_ <= 0) {
+          send(client, response.data(), response.size(), MSG_NOSIGNAL);
+        } else {
+          for (std::size_t i = 0; i < response.size() && !stop_; ++i) {
+            if (send(client, response.data() + i, 1, MSG_NOSIGNAL) != 1) break;
+            std::this_thread::sleep_for(std::chrono::milliseconds(trickle_ms_));
+          }
+        }
       }
       close(client);
     }
@@ -74,6 +82,7 @@ class ReplayServer {
   int status_;
   std::string body_;
   bool hang_;
+  int trickle_ms_;
   int listener_ = -1;
   uint16_t port_ = 0;
   std::atomic<bool> stop_{false};

@@ -157,6 +157,42 @@ TEST_F(OpenMeteoTest, ServerThatNeverAnswersTimesOut) {
   EXPECT_NE(live.warnings[0].find("timed out"), std::string::npos) << live.warnings[0];
 }
 
+TEST_F(OpenMeteoTest, OversizedAnswerIsCutOffAtTheCap) {
+  // 4 MiB of a plausible answer: the client stops reading at 1 MiB.
+  std::string body = "{\"current\": {\"weather_code\": 61, \"padding\": \"";
+  body.append(4u << 20, 'x');
+  body += "\"}}";
+  ReplayServer server(200, body);
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("larger than 1024 KiB"), std::string::npos) << live.warnings[0];
+  EXPECT_FALSE(std::filesystem::exists(cache_) && !std::filesystem::is_empty(cache_));
+}
+
+TEST_F(OpenMeteoTest, AnswerTricklingInTimesOut) {
+  // A byte every 50 ms: it would take minutes; the total time cap ends it.
+  ReplayServer server(200, readFixture("open_meteo_aachen_rain.json"), false, 50);
+  const auto start = std::chrono::steady_clock::now();
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, options(server));
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 2.0 * test::kTimeScale);
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("timed out"), std::string::npos) << live.warnings[0];
+}
+
+TEST_F(OpenMeteoTest, OnlyWebAddressesAreFetched) {
+  WeatherFetchOptions o;
+  o.base_url = "file:///etc/passwd";
+  o.cache_dir = cache_;
+  o.now_unix = 1718994600;
+  const LiveWeather live = fetchLiveWeather(50.7753, 6.0839, o);
+  EXPECT_EQ(live.source, WeatherSource::Fallback);
+  ASSERT_EQ(live.warnings.size(), 1u);
+  EXPECT_NE(live.warnings[0].find("file:///etc/passwd"), std::string::npos) << live.warnings[0];
+}
+
 TEST_F(OpenMeteoTest, NothingListeningFallsBack) {
   WeatherFetchOptions o;
   o.base_url = "http://127.0.0.1:1/v1/forecast";  // port 1: refused
