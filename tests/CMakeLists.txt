@@ -33,6 +33,9 @@ polis_unit_tests(city polis_city)
 polis_unit_tests(grammar polis_grammar)
 polis_unit_tests(environment polis_environment)
 polis_unit_tests(support polis_support)
+if(NOT POLIS_TSAN)
+  polis_unit_tests(traffic polis_traffic)
+endif()
 if(POLIS_TSAN)
   # The loads whose threads hand work to each other (tile streamer, stage threads, the PBF
   # decoder's pool, the baked-tile reader): scripts/tsan.sh.

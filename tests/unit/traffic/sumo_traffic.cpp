@@ -1,0 +1,206 @@
+// SUMO on a hand-written street grid: the network is built and cached, vehicles drive where the
+// OSM ways are (in the scene's frame), respect a one-way street and a speed limit, the same
+// seed gives the same traffic, and an unusable extract is a message, not a crash.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include <glm/geometric.hpp>
+
+#include "importers/local_frame.hpp"
+#include "traffic/demand.hpp"
+#include "traffic/sumo_network.hpp"
+#include "traffic/sumo_tools.hpp"
+#include "traffic/traffic_simulation.hpp"
+
+namespace polis {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr GeoPoint kOrigin{50.0, 6.0, 0};
+constexpr int kGrid = 4;             // nodes per side
+constexpr double kSpacingDeg = 0.0018;  // ~200 m north-south, ~130 m east-west
+constexpr long kOneWay = 2001;       // the second north-south street: one way, northbound, 30 km/h
+
+long nodeId(int i, int j) { return 1 + i + j * kGrid; }
+GeoPoint nodeAt(int i, int j) { return {kOrigin.lat_deg + j * kSpacingDeg, kOrigin.lon_deg + i * kSpacingDeg, 0}; }
+
+// East-west ways 1000 + j, north-south ways 2000 + i (south to north).
+fs::path writeGrid(const fs::path& dir) {
+  const fs::path file = dir / "grid.osm";
+  std::ofstream out(file);
+  out << "<?xml version='1.0' encoding='UTF-8'?>\n<osm version='0.6' generator='polis tests'>\n";
+  for (int j = 0; j < kGrid; ++j)
+    for (int i = 0; i < kGrid; ++i) {
+      const GeoPoint p = nodeAt(i, j);
+      out << "<node id='" << nodeId(i, j) << "' version='1' lat='" << p.lat_deg << "' lon='" << p.lon_deg << "'/>\n";
+    }
+  for (int j = 0; j < kGrid; ++j) {
+    out << "<way id='" << 1000 + j << "' version='1'>";
+    for (int i = 0; i < kGrid; ++i) out << "<nd ref='" << nodeId(i, j) << "'/>";
+    out << "<tag k='highway' v='secondary'/><tag k='maxspeed' v='50'/></way>\n";
+  }
+  for (int i = 0; i < kGrid; ++i) {
+    out << "<way id='" << 2000 + i << "' version='1'>";
+    for (int j = 0; j < kGrid; ++j) out << "<nd ref='" << nodeId(i, j) << "'/>";
+    out << "<tag k='highway' v='residential'/>";
+    if (2000 + i == kOneWay) out << "<tag k='oneway' v='yes'/><tag k='maxspeed' v='30'/>";
+    out << "</way>\n";
+  }
+  out << "</osm>\n";
+  return file;
+}
+
+// Distance from p to the polyline of way `way` in local metres.
+double distanceToWay(const LocalFrame& frame, long way, glm::dvec2 p) {
+  std::vector<glm::dvec2> points;
+  for (int k = 0; k < kGrid; ++k) {
+    const GeoPoint g = way >= 2000 ? nodeAt(int(way - 2000), k) : nodeAt(k, int(way - 1000));
+    points.push_back(frame.toLocal2d(g.lat_deg, g.lon_deg));
+  }
+  double best = 1e9;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const glm::dvec2 a = points[k], b = points[k + 1];
+    const double t = std::clamp(glm::dot(p - a, b - a) / glm::dot(b - a, b - a), 0.0, 1.0);
+    best = std::min(best, glm::length(p - (a + t * (b - a))));
+  }
+  return best;
+}
+
+long wayOfEdge(const std::string& edge) {
+  const std::string digits = edge.substr(edge[0] == '-' ? 1 : 0);
+  return std::atol(digits.c_str());
+}
+
+class SumoTraffic : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = fs::temp_directory_path() / ("polis-sumo-test-" + std::to_string(getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    osm_ = writeGrid(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  void SetUp() override {
+    if (!sumoHome()) GTEST_SKIP() << "SUMO not installed";
+  }
+
+  // The grid's traffic from 0 to `until_s`, sampled every 10 s.
+  static std::vector<std::vector<VehicleState>> simulate(double until_s, unsigned seed) {
+    Diagnostics diagnostics;
+    const auto network = buildSumoNetwork(osm_, dir_ / "cache", diagnostics);
+    EXPECT_TRUE(network) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+    if (!network) return {};
+    DemandOptions demand;
+    demand.end_s = until_s;
+    demand.period_s = 2;
+    demand.seed = seed;
+    const auto trips = randomTrips(*network, demand, diagnostics);
+    EXPECT_TRUE(trips) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+    if (!trips) return {};
+    SimulationOptions options;
+    options.seed = seed;
+    auto sim = TrafficSimulation::start(network->net_file, *trips, options, kOrigin, diagnostics);
+    EXPECT_TRUE(sim) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+    if (!sim) return {};
+    std::vector<std::vector<VehicleState>> samples;
+    for (double t = 10; t <= until_s; t += 10) {
+      sim->advanceTo(t);
+      samples.push_back(sim->vehicles());
+    }
+    return samples;
+  }
+
+  static fs::path dir_, osm_;
+};
+fs::path SumoTraffic::dir_, SumoTraffic::osm_;
+
+TEST_F(SumoTraffic, NetworkIsBuiltOnceAndCached) {
+  Diagnostics diagnostics;
+  const auto first = buildSumoNetwork(osm_, dir_ / "cache_once", diagnostics);
+  ASSERT_TRUE(first) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+  const auto second = buildSumoNetwork(osm_, dir_ / "cache_once", diagnostics);
+  ASSERT_TRUE(second);
+  EXPECT_FALSE(first->from_cache);
+  EXPECT_TRUE(second->from_cache);
+  EXPECT_EQ(first->net_file, second->net_file);
+  std::string error;
+  const auto location = readNetLocation(first->net_file, error);
+  ASSERT_TRUE(location) << error;
+  EXPECT_EQ(location->utm_zone, 32);  // 6 degrees east
+  EXPECT_TRUE(location->north);
+  // The one-way street has no edge against it; two-way streets have both.
+  std::ifstream in(first->net_file);
+  const std::string net((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(net.find("id=\"-" + std::to_string(kOneWay) + "#"), std::string::npos);
+  EXPECT_NE(net.find("id=\"-" + std::to_string(2000) + "#"), std::string::npos);
+  EXPECT_EQ(diagnostics.count(), 0u);
+}
+
+TEST_F(SumoTraffic, VehiclesDriveOnTheWaysObeyingOneWayAndSpeedLimit) {
+  const auto samples = simulate(600, 7);
+  ASSERT_FALSE(samples.empty());
+  const LocalFrame frame(kOrigin);
+  std::size_t seen = 0, on_one_way = 0;
+  std::vector<double> offsets;
+  for (const auto& sample : samples)
+    for (const VehicleState& v : sample) {
+      if (v.edge.empty() || v.edge[0] == ':') continue;  // inside a junction
+      ++seen;
+      const long way = wayOfEdge(v.edge);
+      offsets.push_back(distanceToWay(frame, way, v.centre));
+      if (way == kOneWay) {
+        ++on_one_way;
+        EXPECT_NE(v.edge[0], '-') << v.id << " against the one-way street";
+        // Northbound: heading within 20 degrees of north.
+        const double off_north = std::min(v.heading_deg, 360.0 - v.heading_deg);
+        EXPECT_LT(off_north, 20.0) << v.id << " heading " << v.heading_deg;
+        EXPECT_LE(v.speed_mps, 30 / 3.6 * 1.4) << v.id;  // speed factors spread about 1
+      }
+    }
+  ASSERT_GT(seen, 100u);
+  EXPECT_GT(on_one_way, 0u);
+  std::sort(offsets.begin(), offsets.end());
+  const double median = offsets[offsets.size() / 2], p99 = offsets[offsets.size() * 99 / 100];
+  std::printf("%zu vehicle samples: centre to the OSM way median %.2f m, 99th percentile %.2f m\n", seen,
+              median, p99);
+  // Lanes lie beside the way's centreline: half a lane (two-way) or on it (one-way).
+  EXPECT_LT(median, 2.5);
+  EXPECT_LT(p99, 4.0);
+}
+
+TEST_F(SumoTraffic, SameSeedSameTraffic) {
+  const auto a = simulate(300, 11), b = simulate(300, 11);
+  ASSERT_EQ(a.size(), b.size());
+  ASSERT_FALSE(a.empty());
+  std::size_t compared = 0;
+  for (std::size_t s = 0; s < a.size(); ++s) {
+    ASSERT_EQ(a[s].size(), b[s].size()) << "sample " << s;
+    for (std::size_t k = 0; k < a[s].size(); ++k) {
+      EXPECT_EQ(a[s][k].id, b[s][k].id);
+      EXPECT_EQ(a[s][k].centre, b[s][k].centre);
+      ++compared;
+    }
+  }
+  EXPECT_GT(compared, 50u);
+}
+
+TEST_F(SumoTraffic, UnusableExtractIsReported) {
+  const fs::path garbage = dir_ / "garbage.osm";
+  std::ofstream(garbage) << "<osm version='0.6'><node id='1' lat='x'";
+  Diagnostics diagnostics;
+  EXPECT_FALSE(buildSumoNetwork(garbage, dir_ / "cache_bad", diagnostics));
+  ASSERT_EQ(diagnostics.count("traffic-network"), 1u);
+  const Diagnostic d = diagnostics.all()[0];
+  EXPECT_NE(d.where.find("garbage.osm"), std::string::npos);
+  EXPECT_FALSE(d.message.empty());
+  std::printf("%s: %s\n", d.where.c_str(), d.message.c_str());
+}
+
+}  // namespace
+}  // namespace polis

@@ -1,0 +1,23 @@
+# Traffic: SUMO's network built from the scene's OSM extract, demand, and the simulation in
+# process through libsumo. Needs Debian's sumo and sumo-tools (scripts/setup.sh).
+find_package(GeographicLib REQUIRED)
+find_package(EXPAT REQUIRED)
+find_package(BZip2 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_library(LIBSUMOCPP sumocpp REQUIRED)
+find_path(LIBSUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)
+
+add_library(polis_traffic STATIC
+  sumo_tools.cpp
+  sumo_network.cpp
+  net_projection.cpp
+  demand.cpp
+  traffic_simulation.cpp
+)
+target_include_directories(polis_traffic PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(polis_traffic SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${LIBSUMO_INCLUDE_DIR})
+target_compile_features(polis_traffic PUBLIC cxx_std_20)
+target_link_libraries(polis_traffic
+  PUBLIC polis_importers glm::glm
+  PRIVATE polis_support ${LIBSUMOCPP} ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB
+          Threads::Threads)

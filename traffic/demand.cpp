@@ -1,0 +1,45 @@
+#include "traffic/demand.hpp"
+
+#include <cstdio>
+
+#include "support/atomic_file.hpp"
+#include "traffic/sumo_tools.hpp"
+
+namespace polis {
+namespace fs = std::filesystem;
+
+std::optional<fs::path> randomTrips(const SumoNetwork& network, const DemandOptions& options,
+                                    Diagnostics& diagnostics) {
+  const std::optional<fs::path> home = sumoHome();
+  if (!home) {
+    diagnostics.warn("traffic-demand", network.net_file.string(), "sumo-tools not installed: no traffic");
+    return std::nullopt;
+  }
+  char key[160];
+  std::snprintf(key, sizeof key, "%s.trips-%g-%g-%g-%u.xml", network.hash.c_str(), options.begin_s,
+                options.end_s, options.period_s, options.seed);
+  const fs::path trips = network.net_file.parent_path() / key;
+  if (fs::exists(trips)) return trips;
+  const fs::path temporary = temporaryPathFor(trips);
+  const std::vector<std::string> argv{
+      "python3", (*home / "tools" / "randomTrips.py").string(), "-n", network.net_file.string(),
+      "-o", temporary.string(), "--seed", std::to_string(options.seed),
+      "-b", std::to_string(options.begin_s), "-e", std::to_string(options.end_s),
+      "--period", std::to_string(options.period_s), "--fringe-factor", "5", "--min-distance", "300",
+      "--vehicle-class", "passenger", "--vclass", "passenger", "--remove-loops",
+      "--trip-attributes", "departLane=\"best\" departSpeed=\"max\" departPos=\"random\""};
+  const ToolRun run = runTool(argv, network.net_file.parent_path() / (std::string(key) + ".log"));
+  if (run.exit_code != 0 || !fs::exists(temporary)) {
+    discardFile(temporary);
+    diagnostics.warn("traffic-demand", network.net_file.string(),
+                     "randomTrips.py failed (exit " + std::to_string(run.exit_code) + "): " + logTail(run.log));
+    return std::nullopt;
+  }
+  if (std::string error = commitFile(temporary, trips); !error.empty()) {
+    diagnostics.warn("traffic-demand", trips.string(), error);
+    return std::nullopt;
+  }
+  return trips;
+}
+
+}  // namespace polis

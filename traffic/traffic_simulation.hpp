@@ -1,0 +1,59 @@
+#pragma once
+// The simulation, in process through libsumo (one per process: libsumo holds one network).
+// Vehicles are read back in the scene's local frame: SUMO reports the front bumper and a
+// navigational angle (degrees clockwise from north); a VehicleState holds the vehicle's centre
+// and its compass heading.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec2.hpp>
+
+#include "importers/diagnostics.hpp"
+#include "traffic/net_projection.hpp"
+
+namespace polis {
+
+enum class VehicleKind : uint8_t { Car, Van, Bus, Truck, Bicycle };
+
+struct VehicleState {
+  std::string id;
+  VehicleKind kind = VehicleKind::Car;
+  glm::dvec2 centre{0};  // local metres
+  double heading_deg = 0;  // compass: 0 north, 90 east
+  double length_m = 4.5, width_m = 1.8, height_m = 1.5;
+  double speed_mps = 0, acceleration_mps2 = 0;
+  std::string edge, lane;  // SUMO's ids (edges are OSM way ids, reverse ones with a leading '-')
+};
+
+struct SimulationOptions {
+  double begin_s = 0;
+  double step_s = 0.5;
+  unsigned seed = 42;
+};
+
+class TrafficSimulation {
+ public:
+  // Starts SUMO on the network and trips; nullopt with one "traffic-simulation" diagnostic.
+  static std::optional<TrafficSimulation> start(const std::filesystem::path& net_file,
+                                                const std::filesystem::path& trips_file,
+                                                const SimulationOptions& options, GeoPoint origin,
+                                                Diagnostics& diagnostics);
+  TrafficSimulation(TrafficSimulation&&) noexcept;
+  TrafficSimulation& operator=(TrafficSimulation&&) = delete;
+  ~TrafficSimulation();  // closes the simulation
+
+  // Steps until simulation time `t_s` (no step when already there).
+  void advanceTo(double t_s);
+  double time() const;
+  std::vector<VehicleState> vehicles() const;
+  const NetProjection& projection() const { return m_projection; }
+
+ private:
+  explicit TrafficSimulation(NetProjection projection);
+  NetProjection m_projection;
+  bool m_open = true;
+};
+
+}  // namespace polis
