@@ -37,6 +37,9 @@ struct RenderArgs {
   int weekday = 0;                   // 0 Monday .. 6 Sunday
   EnvironmentArgs environment;       // --time, --tz, --weather: sun, sky and weather
   ShadowOptions shadows;             // --shadows on|off, --shadow-size N
+  bool traffic = false;              // SUMO's vehicles at the instant (scene/traffic_view.hpp)
+  unsigned traffic_seed = 42;
+  double traffic_density = 30;       // departures per hour per km of lane
   bool strict = false;
   bool quiet = false;
 };

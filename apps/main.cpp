@@ -116,6 +116,15 @@ int main(int argc, char** argv) {
       ->check(kFinite);
   render_cmd->add_flag("--night", render.night,
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
+  render_cmd->add_flag("--traffic", render.traffic,
+                       "Vehicles simulated by SUMO on the streets at the instant (--time, else --hour "
+                       "with --night, else noon), after a 15-minute warm-up");
+  render_cmd->add_option("--traffic-seed", render.traffic_seed, "Seed of the traffic demand and simulation")
+      ->capture_default_str();
+  render_cmd->add_option("--traffic-density", render.traffic_density,
+                         "Vehicles departing per hour per km of lane")
+      ->capture_default_str()
+      ->check(CLI::Range(0.1, 10000.0));
   render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 24.0))

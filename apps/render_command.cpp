@@ -1,3 +1,5 @@
+#include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -9,6 +11,7 @@
 #include "apps/image_output.hpp"
 #include "scene/session.hpp"
 #include "scene/stage_report.hpp"
+#include "scene/traffic_view.hpp"
 #include "support/atomic_file.hpp"
 
 namespace polis {
@@ -109,6 +112,20 @@ int runRender(const RenderArgs& args) {
   const std::string sky = applyEnvironment(*environment, session->frame->origin(), options,
                                            session->diagnostics, &options.weekday);
   if (!sky.empty() && !args.quiet) std::fprintf(stderr, "%s\n", sky.c_str());
+  if (args.traffic) {
+    // One clock: the instant the sun and the weather are for.
+    const double hour = environment->local ? environment->local->hourOfDay() : args.night ? args.hour : 12.0;
+    const auto started = std::chrono::steady_clock::now();
+    const auto vehicles = simulateTrafficAt(*session, hour * 3600.0, {.seed = args.traffic_seed, .insertion_density = args.traffic_density},
+                                            session->diagnostics);
+    if (vehicles) {
+      showVehicles(*renderer, session->city, *vehicles);
+      if (!args.quiet)
+        std::fprintf(stderr, "traffic: %zu vehicles at %02d:%02d (SUMO, %.1f s)\n", vehicles->size(),
+                     int(hour), int(std::fmod(hour, 1.0) * 60),
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+    }
+  }
   FrameResult frame = renderer->render(*camera, options);
 
   stampAttribution(frame.rgba, frame.width, frame.height, kOsmAttribution);

@@ -42,6 +42,7 @@ add_library(polis_engine STATIC
   range_lod.cpp
   modules/ground_layers_module.cpp
   modules/instanced_module.cpp
+  modules/vehicles_module.cpp
   modules/facade_module.cpp
   modules/facade_slot.cpp
   modules/facade_detail.cpp

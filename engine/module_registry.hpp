@@ -22,6 +22,7 @@ inline constexpr int kFlatGround = 300;
 inline constexpr int kTerrain = 310;
 inline constexpr int kGroundLayers = 320;
 inline constexpr int kInstances = 400;
+inline constexpr int kVehicles = 410;
 inline constexpr int kOverlays = 900;  // debug and annotation layers over the city
 }  // namespace draw_order
 

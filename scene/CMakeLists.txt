@@ -9,6 +9,8 @@ add_library(polis_scene STATIC
   scene_file.cpp
   city_inputs.cpp
   city_modules.cpp
+  traffic_view.cpp
+  vehicle_models.cpp
   data_paths.cpp
   memory_usage.cpp
   session.cpp
@@ -31,5 +33,5 @@ target_include_directories(polis_scene PUBLIC ${PROJECT_SOURCE_DIR})
 # Data, scenes and grammars are also found beside the sources (a build tree run in place).
 target_compile_definitions(polis_scene PRIVATE POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(polis_scene
-  PUBLIC polis_engine polis_grammar polis_city polis_importers polis_support
+  PUBLIC polis_engine polis_grammar polis_city polis_importers polis_support polis_traffic
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)

@@ -37,6 +37,9 @@ std::optional<NetLocation> parseNetLocation(const std::string& element, std::str
     error = "projection \"" + *proj + "\" is not UTM (netconvert's default for OSM input)";
     return std::nullopt;
   }
+  if (const auto boundary = attribute(element, "convBoundary"))
+    std::sscanf(boundary->c_str(), "%lf,%lf,%lf,%lf", &location.boundary_min.x, &location.boundary_min.y,
+                &location.boundary_max.x, &location.boundary_max.y);
   location.utm_zone = std::stoi(m[1].str());
   location.north = proj->find("+south") == std::string::npos;
   if (location.utm_zone < 1 || location.utm_zone > 60) {

@@ -19,6 +19,7 @@ struct NetLocation {
   int utm_zone = 0;
   bool north = true;
   std::string proj;  // as the net file says
+  glm::dvec2 boundary_min{0}, boundary_max{0};  // convBoundary: the network's extent in the net
 };
 
 // The <location> element of a .net.xml; nullopt with `error` (no element, a projection other

@@ -61,7 +61,7 @@ std::vector<std::string> netconvertOptions(const fs::path& sumo_home) {
           (maps / "osmNetconvert.typ.xml").string() + "," + (maps / "osmNetconvertUrbanDe.typ.xml").string() +
               "," + (maps / "osmNetconvertPedestrians.typ.xml").string(),
           "--geometry.remove", "--ramps.guess", "--junctions.join", "--tls.guess-signals",
-          "--tls.discard-simple", "--tls.join", "--sidewalks.guess", "--crossings.guess",
+          "--tls.discard-simple", "--tls.join", "--sidewalks.guess",
           "--osm.elevation", "--output.street-names", "--output.original-names",
           "--no-turnarounds.except-deadend"};
 }

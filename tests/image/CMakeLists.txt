@@ -87,3 +87,9 @@ target_compile_definitions(test_image_faults PRIVATE
   POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 add_dependencies(test_image_faults polis)
 gtest_discover_tests(test_image_faults PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)
+
+# Traffic: SUMO's vehicles drawn on a hand-written street scene.
+add_executable(test_image_traffic traffic_render_test.cpp)
+target_link_libraries(test_image_traffic PRIVATE polis_app GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_image_traffic PRIVATE POLIS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gtest_discover_tests(test_image_traffic PROPERTIES LABELS "image" DISCOVERY_TIMEOUT 60)

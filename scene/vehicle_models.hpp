@@ -1,0 +1,25 @@
+#pragma once
+// Low-poly vehicle models made here (no asset files): a car is a body on four wheels with a
+// glazed cabin, a bus a long box with a window band; each in a few body colours of a European
+// street, so traffic is not one colour. Normalised for InstancedMesh: base at the origin,
+// 1 unit tall, forward along +X, Z up.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "engine/input/mesh.hpp"
+
+namespace polis {
+
+struct VehicleModel {
+  std::vector<MeshVertex> vertices;
+  std::vector<uint32_t> indices;
+  double height_m = 1.5;  // the real height the unit model stands for
+};
+
+inline constexpr int kCarColours = 6;
+// Cars in colour c (0 .. kCarColours-1): white, black, silver, dark blue, red, grey.
+VehicleModel carModel(int colour);
+VehicleModel busModel();
+
+}  // namespace polis
