@@ -21,7 +21,12 @@ function(polis_unit_tests area library)
       POLIS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     # gtest_discover_tests flattens a LABELS list to its first item, so the area label is
     # applied by an include file that runs after discovery.
-    gtest_discover_tests(${target} TEST_LIST ${target}_tests DISCOVERY_TIMEOUT 60)
+    if(POLIS_SANITIZE)
+      gtest_discover_tests(${target} TEST_LIST ${target}_tests DISCOVERY_TIMEOUT 60 PROPERTIES
+        ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt")
+    else()
+      gtest_discover_tests(${target} TEST_LIST ${target}_tests DISCOVERY_TIMEOUT 60)
+    endif()
     file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake
       "set_tests_properties(\${${target}_tests} PROPERTIES LABELS \"unit;${area}\")\n")
     set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/${target}_labels.cmake)
