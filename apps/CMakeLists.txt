@@ -11,6 +11,7 @@ find_package(nlohmann_json REQUIRED)
 add_library(polis_app STATIC
   bench_command.cpp
   light_bench.cpp
+  traffic_bench.cpp
   flight_bench.cpp
   bench_plot.cpp
   eval_command.cpp

@@ -14,6 +14,7 @@
 #include "engine/modules/facade_module.hpp"
 #include "scene/facade_shader.hpp"
 #include "apps/light_bench.hpp"
+#include "apps/traffic_bench.hpp"
 #include "scene/session.hpp"
 #include "support/atomic_file.hpp"
 
@@ -220,6 +221,21 @@ int runBench(const BenchArgs& args) {
                session->city.terrain_seconds, session->city.ground_seconds, upload_ground_s);
 
   if (args.light_sweep) return runLightBench(args, *renderer, *session, *environment, report, *size);
+  if (args.traffic) {
+    const auto camera = resolveCamera(args.source, *session);
+    if (!camera) return kExitUnusable;
+    TrafficBenchOptions traffic;
+    traffic.frame.width = size->first;
+    traffic.frame.height = size->second;
+    traffic.frames = args.frames;
+    report["traffic"] = runTrafficBench(*renderer, *session, *camera, traffic);
+    if (const std::string error = writeFileAtomically(args.out, report.dump(2) + "\n"); !error.empty()) {
+      std::fprintf(stderr, "error: %s\n", error.c_str());
+      return kExitUnusable;
+    }
+    std::fprintf(stderr, "wrote %s\n", args.out.c_str());
+    return kExitOk;
+  }
   if (!args.make_path.empty()) {
     const CameraPath path = pathThroughViews(*session, args.source.scene, args.path_frames);
     if (path.poses.empty()) {

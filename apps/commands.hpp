@@ -51,6 +51,7 @@ struct BenchArgs {
   int frames = 10;
   std::string out = "out/bench.json";
   bool light_sweep = false;          // the lights benchmark only (apps/light_bench.hpp)
+  bool traffic = false;              // the traffic benchmark only (apps/traffic_bench.hpp)
   bool cull = false;     // also measure views culled against not (FrameOptions::cull)
   bool no_cull = false;  // the views' prepass figures without culling
   uint32_t brute_max_lights = 10000;  // brute-force frames only up to this many lights

@@ -167,6 +167,9 @@ int main(int argc, char** argv) {
                       "Also measure every view with GPU culling against without");
   bench_cmd->add_flag("--no-cull", bench.no_cull,
                       "Measure the views without GPU culling (culling is the default)");
+  bench_cmd->add_flag("--traffic", bench.traffic,
+                      "Only the traffic benchmark: SUMO stepping at three demand levels, libsumo vs "
+                      "libtraci, the frame with and without vehicles by day and night (bench/README.md)");
   bench_cmd->add_flag("--light-sweep", bench.light_sweep,
                       "Only the lights benchmark: frame time vs 0/1k/10k/50k lights at night, "
                       "clustered and brute force (bench/README.md)");

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/baked_city.hpp"
+#include "scene/city_inputs.hpp"
 #include "apps/commands.hpp"
 #include "scene/gpu_city.hpp"
 #include "apps/image_output.hpp"
@@ -120,6 +121,8 @@ int runRender(const RenderArgs& args) {
                                             session->diagnostics);
     if (vehicles) {
       showVehicles(*renderer, session->city, *vehicles);
+      if (options.night > 0.3f)  // dusk and night: applyEnvironment sets it from the sun
+        setCityLights(*renderer, session->city.lights, vehicleLights(session->city, *vehicles));
       if (!args.quiet)
         std::fprintf(stderr, "traffic: %zu vehicles at %02d:%02d (SUMO, %.1f s)\n", vehicles->size(),
                      int(hour), int(std::fmod(hour, 1.0) * 60),

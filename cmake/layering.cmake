@@ -4,8 +4,8 @@
 #     polis_records nor polis_grammar (nor anything that does), and no engine source includes
 #     their headers;
 #   - importers/ does not link the grammar compiler (only the facade vocabulary);
-#   - city/, importers/ and grammar/ know no Vulkan: nothing they link brings Vulkan, and no
-#     source of theirs includes a Vulkan header.
+#   - city/, importers/, grammar/, traffic/ and support/ know no Vulkan: nothing they link
+#     brings Vulkan, and no source of theirs includes a Vulkan header; traffic/ links no city.
 
 # Every target `target` links, directly or through others, into `out`.
 function(polis_link_closure target out)
@@ -69,10 +69,13 @@ function(polis_check_layering)
   polis_forbid_links(polis_engine polis_city polis_importers polis_records polis_grammar)
   polis_forbid_includes(engine "[<\"](city|importers|grammar|scene|apps)/" "the engine knows no city")
   polis_forbid_links(polis_importers polis_grammar)
-  foreach(target polis_records polis_importers polis_city polis_grammar polis_facade_vocabulary)
+  foreach(target polis_records polis_importers polis_city polis_grammar polis_facade_vocabulary
+                 polis_traffic polis_support)
     polis_forbid_links(${target} Vulkan::Vulkan polis_engine polis_shaders)
   endforeach()
-  foreach(folder city importers grammar)
+  # The simulation knows no city model either: streets reach it as an OSM file.
+  polis_forbid_links(polis_traffic polis_city polis_grammar)
+  foreach(folder city importers grammar traffic support)
     polis_forbid_includes(${folder} "[<\"](vulkan/|engine/)" "${folder}/ knows no Vulkan")
   endforeach()
   polis_forbid_includes(scene "[<\"]apps/" "scene/ is below the commands")

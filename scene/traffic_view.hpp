@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "engine/renderer.hpp"
+#include "city/light_sources.hpp"
 #include "scene/session.hpp"
 #include "traffic/traffic_simulation.hpp"
 
@@ -28,5 +29,10 @@ std::optional<std::vector<VehicleState>> simulateTrafficAt(const Session& sessio
 
 // The vehicles as instanced models standing on the terrain (renderer.module<VehiclesModule>()).
 void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles);
+
+// Each vehicle's two headlights (spots ahead, dipped) and two tail lights (red, brighter while
+// braking), on the terrain like the vehicle: for night frames, beside the city's own lights
+// (setCityLights' always-on lights).
+std::vector<LightSource> vehicleLights(const LoadedCity& city, const std::vector<VehicleState>& vehicles);
 
 }  // namespace polis

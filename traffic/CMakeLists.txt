@@ -5,6 +5,7 @@ find_package(EXPAT REQUIRED)
 find_package(BZip2 REQUIRED)
 find_package(ZLIB REQUIRED)
 find_library(LIBSUMOCPP sumocpp REQUIRED)
+find_library(LIBTRACICPP tracicpp REQUIRED)
 find_path(LIBSUMO_INCLUDE_DIR libsumo/libsumo.h REQUIRED)
 
 add_library(polis_traffic STATIC
@@ -13,11 +14,13 @@ add_library(polis_traffic STATIC
   net_projection.cpp
   demand.cpp
   traffic_simulation.cpp
+  stepping_libsumo.cpp
+  stepping_libtraci.cpp
 )
 target_include_directories(polis_traffic PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(polis_traffic SYSTEM PRIVATE ${GeographicLib_INCLUDE_DIRS} ${LIBSUMO_INCLUDE_DIR})
 target_compile_features(polis_traffic PUBLIC cxx_std_20)
 target_link_libraries(polis_traffic
   PUBLIC polis_importers glm::glm
-  PRIVATE polis_support ${LIBSUMOCPP} ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB
+  PRIVATE polis_support ${LIBSUMOCPP} ${LIBTRACICPP} ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB
           Threads::Threads)
