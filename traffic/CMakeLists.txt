@@ -22,5 +22,14 @@ target_include_directories(polis_traffic SYSTEM PRIVATE ${GeographicLib_INCLUDE_
 target_compile_features(polis_traffic PUBLIC cxx_std_20)
 target_link_libraries(polis_traffic
   PUBLIC polis_importers glm::glm
-  PRIVATE polis_support ${LIBSUMOCPP} ${LIBTRACICPP} ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB
+  PRIVATE polis_support ${LIBSUMOCPP} ${GeographicLib_LIBRARIES} EXPAT::EXPAT BZip2::BZip2 ZLIB::ZLIB
           Threads::Threads)
+
+# libtraci in a process of its own (traci_probe.cpp): beside libsumo its calls skip the socket.
+add_executable(polis-traci-probe traci_probe.cpp)
+target_include_directories(polis-traci-probe PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(polis-traci-probe SYSTEM PRIVATE ${LIBSUMO_INCLUDE_DIR})
+target_link_libraries(polis-traci-probe PRIVATE ${LIBTRACICPP})
+target_compile_features(polis-traci-probe PRIVATE cxx_std_20)
+target_compile_definitions(polis_traffic PRIVATE POLIS_TRACI_PROBE="$<TARGET_FILE:polis-traci-probe>")
+add_dependencies(polis_traffic polis-traci-probe)

@@ -14,6 +14,7 @@
 #include "importers/local_frame.hpp"
 #include "traffic/demand.hpp"
 #include "traffic/sumo_network.hpp"
+#include "traffic/stepping_bench.hpp"
 #include "traffic/sumo_tools.hpp"
 #include "traffic/traffic_simulation.hpp"
 
@@ -188,6 +189,27 @@ TEST_F(SumoTraffic, SameSeedSameTraffic) {
     }
   }
   EXPECT_GT(compared, 50u);
+}
+
+TEST_F(SumoTraffic, LibsumoAndLibtraciStepTheSameTraffic) {
+  Diagnostics diagnostics;
+  const auto network = buildSumoNetwork(osm_, dir_ / "cache", diagnostics);
+  ASSERT_TRUE(network);
+  DemandOptions demand;
+  demand.end_s = 400;
+  demand.period_s = 2;
+  const auto trips = randomTrips(*network, demand, diagnostics);
+  ASSERT_TRUE(trips);
+  SteppingInput input{network->net_file, *trips, 0, 100, 20};
+  std::string error;
+  const auto sumo = measureLibsumo(input, error);
+  ASSERT_TRUE(sumo) << error;
+  const auto traci = measureLibtraci(input, error);
+  ASSERT_TRUE(traci) << error;
+  EXPECT_GT(sumo->vehicles_mean, 3.0);
+  EXPECT_EQ(sumo->vehicles_mean, traci->vehicles_mean);
+  std::printf("grid: libsumo step %.3f ms readback %.3f ms; libtraci step %.3f ms readback %.3f ms\n",
+              sumo->step_ms_median, sumo->readback_ms_median, traci->step_ms_median, traci->readback_ms_median);
 }
 
 TEST_F(SumoTraffic, UnusableExtractIsReported) {
