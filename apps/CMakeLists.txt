@@ -12,6 +12,7 @@ add_library(polis_app STATIC
   bench_command.cpp
   light_bench.cpp
   traffic_bench.cpp
+  sim_command.cpp
   flight_bench.cpp
   bench_plot.cpp
   eval_command.cpp

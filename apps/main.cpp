@@ -10,6 +10,7 @@
 #include "apps/commands.hpp"
 #include "apps/fly/fly_command.hpp"
 #include "apps/grammar_command.hpp"
+#include "apps/sim_command.hpp"
 #include "engine/memory.hpp"
 
 namespace {
@@ -249,6 +250,9 @@ int main(int argc, char** argv) {
   polis::BakeCommand bake;
   polis::addBakeCommand(app, bake);
 
+  polis::SimCommand sim;
+  polis::addSimCommand(app, sim);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -269,5 +273,6 @@ int main(int argc, char** argv) {
   if (assets.parsed()) return assets.run();
   if (grammar.parsed()) return grammar.run();
   if (bake.parsed()) return bake.run();
+  if (sim.parsed()) return sim.run();
   return polis::kExitUnusable;
 }

@@ -25,8 +25,9 @@ packages=(
   libtinygltf-dev
   # sun and moon positions, weather service client
   libnova-dev libcurl4-openssl-dev
-  # traffic: SUMO's netconvert, libsumo (libsumocpp) and its tools (randomTrips.py)
-  sumo sumo-tools
+  # traffic: SUMO's netconvert, libsumo (libsumocpp) and its tools (randomTrips.py, and
+  # routeSampler.py, which needs numpy)
+  sumo sumo-tools python3-numpy
   # fly-through viewer (ImGui panel) and its tests under a virtual X server; mesh simplification for LOD
   libimgui-dev xvfb xauth libmeshoptimizer-dev
 )

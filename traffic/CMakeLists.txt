@@ -14,6 +14,7 @@ add_library(polis_traffic STATIC
   net_projection.cpp
   demand.cpp
   traffic_simulation.cpp
+  calibration.cpp
   stepping_libsumo.cpp
   stepping_libtraci.cpp
 )

@@ -32,7 +32,7 @@ std::optional<fs::path> randomTrips(const SumoNetwork& network, const DemandOpti
   if (fs::exists(trips)) return trips;
   const fs::path temporary = temporaryPathFor(trips);
   std::vector<std::string> argv{
-      "python3", (*home / "tools" / "randomTrips.py").string(), "-n", network.net_file.string(),
+      sumoPython(), (*home / "tools" / "randomTrips.py").string(), "-n", network.net_file.string(),
       "-o", temporary.string(), "--seed", std::to_string(options.seed),
       "-b", std::to_string(options.begin_s), "-e", std::to_string(options.end_s),
       "--fringe-factor", "5", "--min-distance", std::to_string(min_distance_m),

@@ -23,6 +23,8 @@ std::optional<fs::path> sumoHome() {
   return std::nullopt;
 }
 
+std::string sumoPython() { return fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3"; }
+
 ToolRun runTool(const std::vector<std::string>& argv, const fs::path& log_file) {
   ToolRun run;
   std::vector<std::string> args = argv;

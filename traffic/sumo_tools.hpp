@@ -16,6 +16,10 @@ struct ToolRun {
   std::string log;     // the tool's stdout and stderr
 };
 
+// The Python that runs SUMO's tools: Debian's /usr/bin/python3 when present (its numpy is the
+// one sumo-tools' routeSampler needs), else python3 from PATH.
+std::string sumoPython();
+
 // Runs argv[0] (looked up in PATH) with the arguments; waits for it.
 ToolRun runTool(const std::vector<std::string>& argv, const std::filesystem::path& log_file);
 

@@ -1,0 +1,1 @@
+<meandata><interval begin="10" end="5"><edge id="a" entered="-3"/><edge id="b" entered="nan"/><edge id="c" entered="1e400"/></interval></meandata>

@@ -1,0 +1,1 @@
+<meandata><interval begin="0" end="3600"><edge id="a" entered="12"/><edge id="-b#2" entered="3.5"/></interval></meandata>
