@@ -32,20 +32,22 @@ std::optional<NetLocation> parseNetLocation(const std::string& element, std::str
     return std::nullopt;
   }
   std::smatch m;
-  if (!std::regex_search(*proj, std::regex("\\+proj=utm")) ||
+  if (!std::regex_search(*proj, std::regex("\\+proj=utm(\\s|$)")) ||
       !std::regex_search(*proj, m, std::regex("\\+zone=([0-9]+)"))) {
     error = "projection \"" + *proj + "\" is not UTM (netconvert's default for OSM input)";
+    return std::nullopt;
+  }
+  const std::string zone = m[1].str();
+  // from_chars: a zone of twenty digits is an error to report, not an exception.
+  if (std::from_chars(zone.data(), zone.data() + zone.size(), location.utm_zone).ec != std::errc{} ||
+      location.utm_zone < 1 || location.utm_zone > 60) {
+    error = "UTM zone " + zone.substr(0, 12) + " outside 1..60";
     return std::nullopt;
   }
   if (const auto boundary = attribute(element, "convBoundary"))
     std::sscanf(boundary->c_str(), "%lf,%lf,%lf,%lf", &location.boundary_min.x, &location.boundary_min.y,
                 &location.boundary_max.x, &location.boundary_max.y);
-  location.utm_zone = std::stoi(m[1].str());
   location.north = proj->find("+south") == std::string::npos;
-  if (location.utm_zone < 1 || location.utm_zone > 60) {
-    error = "UTM zone " + m[1].str() + " outside 1..60";
-    return std::nullopt;
-  }
   return location;
 }
 
