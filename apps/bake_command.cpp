@@ -46,12 +46,6 @@ bool bakeSources(const SourceArgs& args, std::vector<fs::path>& files, fs::path&
   return true;
 }
 
-glm::ivec2 tileOfKey(uint64_t key) {
-  // tilePieceKey's 24-bit fields, sign-extended.
-  const auto field = [](uint64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v << 8)) >> 8; };
-  return {field((key >> 40) & 0xFFFFFF), field((key >> 16) & 0xFFFFFF)};
-}
-
 void growBounds(const CityMesh& mesh, glm::vec3& lo, glm::vec3& hi) {
   for (const CityVertex& v : mesh.vertices) lo = glm::min(lo, v.position), hi = glm::max(hi, v.position);
   for (const FacadeFrame& f : mesh.facades) {
@@ -196,10 +190,10 @@ int BakeCommand::run() const {
 
   std::map<std::pair<int, int>, TileContent> tiles;
   for (auto& [key, mesh] : pieces) {
-    const glm::ivec2 tile = tileOfKey(key);
+    const glm::ivec2 tile = tileOfPieceKey(key);
     TileContent& content = tiles[{tile.x, tile.y}];
     content.tile = tile;
-    content.pieces.push_back({static_cast<uint32_t>(key & 0xFFFF), std::move(mesh)});
+    content.pieces.push_back({batchOfPieceKey(key), std::move(mesh)});
   }
   std::error_code ec;
   fs::create_directories(dir / "tiles", ec);

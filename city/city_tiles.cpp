@@ -78,6 +78,12 @@ uint64_t tilePieceKey(glm::ivec2 tile, uint32_t batch) {
   return (x << 40) | (y << 16) | (batch & 0xFFFFu);
 }
 
+glm::ivec2 tileOfPieceKey(uint64_t key) {
+  // The 24-bit fields, sign-extended.
+  const auto field = [](uint64_t v) { return static_cast<int32_t>(static_cast<uint32_t>(v << 8)) >> 8; };
+  return {field((key >> 40) & 0xFFFFFF), field((key >> 16) & 0xFFFFFF)};
+}
+
 TileBucketer::TileBucketer(double tile_size_m, std::size_t flush_buildings)
     : m_tile_size_m(tile_size_m), m_flush_buildings(std::max<std::size_t>(flush_buildings, 1)) {}
 

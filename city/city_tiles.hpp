@@ -32,6 +32,9 @@ inline constexpr std::size_t kDefaultTileFlushBuildings = 256;
 glm::ivec2 tileOf(const BuildingRecord& record, double tile_size_m);
 // Piece key of a tile's batch: x and y in 24 bits each (tiles of ±8 M), batch in 16.
 uint64_t tilePieceKey(glm::ivec2 tile, uint32_t batch);
+// The tile and the batch a piece key names (tilePieceKey's inverse).
+glm::ivec2 tileOfPieceKey(uint64_t key);
+inline uint32_t batchOfPieceKey(uint64_t key) { return static_cast<uint32_t>(key & 0xFFFFu); }
 
 struct TileBatch {
   glm::ivec2 tile{0};

@@ -82,14 +82,14 @@ uint64_t TileLoader::estimate(const Slot& slot) const {
   return static_cast<uint64_t>(double(slot.entry->gpu_bytes) * std::max(scale, 1.0));
 }
 
-bool TileLoader::load(Slot& slot, DecodedTile tile) {
+TileLoader::LoadResult TileLoader::load(Slot& slot, DecodedTile tile) {
   if (!tile.error.empty()) {
     // Once per file: every copy of it is marked failed with it.
     const fs::path file = m_dir / slot.entry->file;
     m_diagnostics.warn("bad-tile", file.string(), tile.error + "; tile left out");
     for (Slot& s : m_slots)
       if (s.entry == slot.entry) s.state = Slot::State::Failed;
-    return false;
+    return LoadResult::BadFile;
   }
   const glm::dvec2 offset = copyOffset(slot.copy);
   slot.device_bytes = 0;
@@ -111,8 +111,7 @@ bool TileLoader::load(Slot& slot, DecodedTile tile) {
       m_diagnostics.warn("gpu-memory", (m_dir / slot.entry->file).string(),
                          std::string(e.what()) + "; tile left out, resident tiles limited to " +
                              std::to_string(m_options.budget_bytes >> 20) + " MiB from here on");
-    m_out_of_memory = true;
-    return false;
+    return LoadResult::OutOfMemory;
   }
   slot.state = Slot::State::Resident;
   ++m_stats.resident;
@@ -120,7 +119,7 @@ bool TileLoader::load(Slot& slot, DecodedTile tile) {
   m_stats.resident_bytes += slot.device_bytes;
   m_stats.resident_manifest_bytes += slot.entry->gpu_bytes;
   m_stats.resident_buildings += slot.entry->buildings;
-  return true;
+  return LoadResult::Resident;
 }
 
 void TileLoader::unload(Slot& slot) {
@@ -172,10 +171,10 @@ std::size_t TileLoader::update(glm::dvec3 eye, bool wait) {
       else break;  // nearest first: the reader is on it (below)
     }
     const uint64_t before = m_stats.resident_bytes;
-    m_out_of_memory = false;
-    if (load(slot, std::move(*tile))) uploaded += m_stats.resident_bytes - before;
+    const LoadResult result = load(slot, std::move(*tile));
+    if (result == LoadResult::Resident) uploaded += m_stats.resident_bytes - before;
     // No memory: stop here; the next update makes room under the lowered budget.
-    if (m_out_of_memory) break;
+    if (result == LoadResult::OutOfMemory) break;
     ++loaded;  // a failed file counts too: it changed what the next update sees
   }
   if (!read_here) {

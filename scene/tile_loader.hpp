@@ -91,7 +91,8 @@ class TileLoader {
     std::vector<uint32_t> batches;  // pieces uploaded, while resident
     uint64_t device_bytes = 0;      // allocated for them, while resident
   };
-  bool load(Slot& slot, DecodedTile tile);
+  enum class LoadResult { Resident, BadFile, OutOfMemory };
+  LoadResult load(Slot& slot, DecodedTile tile);
   uint64_t estimate(const Slot& slot) const;  // device bytes it will take
   std::size_t index(const Slot& slot) const { return static_cast<std::size_t>(&slot - m_slots.data()); }
   void unload(Slot& slot);
@@ -105,7 +106,6 @@ class TileLoader {
   std::vector<Slot> m_slots;
   std::vector<Slot*> m_order;  // by distance, refreshed each update
   TileLoaderStats m_stats;
-  bool m_out_of_memory = false;  // the last load() found no device memory
   TileReader m_reader;  // last: its thread reads through m_slots' entries until it stops
 };
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support/atomic_file.hpp"
+#include "traffic/sumo_arguments.hpp"
 #include "traffic/sumo_tools.hpp"
 
 namespace polis {
@@ -202,10 +203,9 @@ std::optional<Calibration> calibrateToCounts(const fs::path& net_file, const Edg
   writeFileAtomically(additional, "<additional>\n  <edgeData id=\"simulated\" file=\"" + simulated.string() +
                                       "\" begin=\"" + begin + "\" end=\"" + end +
                                       "\" excludeEmpty=\"true\"/>\n</additional>\n");
-  run = runTool({"sumo", "-n", net.string(), "-r", sampled.string(), "-a", additional.string(), "-b", begin,
-                 "-e", end, "--seed", std::to_string(options.seed), "--no-step-log", "true", "--no-warnings",
-                 "true", "--ignore-route-errors", "true", "--time-to-teleport", "300"},
-                work_dir / "sumo.log");
+  std::vector<std::string> sumo = sumoArguments(net, sampled, counts.begin_s, 1.0, options.seed);
+  sumo.insert(sumo.end(), {"-a", additional.string(), "--end", end});
+  run = runTool(sumo, work_dir / "sumo.log");
   if (run.exit_code != 0) return fail("sumo", run);
   Diagnostics quiet;
   const auto measured = parseCounts(readAll(simulated), simulated.string(), quiet, true);

@@ -17,7 +17,9 @@ std::optional<SteppingFigures> measureLibtraci(const SteppingInput& input, std::
                               log);
   std::filesystem::remove(log);
   SteppingFigures f;
-  std::istringstream line(run.log.substr(run.log.rfind("libtraci ") == std::string::npos ? 0 : run.log.rfind("libtraci ")));
+  // The probe's one line of figures comes last, after anything SUMO printed.
+  const std::size_t figures = run.log.rfind("libtraci ");
+  std::istringstream line(figures == std::string::npos ? std::string() : run.log.substr(figures));
   if (run.exit_code != 0 || !(line >> f.api >> f.vehicles_mean >> f.warm_up_wall_s >> f.step_ms_median >>
                               f.readback_ms_median >> f.vehicle_updates_per_s)) {
     error = "libtraci probe failed (exit " + std::to_string(run.exit_code) + "): " + logTail(run.log, 3);

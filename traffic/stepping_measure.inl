@@ -4,6 +4,8 @@
 #include <chrono>
 #include <vector>
 
+#include "traffic/sumo_arguments.hpp"
+
 namespace polis::stepping {
 
 inline double medianOf(std::vector<double> v) {
@@ -15,11 +17,8 @@ inline double medianOf(std::vector<double> v) {
 inline std::optional<SteppingFigures> measure(const char* name, const SteppingInput& input, std::string& error) {
   namespace api = LIBSUMO_NAMESPACE;
   using clock = std::chrono::steady_clock;
-  const std::vector<std::string> args{
-      "sumo", "-n", input.net_file.string(), "-r", input.trips_file.string(),
-      "--begin", std::to_string(input.begin_s), "--step-length", std::to_string(input.step_s),
-      "--seed", std::to_string(input.seed), "--no-step-log", "true", "--no-warnings", "true",
-      "--ignore-route-errors", "true", "--time-to-teleport", "300", "--default.speeddev", "0.1"};
+  const std::vector<std::string> args =
+      sumoArguments(input.net_file, input.trips_file, input.begin_s, input.step_s, input.seed);
   SteppingFigures f;
   f.api = name;
   try {

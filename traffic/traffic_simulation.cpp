@@ -4,6 +4,8 @@
 
 #include <libsumo/libsumo.h>
 
+#include "traffic/sumo_arguments.hpp"
+
 namespace polis {
 namespace fs = std::filesystem;
 namespace {
@@ -43,12 +45,8 @@ std::optional<TrafficSimulation> TrafficSimulation::start(const fs::path& net_fi
     diagnostics.warn("traffic-simulation", net_file.string(), error + "; no traffic");
     return std::nullopt;
   }
-  const std::vector<std::string> args{
-      "sumo", "-n", net_file.string(), "-r", trips_file.string(),
-      "--begin", std::to_string(options.begin_s), "--step-length", std::to_string(options.step_s),
-      "--seed", std::to_string(options.seed), "--no-step-log", "true", "--no-warnings", "true",
-      "--ignore-route-errors", "true", "--time-to-teleport", "300", "--collision.action", "warn",
-      "--default.speeddev", "0.1"};
+  const std::vector<std::string> args =
+      sumoArguments(net_file, trips_file, options.begin_s, options.step_s, options.seed);
   try {
     libsumo::Simulation::start(args);
   } catch (const std::exception& e) {

@@ -115,6 +115,7 @@ class FacadeModule final : public ModuleSlot {
   FacadeWalls* currentWalls() const;  // nullptr while empty
   FacadeWalls& walls();              // created empty when needed
   void applyDetailAssets();
+  void addBounds(const WallsInput& input);
 
   std::vector<uint32_t> color_spirv_;  // empty: flat walls
   std::vector<uint32_t> grammar_for_bin_;

@@ -24,10 +24,7 @@ void FacadeModule::append(const WallsInput& input) {
   FacadeWalls& target = walls();
   const MemoryKindScope kind(gpu_.allocator, MemoryKind::Buildings);
   target.append(input);
-  for (const gpu::FacadeInstance& wall : input.walls) {
-    bounds_.add(wallStartBase(wall));
-    bounds_.add(wallEndTop(wall));
-  }
+  addBounds(input);
 }
 
 uint64_t FacadeModule::setPiece(uint64_t key, const WallsInput& input) {
@@ -35,11 +32,15 @@ uint64_t FacadeModule::setPiece(uint64_t key, const WallsInput& input) {
   const MemoryKindScope kind(gpu_.allocator, MemoryKind::Buildings);
   const VkDeviceSize before = gpu_.allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)];
   target.setPiece(key, input);
+  addBounds(input);
+  return gpu_.allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)] - before;
+}
+
+void FacadeModule::addBounds(const WallsInput& input) {
   for (const gpu::FacadeInstance& wall : input.walls) {
     bounds_.add(wallStartBase(wall));
     bounds_.add(wallEndTop(wall));
   }
-  return gpu_.allocator.allocated_bytes[static_cast<int>(MemoryKind::Buildings)] - before;
 }
 
 void FacadeModule::removePiece(uint64_t key) {

@@ -9,26 +9,17 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/shell_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct PolisRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using PolisRun = polis::test::ShellRun;
 
 PolisRun polis(const std::string& args, const fs::path& working_dir = {}) {
   const std::string cd = working_dir.empty() ? "" : "cd '" + working_dir.string() + "' && ";
-  const std::string cmd = cd + "POLIS_VALIDATE=1 " + POLIS_BINARY + " " + args + " 2>&1";
-  PolisRun run;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return polis::test::runShell(cd + "POLIS_VALIDATE=1 " + POLIS_BINARY + " " + args);
 }
 
 std::string scene(const std::string& name) {

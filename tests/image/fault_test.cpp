@@ -19,28 +19,19 @@
 
 #include <gtest/gtest.h>
 
+#include "../support/shell_run.hpp"
+
 extern char** environ;
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct PolisRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using PolisRun = polis::test::ShellRun;
 
 // `prefix` runs in the same shell first (a ulimit).
 PolisRun polis(const std::string& args, const std::string& prefix = {}) {
-  const std::string cmd = prefix + "POLIS_VALIDATE=1 " + POLIS_BINARY + " " + args + " 2>&1";
-  PolisRun run;
-  FILE* pipe = popen(("sh -c '" + cmd + "'").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return polis::test::runShell("sh -c '" + prefix + "POLIS_VALIDATE=1 " + POLIS_BINARY + " " + args + " 2>&1'");
 }
 
 std::string scene(const std::string& name) {

@@ -13,16 +13,14 @@
 #include <gtest/gtest.h>
 
 #include "../support/replay_server.hpp"
+#include "../support/shell_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using polis::test::ReplayServer;
 
-struct PolisRun {
-  int exit_code = -1;
-  std::string output;  // stdout + stderr
-};
+using PolisRun = polis::test::ShellRun;
 
 std::string fixture(const std::string& name) {
   std::ifstream in(fs::path(POLIS_TEST_DATA_DIR) / "weather" / name);
@@ -47,15 +45,8 @@ class WeatherCli : public ::testing::Test {
     const std::string out = (fs::path(POLIS_ACTUAL_DIR) / "weather_cli.png").string();
     const std::string cmd = "POLIS_VALIDATE=1 POLIS_CACHE_DIR=" + cache_.string() + " " + POLIS_BINARY +
                             " render --scene " + scene + " --size 64x48 --validate --weather live --weather-url " +
-                            server.url() + " --out " + out + " " + extra + " 2>&1";
-    PolisRun run;
-    FILE* pipe = popen(cmd.c_str(), "r");
-    if (!pipe) return run;
-    std::array<char, 4096> buf{};
-    while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
-    const int status = pclose(pipe);
-    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return run;
+                            server.url() + " --out " + out + " " + extra;
+    return polis::test::runShell(cmd);
   }
 
   fs::path cache_;

@@ -14,26 +14,15 @@
 #include <vector>
 
 #include "apps/fly/camera_path.hpp"
+#include "../support/shell_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CommandRun {
-  int exit_code = -1;
-  std::string output;
-};
+using CommandRun = polis::test::ShellRun;
 
-CommandRun shell(const std::string& command) {
-  CommandRun run;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (!pipe) return run;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), pipe)) run.output.append(buf.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+CommandRun shell(const std::string& command) { return polis::test::runShell(command); }
 
 bool haveXvfb() { return shell("command -v xvfb-run && command -v Xvfb").exit_code == 0; }
 

@@ -61,12 +61,8 @@ struct TiledRun {
   CityMesh mesh;
 };
 
-glm::ivec2 tileOfKey(uint64_t key) {
-  return {int32_t(uint32_t(key >> 40) << 8) >> 8, int32_t(uint32_t((key >> 16) & 0xFFFFFF) << 8) >> 8};
-}
-
 std::vector<uint8_t> bytesOf(uint64_t key, const CityMesh& mesh) {
-  return encodeTileFile({tileOfKey(key), {{uint32_t(key & 0xFFFF), mesh}}});
+  return encodeTileFile({tileOfPieceKey(key), {{batchOfPieceKey(key), mesh}}});
 }
 
 TiledRun tiledRun(const TileFilter& filter) {
@@ -102,7 +98,7 @@ TEST(TileFilter, MadeTilesAreTheSameBytesAndTheOthersAreNotMeshed) {
   const TiledRun part = tiledRun({inside, {}});
   std::size_t expected = 0;
   for (const auto& [key, bytes] : all.pieces) {
-    if (!inside(tileOfKey(key))) continue;
+    if (!inside(tileOfPieceKey(key))) continue;
     ++expected;
     const auto it = part.pieces.find(key);
     ASSERT_NE(it, part.pieces.end()) << key;

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "city/city_tiles.hpp"
 #include "city/tile_file.hpp"
 #include "scene/city_loader.hpp"
 #include "scene/data_paths.hpp"
@@ -22,11 +23,6 @@ namespace {
 namespace fs = std::filesystem;
 
 constexpr GeoPoint kMonacoOrigin{43.7384, 7.4246};
-
-int signed24(uint64_t bits) {
-  const auto v = static_cast<int32_t>(bits & 0xFFFFFFu);
-  return v >= 0x800000 ? v - 0x1000000 : v;
-}
 
 struct TiledMonaco {
   LoadedCity whole, tiled;
@@ -102,11 +98,11 @@ TEST_F(ThreadedLoads, TileReaderHandsBackEveryTileWhileTheCallerTakesAndDrops) {
   fs::create_directories(dir);
   std::map<std::pair<int, int>, TileContent> tiles;
   for (const auto& [key, mesh] : m.pieces) {
-    // tilePieceKey's fields: 24-bit tile x and y, 16-bit batch.
-    const auto cell = std::make_pair(signed24(key >> 40), signed24(key >> 16));
+    const glm::ivec2 tile = tileOfPieceKey(key);
+    const auto cell = std::make_pair(tile.x, tile.y);
     TileContent& content = tiles[cell];
     content.tile = {cell.first, cell.second};
-    content.pieces.push_back({uint32_t(key & 0xFFFF), mesh});
+    content.pieces.push_back({batchOfPieceKey(key), mesh});
   }
   std::vector<ManifestTile> entries;
   std::vector<fs::path> files;

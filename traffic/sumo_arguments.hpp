@@ -1,0 +1,20 @@
+#pragma once
+// The command line every simulation of ours runs SUMO with (libsumo in process, libtraci's
+// probe, the calibration run), so the benchmark measures what a render simulates.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace polis {
+
+inline std::vector<std::string> sumoArguments(const std::filesystem::path& net_file,
+                                              const std::filesystem::path& routes_file, double begin_s,
+                                              double step_s, unsigned seed) {
+  return {"sumo", "-n", net_file.string(), "-r", routes_file.string(), "--begin", std::to_string(begin_s),
+          "--step-length", std::to_string(step_s), "--seed", std::to_string(seed), "--no-step-log", "true",
+          "--no-warnings", "true", "--ignore-route-errors", "true",
+          // A vehicle stuck for five minutes (a gridlock at a joined junction) jumps ahead.
+          "--time-to-teleport", "300", "--collision.action", "warn", "--default.speeddev", "0.1"};
+}
+
+}  // namespace polis
