@@ -39,7 +39,7 @@ struct RenderArgs {
   ShadowOptions shadows;             // --shadows on|off, --shadow-size N
   bool traffic = false;              // SUMO's vehicles at the instant (scene/traffic_view.hpp)
   unsigned traffic_seed = 42;
-  double traffic_density = 30;       // departures per hour per km of lane
+  double traffic_density = 10;       // cars departing per hour per km of lane, the day's mean
   bool strict = false;
   bool quiet = false;
 };

@@ -251,7 +251,7 @@ int main(int argc, char** argv) {
   polis::addBakeCommand(app, bake);
 
   polis::SimCommand sim;
-  polis::addSimCommand(app, sim);
+  polis::addSimCommand(app, sim, addSourceOptions);
 
   try {
     app.parse(argc, argv);

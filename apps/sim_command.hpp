@@ -1,9 +1,14 @@
 #pragma once
-// `polis sim calibrate --net NET --counts COUNTS`: the demand of a SUMO network calibrated to
-// its traffic counts (traffic/calibration.hpp), with the GEH of every counted edge, those held
-// out of the calibration included.
+// `polis sim`: the traffic simulation's own tools.
+//   prepare    the scene's SUMO network and demand for an hour, cached for the renders
+//   stats      a simulated stretch of the scene's day: vehicles, speeds, how well they lie on
+//              the rendered lanes, where netconvert's network disagrees with our streets
+//   calibrate  a SUMO network's demand calibrated to its traffic counts (traffic/calibration.hpp),
+//              GEH per counted edge, those held out of the calibration included
 #include <optional>
 #include <string>
+
+#include "scene/source.hpp"
 
 namespace CLI {
 class App;
@@ -13,14 +18,25 @@ namespace polis {
 
 struct SimCommand {
   CLI::App* calibrate = nullptr;
+  CLI::App* prepare = nullptr;
+  CLI::App* stats = nullptr;
+  // calibrate
   std::string net, counts, work_dir = "out/calibration";
-  unsigned seed = 42;
   unsigned hold_out_every = 0;
   std::optional<double> begin_s, end_s;
+  // prepare, stats
+  SourceArgs source;
+  double hour = 8.0;           // local time the stretch starts at
+  double duration_s = 3600;    // how long it lasts (after the warm-up)
+  double sample_s = 10;        // stats: vehicles read every
+  double density = 10;         // cars per hour per km of lane, the day's mean
+  std::string json;            // stats: also written here
+  unsigned seed = 42;
   bool parsed() const;
-  int run() const;  // 0: every edge GEH < 5; 1: some not; 2: unusable input
+  int run() const;  // calibrate: 0 every edge GEH < 5, 1 some not; 2: unusable input
 };
 
-void addSimCommand(CLI::App& app, SimCommand& cmd);
+// `add_source` adds the scene options (--scene, --osm, ...) the way every command has them.
+void addSimCommand(CLI::App& app, SimCommand& cmd, void (*add_source)(CLI::App&, SourceArgs&));
 
 }  // namespace polis

@@ -46,7 +46,7 @@ nlohmann::json runTrafficBench(Renderer& renderer, Session& session, const Camer
                                const TrafficBenchOptions& options) {
   nlohmann::json report;
   Diagnostics& diagnostics = session.diagnostics;
-  const auto network = buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics);
+  const auto network = buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics, &session.city.import.streets);
   if (!network) return {{"error", "no network"}};
   std::vector<std::filesystem::path> trips_at;
   for (double density : kDensities) {
@@ -90,7 +90,7 @@ nlohmann::json runTrafficBench(Renderer& renderer, Session& session, const Camer
   simulation.begin_s = kBeginS;
   simulation.step_s = 1.0;
   simulation.seed = options.seed;
-  auto sim = TrafficSimulation::start(network->net_file, trips_at[1], simulation, session.frame->origin(),
+  auto sim = TrafficSimulation::start(network->net_file, {trips_at[1]}, simulation, session.frame->origin(),
                                       diagnostics);
   if (!sim) return report;
   sim->advanceTo(kBeginS + 600);

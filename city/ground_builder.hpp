@@ -14,6 +14,7 @@
 #include "city/ground_layers.hpp"
 #include "city/polyline.hpp"
 #include "city/street_graph.hpp"
+#include "importers/street_lanes.hpp"
 #include "city/triangulate.hpp"
 
 namespace polis {
@@ -121,16 +122,6 @@ struct GroundContext {
     return decks[way].raised ? decks[way].at(s) : builder.groundAt(p);
   }
 };
-
-// Lateral positions (left positive) of a carriageway's lanes: backward lanes on the left,
-// forward lanes on the right (right-hand traffic).
-struct LaneLayout {
-  int forward = 0, backward = 0;
-  bool shared = false;  // one lane used by both directions
-  double half = 0, lane = 0;
-  double divider() const { return half - backward * lane; }
-};
-LaneLayout layoutOf(const StreetWay& way);
 
 // Distance from a signal, stop sign or junction node back to the stop line of a road that
 // ends there (clear of the crossing and the junction's area).

@@ -323,18 +323,6 @@ class MarkingPainter {
 
 }  // namespace
 
-LaneLayout layoutOf(const StreetWay& way) {
-  LaneLayout l;
-  l.forward = way.lanes_forward;
-  l.backward = way.lanes_backward;
-  l.shared = way.lanes <= 1 && l.forward > 0 && l.backward > 0;
-  l.half = way.width_m * 0.5;
-  const int count = l.shared ? 1 : std::max(1, l.forward + l.backward);
-  l.lane = way.width_m / count;
-  if (l.shared) l.forward = l.backward = 0;
-  return l;
-}
-
 double stopLineDistance(const GroundContext& ctx, uint32_t n) {
   const StreetNode& node = ctx.osm.street_nodes[n];
   double d = kStopDistanceM;

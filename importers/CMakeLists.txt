@@ -18,6 +18,7 @@ add_library(polis_importers STATIC
   osm_building_handler.cpp
   tag_reading.cpp
   street_tags.cpp
+  street_lanes.cpp
   area_tags.cpp
   osm_street_handler.cpp
   osm_tree_handler.cpp

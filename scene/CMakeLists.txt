@@ -10,6 +10,7 @@ add_library(polis_scene STATIC
   city_inputs.cpp
   city_modules.cpp
   traffic_view.cpp
+  lane_fit.cpp
   vehicle_models.cpp
   data_paths.cpp
   memory_usage.cpp

@@ -8,6 +8,7 @@
 #include "engine/renderer.hpp"
 #include "city/light_sources.hpp"
 #include "scene/session.hpp"
+#include "traffic/sumo_network.hpp"
 #include "traffic/traffic_simulation.hpp"
 
 namespace polis {
@@ -18,11 +19,27 @@ inline constexpr double kTrafficWarmUpS = 900;
 
 struct TrafficOptions {
   unsigned seed = 42;
-  double insertion_density = 30;  // departures per hour per km of lane
+  double insertion_density = 10;  // cars departing per hour per km of lane, the day's mean
+  double bicycle_share = 0.1;     // bicycles per car, on the lanes and paths they may use
+  bool daily_profile = true;      // demand follows the time of day (dailyTrafficFactor)
 };
 
-// Vehicles at `instant_s` seconds after local midnight; nullopt when the traffic could not be
-// made (a diagnostic says why; the city renders without it).
+// The network and demand of a scene's traffic between two instants (seconds after local
+// midnight): what `polis sim prepare` makes and every simulation of the scene reuses.
+struct PreparedTraffic {
+  SumoNetwork network;
+  std::vector<std::filesystem::path> routes;  // cars, bicycles
+  double begin_s = 0, end_s = 0;
+};
+std::optional<PreparedTraffic> prepareTraffic(const Session& session, double from_s, double until_s,
+                                              const TrafficOptions& options, Diagnostics& diagnostics);
+// SUMO started on it at its beginning, with steps of `step_s`.
+std::optional<TrafficSimulation> startTraffic(const Session& session, const PreparedTraffic& traffic,
+                                              double step_s, unsigned seed, Diagnostics& diagnostics);
+
+// Vehicles at `instant_s` seconds after local midnight, simulated from kTrafficWarmUpS before
+// it; nullopt when the traffic could not be made (a diagnostic says why; the city renders
+// without it).
 std::optional<std::vector<VehicleState>> simulateTrafficAt(const Session& session, double instant_s,
                                                            const TrafficOptions& options,
                                                            Diagnostics& diagnostics);

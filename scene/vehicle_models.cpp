@@ -67,4 +67,19 @@ VehicleModel busModel() {
   return m;
 }
 
+VehicleModel bicycleModel() {
+  VehicleModel m;
+  m.height_m = 1.75;
+  const glm::vec3 frame{0.35f, 0.05f, 0.04f}, jacket{0.05f, 0.10f, 0.25f}, trousers{0.03f, 0.03f, 0.04f};
+  const glm::vec3 skin{0.55f, 0.38f, 0.28f};
+  for (float x : {-0.55f, 0.55f}) addBox(m, {x - 0.33f, -0.025f, 0.0f}, {x + 0.33f, 0.025f, 0.66f}, kTyre);
+  addBox(m, {-0.55f, -0.03f, 0.45f}, {0.55f, 0.03f, 0.55f}, frame);      // top tube
+  addBox(m, {0.45f, -0.25f, 0.95f}, {0.55f, 0.25f, 1.0f}, frame);       // handlebar
+  addBox(m, {-0.3f, -0.17f, 0.5f}, {-0.05f, 0.17f, 0.95f}, trousers);    // legs
+  addBox(m, {-0.25f, -0.2f, 0.95f}, {0.15f, 0.2f, 1.5f}, jacket);        // torso, leaning on
+  addBox(m, {-0.06f, -0.1f, 1.52f}, {0.14f, 0.1f, 1.75f}, skin);         // head
+  normalise(m);
+  return m;
+}
+
 }  // namespace polis

@@ -1,6 +1,7 @@
 #pragma once
 // Low-poly vehicle models made here (no asset files): a car is a body on four wheels with a
-// glazed cabin, a bus a long box with a window band; each in a few body colours of a European
+// glazed cabin, a bus a long box with a window band, a bicycle two thin wheels under a rider;
+// cars in a few body colours of a European
 // street, so traffic is not one colour. Normalised for InstancedMesh: base at the origin,
 // 1 unit tall, forward along +X, Z up.
 #include <array>
@@ -21,5 +22,7 @@ inline constexpr int kCarColours = 6;
 // Cars in colour c (0 .. kCarColours-1): white, black, silver, dark blue, red, grey.
 VehicleModel carModel(int colour);
 VehicleModel busModel();
+// 1.7 m long with its rider (1.75 m tall), as SUMO's bicycle.
+VehicleModel bicycleModel();
 
 }  // namespace polis

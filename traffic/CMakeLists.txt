@@ -12,6 +12,7 @@ add_library(polis_traffic STATIC
   sumo_tools.cpp
   sumo_network.cpp
   net_projection.cpp
+  net_edges.cpp
   demand.cpp
   traffic_simulation.cpp
   calibration.cpp

@@ -203,7 +203,7 @@ std::optional<Calibration> calibrateToCounts(const fs::path& net_file, const Edg
   writeFileAtomically(additional, "<additional>\n  <edgeData id=\"simulated\" file=\"" + simulated.string() +
                                       "\" begin=\"" + begin + "\" end=\"" + end +
                                       "\" excludeEmpty=\"true\"/>\n</additional>\n");
-  std::vector<std::string> sumo = sumoArguments(net, sampled, counts.begin_s, 1.0, options.seed);
+  std::vector<std::string> sumo = sumoArguments(net, {sampled}, counts.begin_s, 1.0, options.seed);
   sumo.insert(sumo.end(), {"-a", additional.string(), "--end", end});
   run = runTool(sumo, work_dir / "sumo.log");
   if (run.exit_code != 0) return fail("sumo", run);

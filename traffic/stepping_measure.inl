@@ -18,7 +18,7 @@ inline std::optional<SteppingFigures> measure(const char* name, const SteppingIn
   namespace api = LIBSUMO_NAMESPACE;
   using clock = std::chrono::steady_clock;
   const std::vector<std::string> args =
-      sumoArguments(input.net_file, input.trips_file, input.begin_s, input.step_s, input.seed);
+      sumoArguments(input.net_file, {input.trips_file}, input.begin_s, input.step_s, input.seed);
   SteppingFigures f;
   f.api = name;
   try {

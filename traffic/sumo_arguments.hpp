@@ -8,9 +8,11 @@
 namespace polis {
 
 inline std::vector<std::string> sumoArguments(const std::filesystem::path& net_file,
-                                              const std::filesystem::path& routes_file, double begin_s,
-                                              double step_s, unsigned seed) {
-  return {"sumo", "-n", net_file.string(), "-r", routes_file.string(), "--begin", std::to_string(begin_s),
+                                              const std::vector<std::filesystem::path>& route_files,
+                                              double begin_s, double step_s, unsigned seed) {
+  std::string routes;
+  for (const auto& file : route_files) routes += (routes.empty() ? "" : ",") + file.string();
+  return {"sumo", "-n", net_file.string(), "-r", routes, "--begin", std::to_string(begin_s),
           "--step-length", std::to_string(step_s), "--seed", std::to_string(seed), "--no-step-log", "true",
           "--no-warnings", "true", "--ignore-route-errors", "true",
           // A vehicle stuck for five minutes (a gridlock at a joined junction) jumps ahead.

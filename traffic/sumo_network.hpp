@@ -9,6 +9,8 @@
 #include <vector>
 
 #include "importers/diagnostics.hpp"
+#include "importers/street_record.hpp"
+#include "traffic/net_edges.hpp"
 
 namespace polis {
 
@@ -26,9 +28,18 @@ struct SumoNetwork {
 
 // nullopt: no network, with one "traffic-network" diagnostic naming the file and netconvert's
 // last words (SUMO not installed, an extract netconvert cannot use).
+// With `streets` (the city's street records from the same extract) the network's lanes are
+// then laid out as the city renders them (importers/street_lanes.hpp): each edge's road lanes
+// as wide as our lanes, both directions of a way about its centreline (streetLanePatch,
+// applied by a second netconvert run and cached as well).
 std::optional<SumoNetwork> buildSumoNetwork(const std::filesystem::path& osm,
                                             const std::filesystem::path& cache_dir,
-                                            Diagnostics& diagnostics);
+                                            Diagnostics& diagnostics,
+                                            const std::vector<StreetWay>* streets = nullptr);
+
+// The edge patch (netconvert's plain edges XML) giving a network's road lanes our widths and
+// placing both directions of a way about the way (spreadType roadCenter).
+std::string streetLanePatch(const NetEdges& net, const std::vector<StreetWay>& streets);
 
 // $POLIS_CACHE_DIR/sumo, else $XDG_CACHE_HOME/polis/sumo, else ~/.cache/polis/sumo.
 std::filesystem::path defaultSumoCacheDir();

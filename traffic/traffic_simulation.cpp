@@ -36,7 +36,7 @@ TrafficSimulation::~TrafficSimulation() {
   }
 }
 
-std::optional<TrafficSimulation> TrafficSimulation::start(const fs::path& net_file, const fs::path& trips_file,
+std::optional<TrafficSimulation> TrafficSimulation::start(const fs::path& net_file, const std::vector<fs::path>& route_files,
                                                           const SimulationOptions& options, GeoPoint origin,
                                                           Diagnostics& diagnostics) {
   std::string error;
@@ -46,7 +46,7 @@ std::optional<TrafficSimulation> TrafficSimulation::start(const fs::path& net_fi
     return std::nullopt;
   }
   const std::vector<std::string> args =
-      sumoArguments(net_file, trips_file, options.begin_s, options.step_s, options.seed);
+      sumoArguments(net_file, route_files, options.begin_s, options.step_s, options.seed);
   try {
     libsumo::Simulation::start(args);
   } catch (const std::exception& e) {
@@ -77,6 +77,7 @@ std::vector<VehicleState> TrafficSimulation::vehicles() const {
     v.acceleration_mps2 = libsumo::Vehicle::getAcceleration(id);
     v.edge = libsumo::Vehicle::getRoadID(id);
     v.lane = libsumo::Vehicle::getLaneID(id);
+    v.lane_index = libsumo::Vehicle::getLaneIndex(id);
     // Navigational degrees: the direction of travel is (sin a, cos a) in the net's x east,
     // y north. UTM north differs from true north by the meridian convergence, which the
     // projection of a point half a length back takes care of.

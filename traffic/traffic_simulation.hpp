@@ -25,6 +25,7 @@ struct VehicleState {
   double length_m = 4.5, width_m = 1.8, height_m = 1.5;
   double speed_mps = 0, acceleration_mps2 = 0;
   std::string edge, lane;  // SUMO's ids (edges are OSM way ids, reverse ones with a leading '-')
+  int lane_index = 0;      // on the edge, 0 rightmost (a sidewalk, when the edge has one)
 };
 
 struct SimulationOptions {
@@ -35,9 +36,10 @@ struct SimulationOptions {
 
 class TrafficSimulation {
  public:
-  // Starts SUMO on the network and trips; nullopt with one "traffic-simulation" diagnostic.
+  // Starts SUMO on the network and route files (trips, routes, flows); nullopt with one
+  // "traffic-simulation" diagnostic.
   static std::optional<TrafficSimulation> start(const std::filesystem::path& net_file,
-                                                const std::filesystem::path& trips_file,
+                                                const std::vector<std::filesystem::path>& route_files,
                                                 const SimulationOptions& options, GeoPoint origin,
                                                 Diagnostics& diagnostics);
   TrafficSimulation(TrafficSimulation&&) noexcept;

@@ -106,7 +106,7 @@ class SumoTraffic : public ::testing::Test {
     if (!trips) return {};
     SimulationOptions options;
     options.seed = seed;
-    auto sim = TrafficSimulation::start(network->net_file, *trips, options, kOrigin, diagnostics);
+    auto sim = TrafficSimulation::start(network->net_file, {*trips}, options, kOrigin, diagnostics);
     EXPECT_TRUE(sim) << (diagnostics.count() ? diagnostics.all()[0].message : "");
     if (!sim) return {};
     std::vector<std::vector<VehicleState>> samples;
@@ -222,6 +222,24 @@ TEST_F(SumoTraffic, UnusableExtractIsReported) {
   EXPECT_NE(d.where.find("garbage.osm"), std::string::npos);
   EXPECT_FALSE(d.message.empty());
   std::printf("%s: %s\n", d.where.c_str(), d.message.c_str());
+}
+
+}  // namespace
+}  // namespace polis
+
+namespace polis {
+namespace {
+
+TEST(DailyTraffic, RushHoursAboveTheMeanNightsFarBelow) {
+  double sum = 0;
+  for (int minute = 0; minute < 24 * 60; ++minute) sum += dailyTrafficFactor(minute * 60.0);
+  EXPECT_NEAR(sum / (24 * 60), 1.0, 0.01);
+  EXPECT_GT(dailyTrafficFactor(8 * 3600.0), 1.5);
+  EXPECT_GT(dailyTrafficFactor(17 * 3600.0), 1.6);
+  EXPECT_LT(dailyTrafficFactor(3 * 3600.0), 0.15);
+  EXPECT_GT(dailyTrafficFactor(8 * 3600.0), dailyTrafficFactor(11 * 3600.0));
+  // Any day: the next midnight is this one.
+  EXPECT_DOUBLE_EQ(dailyTrafficFactor(86400.0 + 5000), dailyTrafficFactor(5000));
 }
 
 }  // namespace
