@@ -31,6 +31,7 @@ target_link_libraries(polis_app
   PRIVATE tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json)
 
 add_executable(polis main.cpp)
+add_dependencies(polis polis-sumo-snapshot)  # the traffic of a render runs in it
 target_link_libraries(polis PRIVATE polis_app CLI11::CLI11)
 
 # polis fly: the viewer. GLFW for the window; Dear ImGui from Debian's libimgui-dev, whose

@@ -38,8 +38,9 @@ struct RenderArgs {
   EnvironmentArgs environment;       // --time, --tz, --weather: sun, sky and weather
   ShadowOptions shadows;             // --shadows on|off, --shadow-size N
   bool traffic = false;              // SUMO's vehicles at the instant (scene/traffic_view.hpp)
-  unsigned traffic_seed = 42;
-  double traffic_density = 10;       // cars departing per hour per km of lane, the day's mean
+  // Over the scene's [traffic] settings, which are over the defaults.
+  std::optional<unsigned> traffic_seed;
+  std::optional<double> traffic_density;  // cars departing per hour per km of lane, the day's mean
   bool strict = false;
   bool quiet = false;
 };

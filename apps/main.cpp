@@ -119,12 +119,12 @@ int main(int argc, char** argv) {
                        "After dark: no sun, windows lit by the local hour, shop fronts lit");
   render_cmd->add_flag("--traffic", render.traffic,
                        "Vehicles simulated by SUMO on the streets at the instant (--time, else --hour "
-                       "with --night, else noon), after a 15-minute warm-up");
-  render_cmd->add_option("--traffic-seed", render.traffic_seed, "Seed of the traffic demand and simulation")
-      ->capture_default_str();
+                       "with --night, else noon), after a 15-minute warm-up; also on when the scene's "
+                       "[traffic] has enabled = true");
+  render_cmd->add_option("--traffic-seed", render.traffic_seed,
+                         "Seed of the traffic demand and simulation (default: the scene's, else 42)");
   render_cmd->add_option("--traffic-density", render.traffic_density,
-                         "Vehicles departing per hour per km of lane")
-      ->capture_default_str()
+                         "Cars departing per hour per km of lane, the day's mean (default: the scene's, else 10)")
       ->check(CLI::Range(0.1, 10000.0));
   render_cmd->add_option("--hour", render.hour, "Local hour 0-24 for lit windows (with --night)")
       ->capture_default_str()

@@ -113,12 +113,15 @@ int runRender(const RenderArgs& args) {
   const std::string sky = applyEnvironment(*environment, session->frame->origin(), options,
                                            session->diagnostics, &options.weekday);
   if (!sky.empty() && !args.quiet) std::fprintf(stderr, "%s\n", sky.c_str());
-  if (args.traffic) {
+  const bool traffic = args.traffic || (session->scene.traffic && session->scene.traffic->enabled);
+  if (traffic) {
     // One clock: the instant the sun and the weather are for.
     const double hour = environment->local ? environment->local->hourOfDay() : args.night ? args.hour : 12.0;
     const auto started = std::chrono::steady_clock::now();
-    const auto vehicles = simulateTrafficAt(*session, hour * 3600.0, {.seed = args.traffic_seed, .insertion_density = args.traffic_density},
-                                            session->diagnostics);
+    TrafficOptions traffic_options = trafficOptionsOf(*session);
+    if (args.traffic_seed) traffic_options.seed = *args.traffic_seed;
+    if (args.traffic_density) traffic_options.insertion_density = *args.traffic_density;
+    const auto vehicles = simulateTrafficAt(*session, hour * 3600.0, traffic_options, session->diagnostics);
     if (vehicles) {
       showVehicles(*renderer, session->city, *vehicles);
       if (options.night > 0.3f)  // dusk and night: applyEnvironment sets it from the sun

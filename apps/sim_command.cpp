@@ -11,8 +11,11 @@
 #include "scene/traffic_view.hpp"
 #include "support/atomic_file.hpp"
 #include "traffic/calibration.hpp"
+#include "traffic/sumo_network.hpp"
+#include "traffic/way_counts.hpp"
 
 namespace polis {
+namespace fs = std::filesystem;
 namespace {
 
 double secondsSince(std::chrono::steady_clock::time_point start) {
@@ -26,29 +29,66 @@ std::string clock(double s) {
   return text;
 }
 
-TrafficOptions trafficOptions(const SimCommand& cmd) {
-  TrafficOptions options;
-  options.seed = cmd.seed;
-  options.insertion_density = cmd.density;
+TrafficOptions trafficOptions(const SimCommand& cmd, const Session& session) {
+  TrafficOptions options = trafficOptionsOf(session);
+  if (cmd.seed) options.seed = *cmd.seed;
+  if (cmd.density) options.insertion_density = *cmd.density;
   return options;
+}
+
+// The counts to calibrate to: an edgedata file as they are, or counts by OSM way (CSV) placed
+// on the edges of the scene's network for one hour.
+std::optional<EdgeCounts> countsFor(const SimCommand& cmd, const NetEdges* net, Diagnostics& diagnostics) {
+  if (fs::path(cmd.counts).extension() != ".csv") return readEdgeCounts(cmd.counts, diagnostics);
+  if (!net) {
+    diagnostics.warn("traffic-counts", cmd.counts, "counts by OSM way need the scene's network (--scene or --osm)");
+    return std::nullopt;
+  }
+  const auto by_way = readWayCountsCsv(cmd.counts, diagnostics);
+  if (!by_way) return std::nullopt;
+  const int hour = cmd.count_hour.value_or(by_way->front().hour);
+  return edgeCountsForHour(*by_way, hour, *net, diagnostics);
 }
 
 int runCalibrate(const SimCommand& cmd) {
   Diagnostics diagnostics;
-  const auto counts = readEdgeCounts(cmd.counts, diagnostics);
   auto report = [&] {
     if (diagnostics.count()) diagnostics.print(stderr);
   };
+  std::string net_file = cmd.net;
+  std::optional<NetEdges> net;
+  if (net_file.empty()) {
+    // The scene's own network, laid out as its streets.
+    int exit_code = kExitOk;
+    auto session = openSession(cmd.source, exit_code);
+    if (!session) return exit_code;
+    const auto network =
+        buildSumoNetwork(session->osm_file, defaultSumoCacheDir(), diagnostics, &session->city.import.streets);
+    if (!network) {
+      report();
+      return kExitUnusable;
+    }
+    net_file = network->net_file.string();
+    std::string error;
+    net = readNetEdges(network->net_file, error);
+    if (!net) {
+      diagnostics.warn("traffic-network", net_file, error);
+      report();
+      return kExitUnusable;
+    }
+  }
+  const auto counts = countsFor(cmd, net ? &*net : nullptr, diagnostics);
   if (!counts) {
     report();
     return kExitUnusable;
   }
   CalibrationOptions options;
-  options.seed = cmd.seed;
+  options.seed = cmd.seed.value_or(42);
   options.hold_out_every = cmd.hold_out_every;
   options.begin_s = cmd.begin_s;
   options.end_s = cmd.end_s;
-  const auto result = calibrateToCounts(cmd.net, *counts, options, cmd.work_dir, diagnostics);
+  if (net) options.candidate_period_s = kCityCandidatePeriodS;
+  const auto result = calibrateToCounts(net_file, *counts, options, cmd.work_dir, diagnostics);
   report();
   if (!result) return kExitUnusable;
   std::printf("%zu routes sampled; GEH on hourly flows:\n", result->vehicles);
@@ -69,7 +109,7 @@ std::optional<PreparedTraffic> prepareFor(const SimCommand& cmd, const Session& 
   std::fprintf(stderr, "traffic: network and demand %s-%s (warm-up from %s) ...\n", clock(begin).c_str(),
                clock(begin + cmd.duration_s).c_str(), clock(begin - kTrafficWarmUpS).c_str());
   auto traffic = prepareTraffic(session, std::max(0.0, begin - kTrafficWarmUpS), begin + cmd.duration_s,
-                                trafficOptions(cmd), diagnostics);
+                                trafficOptions(cmd, session), diagnostics);
   if (!traffic) return std::nullopt;
   std::fprintf(stderr, "traffic: network %s (%s), %zu route files, %.1f s\n",
                traffic->network.net_file.string().c_str(), traffic->network.from_cache ? "cached" : "built",
@@ -106,11 +146,18 @@ int runStats(const SimCommand& cmd) {
     diagnostics.warn("traffic-network", traffic->network.net_file.string(), error);
     return fail();
   }
-  auto sim = startTraffic(*session, *traffic, 1.0, cmd.seed, diagnostics);
+  auto sim = startTraffic(*session, *traffic, 1.0, trafficOptions(cmd, *session).seed, diagnostics);
   if (!sim) return fail();
   const double begin = cmd.hour * 3600.0;
   const auto started = std::chrono::steady_clock::now();
   sim->advanceTo(begin);
+  if (traffic->calibration && !traffic->calibration->edges.empty()) {
+    std::printf("cars calibrated to the counts of %s:00: GEH < 5 on %.0f%% of %zu counted edges\n",
+                clock(traffic->begin_s).substr(0, 2).c_str(), 100 * traffic->calibration->calibrated_share,
+                traffic->calibration->edges.size());
+    for (const EdgeComparison& e : traffic->calibration->edges)
+      std::printf("  %-22s counted %6.0f simulated %6.0f GEH %5.2f\n", e.edge.c_str(), e.counted, e.simulated, e.geh);
+  }
   LaneFit fit(session->city.import, *net);
   std::size_t samples = 0, vehicle_samples = 0, max_vehicles = 0;
   double speed_sum = 0;
@@ -174,10 +221,16 @@ void addSimCommand(CLI::App& app, SimCommand& cmd, void (*add_source)(CLI::App&,
   sim->require_subcommand(1);
   cmd.calibrate = sim->add_subcommand(
       "calibrate", "Calibrate random demand to traffic counts (routeSampler) and report GEH per counted edge");
-  cmd.calibrate->add_option("--net", cmd.net, "SUMO network (.net.xml or .net.xml.gz)")->required();
-  cmd.calibrate->add_option("--counts", cmd.counts, "Counts: SUMO edgedata XML, attribute entered")->required();
+  add_source(*cmd.calibrate, cmd.source);
+  cmd.calibrate->add_option("--net", cmd.net, "SUMO network (.net.xml or .net.xml.gz); default: the scene's");
+  cmd.calibrate->add_option("--counts", cmd.counts,
+                            "Counts: SUMO edgedata XML (attribute entered), or CSV by OSM way "
+                            "(way,direction,hour,count) for the scene's network")
+      ->required();
+  cmd.calibrate->add_option("--count-hour", cmd.count_hour, "With CSV counts: the hour to calibrate (default: the first row's)")
+      ->check(CLI::Range(0, 23));
   cmd.calibrate->add_option("--work-dir", cmd.work_dir, "Where the routes and outputs go")->capture_default_str();
-  cmd.calibrate->add_option("--seed", cmd.seed, "Seed of the candidate routes and the sampling")->capture_default_str();
+  cmd.calibrate->add_option("--seed", cmd.seed, "Seed of the candidate routes and the sampling (default 42)");
   cmd.calibrate->add_option("--hold-out", cmd.hold_out_every,
                             "Leave every N-th counted edge out of the calibration, only compare it (0: none)")
       ->capture_default_str();
@@ -195,10 +248,10 @@ void addSimCommand(CLI::App& app, SimCommand& cmd, void (*add_source)(CLI::App&,
     sub->add_option("--duration", cmd.duration_s, "Length of the stretch (s)")
         ->capture_default_str()
         ->check(CLI::Range(1.0, 86400.0));
-    sub->add_option("--density", cmd.density, "Cars departing per hour per km of lane (the day's mean)")
-        ->capture_default_str()
+    sub->add_option("--density", cmd.density,
+                    "Cars departing per hour per km of lane, the day's mean (default: the scene's, else 10)")
         ->check(CLI::Range(0.01, 100000.0));
-    sub->add_option("--seed", cmd.seed, "Seed of the demand and the simulation")->capture_default_str();
+    sub->add_option("--seed", cmd.seed, "Seed of the demand and the simulation (default: the scene's, else 42)");
   }
   cmd.stats->add_option("--sample", cmd.sample_s, "Read the vehicles every this many seconds")
       ->capture_default_str()

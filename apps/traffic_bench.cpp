@@ -46,7 +46,8 @@ nlohmann::json runTrafficBench(Renderer& renderer, Session& session, const Camer
                                const TrafficBenchOptions& options) {
   nlohmann::json report;
   Diagnostics& diagnostics = session.diagnostics;
-  const auto network = buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics, &session.city.import.streets);
+  const auto network = buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics,
+                                        &session.city.import.streets);
   if (!network) return {{"error", "no network"}};
   std::vector<std::filesystem::path> trips_at;
   for (double density : kDensities) {

@@ -16,4 +16,4 @@ add_library(polis_environment STATIC
 target_include_directories(polis_environment PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${NOVA_INCLUDE_DIR})
 target_link_libraries(polis_environment
   PUBLIC glm::glm
-  PRIVATE ${NOVA_LIBRARY} CURL::libcurl nlohmann_json::nlohmann_json polis_support)
+  PRIVATE ${NOVA_LIBRARY} polis_http nlohmann_json::nlohmann_json polis_support)

@@ -1,7 +1,6 @@
 #include "environment/open_meteo.hpp"
 #include "support/atomic_file.hpp"
-
-#include <curl/curl.h>
+#include "support/http_get.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -16,72 +15,6 @@ namespace polis {
 namespace {
 
 constexpr size_t kMaxResponseBytes = 1 << 20;  // Open-Meteo's current weather is ~1 KiB
-
-struct HttpResult {
-  bool ok = false;
-  std::string body;
-  std::string error;
-  bool oversized = false;  // the answer passed kMaxResponseBytes: cut off there
-};
-
-size_t appendBody(char* data, size_t size, size_t count, void* user) {
-  auto* result = static_cast<HttpResult*>(user);
-  if (result->body.size() + size * count > kMaxResponseBytes) {
-    result->oversized = true;
-    return 0;  // aborts the transfer
-  }
-  result->body.append(data, size * count);
-  return size * count;
-}
-
-HttpResult httpGet(const std::string& url, const WeatherFetchOptions& options) {
-  static std::once_flag init;
-  std::call_once(init, [] { curl_global_init(CURL_GLOBAL_DEFAULT); });
-  HttpResult result;
-  CURL* curl = curl_easy_init();
-  if (!curl) {
-    result.error = "libcurl could not start";
-    return result;
-  }
-  char message[CURL_ERROR_SIZE]{};
-  curl_easy_setopt(curl, CURLOPT_URL, url.c_str());
-  curl_easy_setopt(curl, CURLOPT_WRITEFUNCTION, appendBody);
-  curl_easy_setopt(curl, CURLOPT_WRITEDATA, &result);
-  curl_easy_setopt(curl, CURLOPT_ERRORBUFFER, message);
-  curl_easy_setopt(curl, CURLOPT_CONNECTTIMEOUT_MS, options.connect_timeout_ms);
-  curl_easy_setopt(curl, CURLOPT_TIMEOUT_MS, options.total_timeout_ms);
-  // Timeouts by signal would break worker threads; libcurl then needs the threaded resolver.
-  curl_easy_setopt(curl, CURLOPT_NOSIGNAL, 1L);
-  curl_easy_setopt(curl, CURLOPT_FOLLOWLOCATION, 1L);
-  curl_easy_setopt(curl, CURLOPT_MAXREDIRS, 3L);
-  // Web addresses only, also after a redirect (no file:, no other protocol a URL could name),
-  // and the server's certificate checked: libcurl's defaults, stated so no change drops them.
-  curl_easy_setopt(curl, CURLOPT_PROTOCOLS_STR, "http,https");
-  curl_easy_setopt(curl, CURLOPT_REDIR_PROTOCOLS_STR, "http,https");
-  curl_easy_setopt(curl, CURLOPT_SSL_VERIFYPEER, 1L);
-  curl_easy_setopt(curl, CURLOPT_SSL_VERIFYHOST, 2L);
-  curl_easy_setopt(curl, CURLOPT_MAXFILESIZE_LARGE, static_cast<curl_off_t>(kMaxResponseBytes));
-  curl_easy_setopt(curl, CURLOPT_USERAGENT, "polis/0.1 (city renderer)");
-  const CURLcode code = curl_easy_perform(curl);
-  long status = 0;
-  curl_easy_getinfo(curl, CURLINFO_RESPONSE_CODE, &status);
-  curl_easy_cleanup(curl);
-  if (result.oversized || code == CURLE_FILESIZE_EXCEEDED) {
-    result.error = "answer larger than " + std::to_string(kMaxResponseBytes >> 10) + " KiB, cut off";
-    return result;
-  }
-  if (code != CURLE_OK) {
-    result.error = *message ? message : curl_easy_strerror(code);
-    if (code == CURLE_OPERATION_TIMEDOUT) result.error = "timed out: " + result.error;
-    return result;
-  }
-  if (status < 200 || status >= 300) {
-    result.error = "HTTP status " + std::to_string(status);
-    return result;
-  }
-  result.ok = true;
-  return result;
-}
 
 int64_t nowUnix(const WeatherFetchOptions& options) {
   if (options.now_unix) return *options.now_unix;
@@ -219,7 +152,7 @@ LiveWeather fetchLiveWeather(double latitude_deg, double longitude_deg,
     return use(cached->report, WeatherSource::Cache, now - cached->fetched_unix);
 
   const std::string url = openMeteoUrl(options.base_url, latitude_deg, longitude_deg);
-  HttpResult http = httpGet(url, options);
+  HttpResult http = httpGet(url, {options.connect_timeout_ms, options.total_timeout_ms, kMaxResponseBytes});
   std::string error = http.error;
   if (http.ok) {
     if (auto report = parseOpenMeteo(http.body, error)) {

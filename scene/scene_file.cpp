@@ -41,6 +41,46 @@ void checkCamera(const GeoCamera& c, const std::string& who) {
   check(c.fov_deg, "field of view", 1, 170, true);
 }
 
+SceneTraffic parseTraffic(const toml::table& t, const std::string& ctx) {
+  SceneTraffic traffic;
+  auto fail = [&](std::string_view key, const std::string& what) {
+    std::ostringstream msg;
+    msg << ctx << ": " << key << " " << what;
+    if (auto src = t[key].node() ? t[key].node()->source() : t.source(); src.begin)
+      msg << " (at line " << src.begin.line << ")";
+    throw SceneError(msg.str());
+  };
+  for (const auto& [key, node] : t) {
+    const std::string_view k = key.str();
+    if (k == "enabled") {
+      if (!node.is_boolean()) fail(k, "must be true or false");
+      traffic.enabled = *node.value<bool>();
+    } else if (k == "seed") {
+      const auto v = node.value<int64_t>();
+      if (!node.is_integer() || !v || *v < 0 || *v > 4294967295) fail(k, "must be an integer 0-4294967295");
+      traffic.seed = unsigned(*v);
+    } else if (k == "density" || k == "bicycles") {
+      const auto v = node.value<double>();
+      const double hi = k == "density" ? 10000.0 : 5.0;
+      if (!v || !std::isfinite(*v) || *v < (k == "density" ? 0.01 : 0.0) || *v > hi)
+        fail(k, "must be a number up to " + std::to_string(int(hi)));
+      (k == "density" ? traffic.density : traffic.bicycles) = *v;
+    } else if (k == "counts") {
+      const auto v = node.value<std::string>();
+      if (!v || v->empty()) fail(k, "must name a counts file (CSV by OSM way)");
+      traffic.counts = *v;
+    } else if (k == "live") {
+      const auto v = node.value<std::string>();
+      if (!v || (v->rfind("http://", 0) != 0 && v->rfind("https://", 0) != 0))
+        fail(k, "must be an http:// or https:// URL");
+      traffic.live = *v;
+    } else {
+      fail(k, "is not a traffic setting (enabled, seed, density, bicycles, counts, live)");
+    }
+  }
+  return traffic;
+}
+
 GeoCamera parseView(const toml::table& t, const std::string& ctx) {
   GeoCamera c;
   c.lat_deg = requireNumber(t, "lat", ctx);
@@ -92,6 +132,11 @@ Scene loadScene(const fs::path& file) {
       scene.views[std::string(name.str())] =
           parseView(*t, file.string() + " [views." + std::string(name.str()) + "]");
     }
+  }
+  if (auto node = root["traffic"]; node) {
+    auto t = node.as_table();
+    if (!t) throw SceneError(file.string() + ": traffic must be a table ([traffic])");
+    scene.traffic = parseTraffic(*t, file.string() + " [traffic]");
   }
   scene.default_view = root["default_view"].value_or(std::string());
   if (scene.default_view.empty() && !scene.views.empty()) scene.default_view = scene.views.begin()->first;

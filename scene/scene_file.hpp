@@ -26,6 +26,17 @@ struct GeoCamera {
   double fov_deg = 60;     // vertical
 };
 
+// [traffic]: the scene's living city (scene/traffic_view.hpp). Unset fields keep the defaults;
+// the command line overrides them.
+struct SceneTraffic {
+  bool enabled = false;           // polis render draws traffic without --traffic
+  std::optional<unsigned> seed;   // of the demand and the simulation
+  std::optional<double> density;  // cars departing per hour per km of lane, the day's mean
+  std::optional<double> bicycles; // bicycles per car
+  std::filesystem::path counts;   // counts by OSM way (CSV), resolved like the data files
+  std::string live;               // http(s) URL of live counts (JSON), tried before `counts`
+};
+
 struct Scene {
   std::string name;
   std::filesystem::path file;  // scene file, empty for ad-hoc scenes
@@ -35,6 +46,7 @@ struct Scene {
   std::vector<std::filesystem::path> dem;
   std::map<std::string, GeoCamera> views;
   std::string default_view;
+  std::optional<SceneTraffic> traffic;
 };
 
 // Throws SceneError with "file:line:col: message" for malformed files.

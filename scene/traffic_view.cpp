@@ -1,31 +1,115 @@
 #include "scene/traffic_view.hpp"
 
 #include <cmath>
+#include <unistd.h>
 #include <functional>
 
 #include <glm/geometric.hpp>
 
 #include "engine/modules/vehicles_module.hpp"
+#include "scene/data_paths.hpp"
 #include "scene/vehicle_models.hpp"
+#include "support/atomic_file.hpp"
 #include "traffic/demand.hpp"
+#include "traffic/live_counts.hpp"
 #include "traffic/sumo_network.hpp"
+#include "traffic/traffic_snapshot.hpp"
+#include "traffic/way_counts.hpp"
 
 namespace polis {
 
+namespace {
+
+uint64_t fnv1a(std::string_view bytes, uint64_t hash = 14695981039346656037ull) {
+  for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
+  return hash;
+}
+
+// The cars of the counted hour that holds `instant_s`, calibrated to the counts: routeSampler's
+// routes, cached under the network, the counts and the seed. nullopt (with a warning) when
+// there are no counts for that hour; the demand is then random.
+std::optional<std::pair<std::filesystem::path, Calibration>> calibratedCars(const SumoNetwork& network,
+                                                                            double instant_s,
+                                                                            const TrafficOptions& options,
+                                                                            Diagnostics& diagnostics) {
+  std::optional<std::vector<WayCount>> by_way;
+  if (!options.live_url.empty()) {
+    LiveCountsOptions live;
+    live.cache_dir = defaultSumoCacheDir() / "live";
+    by_way = fetchLiveCounts(options.live_url, live, diagnostics);
+  }
+  if (!by_way && !options.counts.empty()) by_way = readWayCountsCsv(options.counts, diagnostics);
+  if (!by_way) return std::nullopt;
+  std::string error;
+  const auto net = readNetEdges(network.net_file, error);
+  if (!net) {
+    diagnostics.warn("traffic-counts", network.net_file.string(), error);
+    return std::nullopt;
+  }
+  const int hour = int(std::fmod(instant_s / 3600.0, 24.0));
+  const auto counts = edgeCountsForHour(*by_way, hour, *net, diagnostics);
+  if (!counts) return std::nullopt;
+  char key[64];
+  std::snprintf(key, sizeof key, "%s.calibrated-%016llx", network.hash.c_str(),
+                static_cast<unsigned long long>(fnv1a(edgeCountsXml(*counts) + std::to_string(options.seed))));
+  const std::filesystem::path work = network.net_file.parent_path() / key;
+  const std::filesystem::path routes = work / "sampled.rou.xml", done = work / "calibrated";
+  if (std::filesystem::exists(done) && std::filesystem::exists(routes)) return std::make_pair(routes, Calibration{});
+  CalibrationOptions calibration;
+  calibration.seed = options.seed;
+  calibration.candidate_period_s = kCityCandidatePeriodS;
+  auto result = calibrateToCounts(network.net_file, *counts, calibration, work, diagnostics);
+  if (!result) return std::nullopt;
+  writeFileAtomically(done, "GEH < 5 on " + std::to_string(result->calibrated_share) + " of the counted edges\n");
+  return std::make_pair(routes, *result);
+}
+
+}  // namespace
+
+TrafficOptions trafficOptionsOf(const Session& session) {
+  TrafficOptions options;
+  if (!session.scene.traffic) return options;
+  const SceneTraffic& t = *session.scene.traffic;
+  options.seed = t.seed.value_or(options.seed);
+  options.insertion_density = t.density.value_or(options.insertion_density);
+  options.bicycle_share = t.bicycles.value_or(options.bicycle_share);
+  options.live_url = t.live;
+  if (!t.counts.empty()) {
+    const DataLookup lookup = findDataFile(t.counts, session.scene.file.parent_path());
+    options.counts = lookup.found.value_or(t.counts);  // a missing file is reported when read
+  }
+  return options;
+}
+
 std::optional<PreparedTraffic> prepareTraffic(const Session& session, double from_s, double until_s,
                                               const TrafficOptions& options, Diagnostics& diagnostics) {
-  auto network = buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics, &session.city.import.streets);
+  // SUMO gets a flat network also where the city has terrain: netconvert's --osm.elevation
+  // with our DEM's heights made SUMO 1.15 fail an internal assertion on Monaco
+  // (MSLane::resetPartialOccupation) within half an hour, bridges and tunnels interpolated and
+  // the sublane model on or not. The vehicles stand on the rendered terrain instead
+  // (showVehicles: height and pitch from the DEM under their ends).
+  auto network =
+      buildSumoNetwork(session.osm_file, defaultSumoCacheDir(), diagnostics, &session.city.import.streets);
   if (!network) return std::nullopt;
-  PreparedTraffic traffic{*network, {}, from_s, until_s};
+  PreparedTraffic traffic{*network, {}, from_s, until_s, std::nullopt};
+  if (!options.counts.empty() || !options.live_url.empty()) {
+    if (auto cars = calibratedCars(*network, until_s, options, diagnostics)) {
+      traffic.routes.push_back(cars->first);
+      traffic.calibration = cars->second;
+      traffic.begin_s = std::floor(until_s / 3600.0) * 3600.0;
+    }
+  }
   DemandOptions cars;
-  cars.begin_s = from_s;
+  cars.begin_s = traffic.begin_s;
   cars.end_s = until_s;
   cars.insertion_density = options.insertion_density;
   cars.daily_profile = options.daily_profile;
   cars.seed = options.seed;
-  const auto car_trips = randomTrips(*network, cars, diagnostics);
-  if (!car_trips) return std::nullopt;
-  traffic.routes.push_back(*car_trips);
+  if (!traffic.calibration) {
+    const auto car_trips = randomTrips(*network, cars, diagnostics);
+    if (!car_trips) return std::nullopt;
+    traffic.routes.push_back(*car_trips);
+  }
   if (options.bicycle_share > 0) {
     DemandOptions bicycles = cars;
     bicycles.vehicle_class = "bicycle";
@@ -38,12 +122,17 @@ std::optional<PreparedTraffic> prepareTraffic(const Session& session, double fro
   return traffic;
 }
 
-std::optional<TrafficSimulation> startTraffic(const Session& session, const PreparedTraffic& traffic,
-                                              double step_s, unsigned seed, Diagnostics& diagnostics) {
+SimulationOptions simulationOptions(const PreparedTraffic& traffic, double step_s, unsigned seed) {
   SimulationOptions simulation;
   simulation.begin_s = traffic.begin_s;
   simulation.step_s = step_s;
   simulation.seed = seed;
+  return simulation;
+}
+
+std::optional<TrafficSimulation> startTraffic(const Session& session, const PreparedTraffic& traffic,
+                                              double step_s, unsigned seed, Diagnostics& diagnostics) {
+  const SimulationOptions simulation = simulationOptions(traffic, step_s, seed);
   return TrafficSimulation::start(traffic.network.net_file, traffic.routes, simulation, session.frame->origin(),
                                   diagnostics);
 }
@@ -54,12 +143,22 @@ std::optional<std::vector<VehicleState>> simulateTrafficAt(const Session& sessio
   const auto traffic =
       prepareTraffic(session, std::max(0.0, instant_s - kTrafficWarmUpS), instant_s, options, diagnostics);
   if (!traffic) return std::nullopt;
-  // A still image needs no finer steps than SUMO's default.
-  auto sim = startTraffic(session, *traffic, 1.0, options.seed, diagnostics);
-  if (!sim) return std::nullopt;
-  sim->advanceTo(instant_s);
-  return sim->vehicles();
+  // A still image needs no finer steps than SUMO's default. In a process of its own, so that
+  // SUMO failing an internal assertion costs the traffic, not the render.
+  SimulationOptions simulation = simulationOptions(*traffic, 1.0, options.seed);
+  const std::filesystem::path work =
+      traffic->network.net_file.parent_path() / ("snapshot-" + std::to_string(getpid()) + ".txt");
+  return simulateSnapshot(traffic->network.net_file, traffic->routes, simulation, instant_s,
+                          session.frame->origin(), work, diagnostics);
 }
+
+namespace {
+
+double groundAt(const LoadedCity& city, glm::dvec2 p) {
+  return city.terrain ? city.terrain->heightAt(p.x, p.y) : 0.0;
+}
+
+}  // namespace
 
 void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles) {
   std::vector<VehicleModel> models;
@@ -73,9 +172,13 @@ void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<
     const std::size_t model = v.kind == VehicleKind::Bus       ? bus
                               : v.kind == VehicleKind::Bicycle ? bicycle
                                                                : std::hash<std::string>{}(v.id) % kCarColours;
-    const double z = city.terrain ? city.terrain->heightAt(v.centre.x, v.centre.y) : 0.0;
+    // Wheels on the ground: the model pitched along the terrain between its ends.
+    const double h = v.heading_deg * M_PI / 180.0;
+    const glm::dvec2 half = 0.5 * v.length_m * glm::dvec2(std::sin(h), std::cos(h));
+    const double z_front = groundAt(city, v.centre + half), z_back = groundAt(city, v.centre - half);
     InstancePlacement p;
-    p.position = glm::vec3(glm::dvec3(v.centre, z));
+    p.position = glm::vec3(glm::dvec3(v.centre, 0.5 * (z_front + z_back)));
+    p.pitch_rad = float(std::atan2(z_front - z_back, v.length_m));
     p.height_m = float(models[model].height_m);
     p.horizontal_scale_m = float(models[model].height_m);
     // The model faces +X; the instance turns it counter-clockwise from east, a compass heading

@@ -8,6 +8,7 @@
 #include "engine/renderer.hpp"
 #include "city/light_sources.hpp"
 #include "scene/session.hpp"
+#include "traffic/calibration.hpp"
 #include "traffic/sumo_network.hpp"
 #include "traffic/traffic_simulation.hpp"
 
@@ -17,12 +18,22 @@ namespace polis {
 // running city (trips across a city's network take a few minutes) and not an empty start.
 inline constexpr double kTrafficWarmUpS = 900;
 
+// Candidate routes for calibrating a scene's cars: one every half second of the counted hour
+// (7,200), so that the counted edges of a city's network lie on enough of them.
+inline constexpr double kCityCandidatePeriodS = 0.5;
+
 struct TrafficOptions {
   unsigned seed = 42;
   double insertion_density = 10;  // cars departing per hour per km of lane, the day's mean
   double bicycle_share = 0.1;     // bicycles per car, on the lanes and paths they may use
   bool daily_profile = true;      // demand follows the time of day (dailyTrafficFactor)
+  // Counts by OSM way to calibrate the cars to (the instant's hour): live first, then the file.
+  std::filesystem::path counts;
+  std::string live_url;
 };
+
+// The scene's [traffic] settings over the defaults (its counts file resolved like its data).
+TrafficOptions trafficOptionsOf(const Session& session);
 
 // The network and demand of a scene's traffic between two instants (seconds after local
 // midnight): what `polis sim prepare` makes and every simulation of the scene reuses.
@@ -30,10 +41,15 @@ struct PreparedTraffic {
   SumoNetwork network;
   std::vector<std::filesystem::path> routes;  // cars, bicycles
   double begin_s = 0, end_s = 0;
+  // With counts: the cars are routeSampler's routes for the counted hour (the simulation then
+  // starts at that hour), and the GEH of the calibration run.
+  std::optional<Calibration> calibration;
 };
 std::optional<PreparedTraffic> prepareTraffic(const Session& session, double from_s, double until_s,
                                               const TrafficOptions& options, Diagnostics& diagnostics);
-// SUMO started on it at its beginning, with steps of `step_s`.
+// How SUMO runs it: from its beginning, steps of `step_s`.
+SimulationOptions simulationOptions(const PreparedTraffic& traffic, double step_s, unsigned seed);
+// SUMO started on it in this process.
 std::optional<TrafficSimulation> startTraffic(const Session& session, const PreparedTraffic& traffic,
                                               double step_s, unsigned seed, Diagnostics& diagnostics);
 

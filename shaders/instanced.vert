@@ -23,10 +23,15 @@ void main() {
   vec3 scale = vec3(in_shape.x, in_shape.x, in_placement.w);
   float c = cos(in_shape.y), s = sin(in_shape.y);
   mat2 rotation = mat2(c, s, -s, c);
+  // Pitch (nose up) about the model's Y axis, before it turns about Z: 0 for all but vehicles.
+  float cp = cos(in_shape.z), sp = sin(in_shape.z);
+  mat2 pitch = mat2(cp, sp, -sp, cp);
   vec3 scaled = in_position * scale;
+  scaled.xz = pitch * scaled.xz;
   vec3 world = vec3(rotation * scaled.xy, scaled.z) + in_placement.xyz;
-  // Non-uniform scale: normals transform by the inverse scale, then rotate.
+  // Non-uniform scale: normals transform by the inverse scale, then pitch and rotate.
   vec3 n = in_normal / scale;
+  n.xz = pitch * n.xz;
   gl_Position = frame.view_proj * vec4(world, 1.0);
   out_world_position = world;
   out_normal = normalize(vec3(rotation * n.xy, n.z));

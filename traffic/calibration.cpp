@@ -169,7 +169,7 @@ std::optional<Calibration> calibrateToCounts(const fs::path& net_file, const Edg
   const std::string begin = std::to_string(counts.begin_s), end = std::to_string(counts.end_s);
   ToolRun run = runTool({sumoPython(), (tools / "randomTrips.py").string(), "-n", net.string(),
                          "-r", candidates.string(), "-o", (work_dir / "candidates.trips.xml").string(),
-                         "--seed", std::to_string(options.seed), "--fringe-factor", "8", "-p", "3", "-b", begin,
+                         "--seed", std::to_string(options.seed), "--fringe-factor", "8", "-p", std::to_string(options.candidate_period_s), "-b", begin,
                          "-e", end, "--vehicle-class", options.vehicle_class, "--vclass", options.vehicle_class,
                          "--allow-fringe.min-length", "1000", "--lanes", "-L", "-l", "--validate",
                          "--min-distance", "300", "--remove-loops", "--trip-attributes", "departLane=\"best\""},

@@ -57,6 +57,9 @@ struct CalibrationOptions {
   // the calibration and only compared; 0: none.
   unsigned hold_out_every = 0;
   std::string vehicle_class = "passenger";
+  // One candidate route departing every this many seconds: a city's network needs many more
+  // candidates than a corridor's for every counted edge to lie on some of them.
+  double candidate_period_s = 3;
   // When both are set: the interval simulated and compared instead of the counts file's (files
   // whose interval covers more than the counting period).
   std::optional<double> begin_s, end_s;

@@ -62,20 +62,24 @@ std::optional<fs::path> randomTrips(const SumoNetwork& network, const DemandOpti
   double end_s = options.end_s;
   const std::string density = options.insertion_density > 0 ? densities(options, end_s) : "";
   char key[256];
-  std::snprintf(key, sizeof key, "%s.trips-%s%s-%g-%g-%g-%g%s-%.0f-%u.xml", network.hash.c_str(),
-                options.vehicle_class.c_str(), options.prefix.c_str(), options.begin_s, end_s, options.period_s,
-                options.insertion_density, options.daily_profile ? "d" : "", min_distance_m, options.seed);
+  std::snprintf(key, sizeof key, "%s.%s-%s%s-%g-%g-%g-%g%s-%.0f-%u.xml", network.hash.c_str(),
+                options.routed ? "routes" : "trips", options.vehicle_class.c_str(), options.prefix.c_str(),
+                options.begin_s, end_s, options.period_s, options.insertion_density,
+                options.daily_profile ? "d" : "", min_distance_m, options.seed);
   const fs::path trips = network.net_file.parent_path() / key;
   if (fs::exists(trips)) return trips;
+  // Routed: the trips are a step on the way (randomTrips.py runs duarouter on them).
   const fs::path temporary = temporaryPathFor(trips);
+  const fs::path trips_on_the_way = temporaryPathFor(trips.string() + ".trips");
   std::vector<std::string> argv{
       sumoPython(), (*home / "tools" / "randomTrips.py").string(), "-n", network.net_file.string(),
-      "-o", temporary.string(), "--seed", std::to_string(options.seed),
+      "-o", options.routed ? trips_on_the_way.string() : temporary.string(), "--seed", std::to_string(options.seed),
       "-b", std::to_string(options.begin_s), "-e", std::to_string(end_s),
       "--fringe-factor", "5", "--min-distance", std::to_string(min_distance_m),
       "--vehicle-class", options.vehicle_class, "--vclass", options.vehicle_class, "--remove-loops",
       "--trip-attributes", "departLane=\"best\" departSpeed=\"max\" departPos=\"random\""};
   if (!options.prefix.empty()) argv.insert(argv.end(), {"--prefix", options.prefix});
+  if (options.routed) argv.insert(argv.end(), {"-r", temporary.string()});
   if (options.insertion_density > 0) {
     argv.push_back("--insertion-density");
     for (std::size_t at = 0; at < density.size();) {  // one argument per value
@@ -87,6 +91,7 @@ std::optional<fs::path> randomTrips(const SumoNetwork& network, const DemandOpti
     argv.insert(argv.end(), {"--period", std::to_string(options.period_s)});
   }
   const ToolRun run = runTool(argv, network.net_file.parent_path() / (std::string(key) + ".log"));
+  discardFile(trips_on_the_way);
   if (run.exit_code != 0 || !fs::exists(temporary)) {
     discardFile(temporary);
     diagnostics.warn("traffic-demand", network.net_file.string(),

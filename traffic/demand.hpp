@@ -22,6 +22,9 @@ struct DemandOptions {
   bool daily_profile = false;
   std::string vehicle_class = "passenger";  // SUMO vClass: passenger, bicycle, ...
   std::string prefix;                       // of the vehicle ids, to keep classes apart
+  // Routed ahead by duarouter (randomTrips.py -r): a route file instead of trips, so that the
+  // simulation does not route each trip when it enters (most of a city's step time otherwise).
+  bool routed = true;
   unsigned seed = 42;
 };
 
@@ -30,7 +33,7 @@ struct DemandOptions {
 // 16-18 h (about 1.9), 0.1 at 3 h; linear between the hours' middles.
 double dailyTrafficFactor(double time_s);
 
-// The trips file; nullopt with one "traffic-demand" diagnostic.
+// The trips (or, routed, routes) file; nullopt with one "traffic-demand" diagnostic.
 std::optional<std::filesystem::path> randomTrips(const SumoNetwork& network, const DemandOptions& options,
                                                  Diagnostics& diagnostics);
 

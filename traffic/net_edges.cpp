@@ -27,7 +27,7 @@ bool hasWord(const char* list, std::string_view word) {
   return false;
 }
 
-std::vector<glm::dvec2> parseShape(const char* text) {
+std::vector<glm::dvec2> parseShape(const char* text, std::vector<double>& heights) {
   std::vector<glm::dvec2> points;
   const char* p = text;
   const char* end = text + std::strlen(text);
@@ -39,7 +39,12 @@ std::vector<glm::dvec2> parseShape(const char* text) {
     if (ey != std::errc()) break;
     points.push_back(v);
     p = y_end;
-    while (p < end && *p != ' ') ++p;  // a z coordinate, when there is one
+    if (p < end && *p == ',') {
+      double z = 0;
+      const auto [z_end, ez] = std::from_chars(p + 1, end, z);
+      if (ez == std::errc()) heights.push_back(z), p = z_end;
+    }
+    while (p < end && *p != ' ') ++p;
     while (p < end && *p == ' ') ++p;
   }
   return points;
@@ -90,7 +95,8 @@ void onStart(void* data, const XML_Char* name, const XML_Char** attrs) {
       double w = 0;
       if (std::from_chars(width, width + std::strlen(width), w).ec == std::errc() && w > 0) lane.width_m = w;
     }
-    if (const char* shape = attribute(attrs, "shape")) lane.shape = parseShape(shape);
+    if (const char* shape = attribute(attrs, "shape")) lane.shape = parseShape(shape, lane.shape_z);
+    if (lane.shape_z.size() != lane.shape.size()) lane.shape_z.clear();
     p.edge->lanes.push_back(std::move(lane));
     p.lane = &p.edge->lanes.back();
   } else if (std::strcmp(name, "param") == 0 && p.edge && p.edge->osm_ways.empty()) {

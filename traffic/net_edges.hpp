@@ -18,6 +18,7 @@ struct NetLane {
   bool road = true;  // a carriageway's lane: cars or buses may use it (not a sidewalk or bike lane)
   double width_m = 3.2;
   std::vector<glm::dvec2> shape;  // net coordinates
+  std::vector<double> shape_z;    // the shape's heights, when the network has elevation
 };
 
 struct NetEdge {

@@ -103,8 +103,13 @@ std::optional<std::string> onewayShape(const NetEdge& edge, double road_width) {
   const std::vector<glm::dvec2> shape = offsetLeft(leftmost.shape, axis + 0.5 * road_width);
   std::string text;
   char point[64];
-  for (const glm::dvec2& p : shape) {
-    std::snprintf(point, sizeof point, "%s%.2f,%.2f", text.empty() ? "" : " ", p.x, p.y);
+  for (std::size_t i = 0; i < shape.size(); ++i) {
+    const char* gap = text.empty() ? "" : " ";
+    if (leftmost.shape_z.empty()) {
+      std::snprintf(point, sizeof point, "%s%.2f,%.2f", gap, shape[i].x, shape[i].y);
+    } else {
+      std::snprintf(point, sizeof point, "%s%.2f,%.2f,%.2f", gap, shape[i].x, shape[i].y, leftmost.shape_z[i]);
+    }
     text += point;
   }
   return text;

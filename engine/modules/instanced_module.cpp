@@ -41,11 +41,13 @@ ModelExtent modelExtent(std::span<const MeshVertex> vertices) {
   return e;
 }
 
-// Box around every rotation of the model as instanced.vert places it.
+// Box around every rotation of the model as instanced.vert places it (a pitched one reaches
+// up and down by its half length times the pitch's sine).
 gpu::CullObject instanceBounds(const InstancePlacement& p, const ModelExtent& e) {
   const float r = e.radius * std::abs(p.horizontal_scale_m) + kBoundsMarginM;
-  const float z0 = p.position.z + std::min(e.z_lo * p.height_m, e.z_hi * p.height_m) - kBoundsMarginM;
-  const float z1 = p.position.z + std::max(e.z_lo * p.height_m, e.z_hi * p.height_m) + kBoundsMarginM;
+  const float tilt = e.radius * std::abs(p.horizontal_scale_m) * std::abs(std::sin(p.pitch_rad));
+  const float z0 = p.position.z + std::min(e.z_lo * p.height_m, e.z_hi * p.height_m) - kBoundsMarginM - tilt;
+  const float z1 = p.position.z + std::max(e.z_lo * p.height_m, e.z_hi * p.height_m) + kBoundsMarginM + tilt;
   return {glm::vec4(p.position.x - r, p.position.y - r, z0, 0),
           glm::vec4(p.position.x + r, p.position.y + r, z1, 0)};
 }
@@ -117,7 +119,7 @@ class InstancedDraws final : public RenderModule {
     bounds.reserve(mesh.instances.size());
     for (const InstancePlacement& p : mesh.instances) {
       instances.push_back({glm::vec4(p.position, p.height_m),
-                           glm::vec4(p.horizontal_scale_m, p.rotation_rad, 0, 0)});
+                           glm::vec4(p.horizontal_scale_m, p.rotation_rad, p.pitch_rad, 0)});
       bounds.push_back(instanceBounds(p, extent));
     }
     const VkDeviceSize bytes = instances.size() * sizeof(gpu::InstanceData);

@@ -22,6 +22,7 @@ struct InstancePlacement {
   float height_m = 1;          // vertical scale
   float horizontal_scale_m = 1;  // scale across
   float rotation_rad = 0;      // about +Z
+  float pitch_rad = 0;         // nose (+X) up, before the rotation: vehicles on a slope
 };
 
 // A model drawn many times (trees): MeshVertex geometry normalised to a base at the origin,

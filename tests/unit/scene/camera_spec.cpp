@@ -60,5 +60,34 @@ TEST(SceneFile, ViewsAndPathsAreChecked) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SceneFile, TrafficSectionIsReadAndChecked) {
+  const auto dir = std::filesystem::temp_directory_path() / ("polis_traffic_scene_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto file = dir / "traffic.toml";
+  std::ofstream(file) << "[data]\nosm = \"x.osm\"\n[traffic]\nenabled = true\nseed = 7\ndensity = 12.5\n"
+                         "bicycles = 0.2\ncounts = \"counts.csv\"\nlive = \"https://example.org/counts\"\n";
+  const Scene scene = loadScene(file);
+  ASSERT_TRUE(scene.traffic);
+  EXPECT_TRUE(scene.traffic->enabled);
+  EXPECT_EQ(scene.traffic->seed, 7u);
+  EXPECT_EQ(scene.traffic->density, 12.5);
+  EXPECT_EQ(scene.traffic->bicycles, 0.2);
+  EXPECT_EQ(scene.traffic->counts, "counts.csv");
+  EXPECT_EQ(scene.traffic->live, "https://example.org/counts");
+  std::ofstream(file) << "[data]\nosm = \"x.osm\"\n";
+  EXPECT_FALSE(loadScene(file).traffic);
+  for (const char* bad : {"enabled = 1", "seed = -1", "seed = 1.5", "density = 0", "density = \"lots\"",
+                          "bicycles = 9", "counts = \"\"", "live = \"file:///etc/passwd\"", "speed = 3"}) {
+    std::ofstream(file) << "[data]\nosm = \"x.osm\"\n[traffic]\n" << bad << "\n";
+    try {
+      loadScene(file);
+      ADD_FAILURE() << bad << " accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("[traffic]"), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace polis

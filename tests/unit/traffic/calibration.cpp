@@ -2,6 +2,7 @@
 // (and a broken one is reported), GEH is the traffic engineers' formula, and on Berlin-Adlershof
 // the calibrated simulation reproduces the manual car counts on every counted edge.
 #include "traffic/calibration.hpp"
+#include "traffic/way_counts.hpp"
 
 #include <gtest/gtest.h>
 
@@ -119,6 +120,56 @@ TEST(Calibration, WildauCalibratedEdgesAreReproducedAndHeldOutOnesReported) {
   std::printf("Wildau: GEH < 5 on %.0f%% of 12 calibrated edges, %.0f%% of 6 held out\n",
               100 * result->calibrated_share, 100 * result->held_out_share);
   fs::remove_all(work);
+}
+
+TEST(WayCounts, CsvRowsThatCannotBeReadAreSkippedByLine) {
+  Diagnostics diagnostics;
+  const auto counts = parseWayCountsCsv(
+      "way,direction,hour,count\n"
+      "123,forward,8,640\n"
+      "124,sideways,8,10\n"
+      "125,both,25,10\n"
+      "126,both,7\n"
+      "-5,both,7,3\n"
+      "127,backward,7,1e9\n"
+      "\n"
+      "128,both,7,12.5\r\n",
+      "c.csv", diagnostics);
+  ASSERT_TRUE(counts);
+  ASSERT_EQ(counts->size(), 2u);
+  EXPECT_EQ((*counts)[0].way, 123);
+  EXPECT_EQ((*counts)[0].direction, CountDirection::Forward);
+  EXPECT_EQ((*counts)[1].count, 12.5);
+  EXPECT_EQ((*counts)[1].where, "c.csv:9");
+  ASSERT_EQ(diagnostics.count("traffic-counts"), 5u);
+  EXPECT_EQ(diagnostics.all()[0].where, "c.csv:3");
+  EXPECT_EQ(diagnostics.all()[1].where, "c.csv:4");
+  EXPECT_NE(diagnostics.all()[1].message.find("hour"), std::string::npos);
+}
+
+TEST(WayCounts, UnusableFilesAreMessagesNotCrashes) {
+  for (const char* text : {"", "\n\n", "way,hour,count\n1,8,3\n", "way,direction,hour,count\n",
+                           "way,direction,hour,count\nx,y,z,w\n", "\xff\xfe\x00garbage"}) {
+    Diagnostics diagnostics;
+    EXPECT_FALSE(parseWayCountsCsv(text, "bad.csv", diagnostics)) << text;
+    EXPECT_GE(diagnostics.count("traffic-counts"), 1u);
+  }
+  for (const char* text : {"", "{", "[]", "{\"counts\": 3}", "{\"counts\": [{\"way\": \"x\"}]}",
+                           "{\"counts\": [{\"way\": 1, \"direction\": \"both\", \"hour\": 99, \"count\": 1}]}"}) {
+    Diagnostics diagnostics;
+    EXPECT_FALSE(parseWayCountsJson(text, "http://127.0.0.1/counts", diagnostics)) << text;
+    EXPECT_GE(diagnostics.count("traffic-counts"), 1u);
+  }
+  Diagnostics diagnostics;
+  const auto counts = parseWayCountsJson(
+      "{\"counts\": [{\"way\": 7, \"direction\": \"backward\", \"hour\": 17, \"count\": 420}, 5]}", "live",
+      diagnostics);
+  ASSERT_TRUE(counts);
+  ASSERT_EQ(counts->size(), 1u);
+  EXPECT_EQ((*counts)[0].direction, CountDirection::Backward);
+  EXPECT_EQ((*counts)[0].hour, 17);
+  EXPECT_EQ(diagnostics.count("traffic-counts"), 1u);
+  EXPECT_EQ(diagnostics.all()[0].where, "live counts[1]");
 }
 
 }  // namespace

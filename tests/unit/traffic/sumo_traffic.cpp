@@ -12,11 +12,15 @@
 #include <glm/geometric.hpp>
 
 #include "importers/local_frame.hpp"
+#include "traffic/calibration.hpp"
 #include "traffic/demand.hpp"
+#include "traffic/net_edges.hpp"
+#include "traffic/way_counts.hpp"
 #include "traffic/sumo_network.hpp"
 #include "traffic/stepping_bench.hpp"
 #include "traffic/sumo_tools.hpp"
 #include "traffic/traffic_simulation.hpp"
+#include "traffic/traffic_snapshot.hpp"
 
 namespace polis {
 namespace {
@@ -210,6 +214,87 @@ TEST_F(SumoTraffic, LibsumoAndLibtraciStepTheSameTraffic) {
   EXPECT_EQ(sumo->vehicles_mean, traci->vehicles_mean);
   std::printf("grid: libsumo step %.3f ms readback %.3f ms; libtraci step %.3f ms readback %.3f ms\n",
               sumo->step_ms_median, sumo->readback_ms_median, traci->step_ms_median, traci->readback_ms_median);
+}
+
+TEST_F(SumoTraffic, CountsByOsmWayCalibrateTheGridsDemand) {
+  Diagnostics diagnostics;
+  const auto network = buildSumoNetwork(osm_, dir_ / "cache", diagnostics);
+  ASSERT_TRUE(network);
+  std::string error;
+  const auto net = readNetEdges(network->net_file, error);
+  ASSERT_TRUE(net) << error;
+  const std::string csv =
+      "# the grid's morning peak\n"
+      "way,direction,hour,count\n"
+      "1001,forward,8,240\n"
+      "1001,backward,8,200\n"
+      "2000,both,8,300\n"
+      "2001,forward,8,180\n"
+      "2001,backward,8,50\n"     // against the one-way street: no such road
+      "9999,forward,8,100\n"     // not in the extract
+      "1002,forward,9,400\n";    // another hour
+  const auto by_way = parseWayCountsCsv(csv, "grid.csv", diagnostics);
+  ASSERT_TRUE(by_way);
+  ASSERT_EQ(by_way->size(), 7u);
+  const auto counts = edgeCountsForHour(*by_way, 8, *net, diagnostics);
+  ASSERT_TRUE(counts);
+  EXPECT_EQ(counts->begin_s, 8 * 3600.0);
+  EXPECT_EQ(counts->end_s, 9 * 3600.0);
+  ASSERT_EQ(counts->edges.size(), 5u);  // 1001 both ways, 2000 split in two, 2001
+  EXPECT_EQ(diagnostics.count("traffic-counts"), 2u);
+  for (const Diagnostic& d : diagnostics.all()) std::printf("%s: %s\n", d.where.c_str(), d.message.c_str());
+  double split = 0;
+  for (const EdgeCount& e : counts->edges)
+    if (wayOfEdge(e.edge) == 2000) {
+      split += e.count;
+      EXPECT_DOUBLE_EQ(e.count, 150);
+    }
+  EXPECT_DOUBLE_EQ(split, 300);
+  CalibrationOptions options;
+  options.seed = 3;
+  const auto result = calibrateToCounts(network->net_file, *counts, options, dir_ / "calibration", diagnostics);
+  ASSERT_TRUE(result) << diagnostics.all().back().message;
+  for (const EdgeComparison& e : result->edges)
+    std::printf("%s counted %.0f simulated %.0f GEH %.2f\n", e.edge.c_str(), e.counted, e.simulated, e.geh);
+  EXPECT_DOUBLE_EQ(result->calibrated_share, 1.0);
+}
+
+TEST_F(SumoTraffic, ASnapshotInItsOwnProcessIsTheSimulationsOwn) {
+  Diagnostics diagnostics;
+  const auto network = buildSumoNetwork(osm_, dir_ / "cache", diagnostics);
+  ASSERT_TRUE(network);
+  DemandOptions demand;
+  demand.end_s = 300;
+  demand.period_s = 2;
+  demand.seed = 11;
+  const auto trips = randomTrips(*network, demand, diagnostics);
+  ASSERT_TRUE(trips);
+  SimulationOptions options;
+  options.step_s = 1.0;
+  options.seed = 11;
+  const auto child = simulateSnapshot(network->net_file, {*trips}, options, 200, kOrigin, dir_ / "snapshot.txt",
+                                      diagnostics);
+  ASSERT_TRUE(child) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+  auto sim = TrafficSimulation::start(network->net_file, {*trips}, options, kOrigin, diagnostics);
+  ASSERT_TRUE(sim);
+  sim->advanceTo(200);
+  const auto here = sim->vehicles();
+  ASSERT_GT(here.size(), 5u);
+  ASSERT_EQ(child->size(), here.size());
+  for (std::size_t i = 0; i < here.size(); ++i) {
+    EXPECT_EQ((*child)[i].id, here[i].id);
+    EXPECT_NEAR((*child)[i].centre.x, here[i].centre.x, 1e-3);
+    EXPECT_NEAR((*child)[i].heading_deg, here[i].heading_deg, 1e-3);
+    EXPECT_EQ((*child)[i].lane, here[i].lane);
+  }
+  // A network SUMO cannot load: the child fails, the caller gets a message, not an abort.
+  const fs::path broken = dir_ / "broken.net.xml";
+  std::ofstream(broken) << "<net><location netOffset=\"0,0\" convBoundary=\"0,0,1,1\" origBoundary=\"6,50,6.1,50.1\" "
+                           "projParameter=\"+proj=utm +zone=32 +ellps=WGS84 +datum=WGS84 +units=m +no_defs\"/><edge";
+  Diagnostics failure;
+  EXPECT_FALSE(simulateSnapshot(broken, {*trips}, options, 100, kOrigin, dir_ / "snapshot2.txt", failure));
+  ASSERT_EQ(failure.count("traffic-simulation"), 1u);
+  std::printf("%s: %s\n", failure.all()[0].where.c_str(), failure.all()[0].message.c_str());
 }
 
 TEST_F(SumoTraffic, UnusableExtractIsReported) {

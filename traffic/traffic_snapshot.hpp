@@ -1,0 +1,28 @@
+#pragma once
+// The traffic at one instant, simulated in a process of its own (polis-sumo-snapshot): SUMO
+// aborts its process on a failed internal assertion (SUMO 1.15 does on some networks), which
+// must not take the city's render with it. The child runs the simulation through libsumo
+// exactly as TrafficSimulation does and hands the vehicles back in a file.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "importers/diagnostics.hpp"
+#include "traffic/traffic_simulation.hpp"
+
+namespace polis {
+
+// Vehicles at `until_s`; nullopt with one "traffic-simulation" diagnostic carrying SUMO's last
+// words when the child failed or was killed. `work_file` receives the vehicles on the way.
+std::optional<std::vector<VehicleState>> simulateSnapshot(const std::filesystem::path& net_file,
+                                                          const std::vector<std::filesystem::path>& route_files,
+                                                          const SimulationOptions& options, double until_s,
+                                                          GeoPoint origin, const std::filesystem::path& work_file,
+                                                          Diagnostics& diagnostics);
+
+// The child's side: writes `vehicles` one per line to `file`, and reads them back.
+std::string writeVehicleStates(const std::filesystem::path& file, const std::vector<VehicleState>& vehicles);
+std::optional<std::vector<VehicleState>> readVehicleStates(const std::filesystem::path& file, std::string& error);
+
+}  // namespace polis
