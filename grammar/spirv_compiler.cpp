@@ -1,5 +1,6 @@
 #include "grammar/spirv_compiler.hpp"
 #include "support/atomic_file.hpp"
+#include "support/fnv1a.hpp"
 
 #include <atomic>
 #include <cstdlib>
@@ -18,14 +19,6 @@ std::atomic<uint64_t> g_invocations{0};
 // glslang's process-wide initialisation and its symbol tables are not safe to build from
 // several threads at once in the Debian 12 version; compiles are rare, so serialise them.
 std::mutex g_glslang_mutex;
-
-uint64_t fnv1a(std::string_view s, uint64_t h = 14695981039346656037ull) {
-  for (unsigned char c : s) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  return h;
-}
 
 std::string cacheName(std::string_view source, ShaderStage stage) {
   uint64_t h = fnv1a(glslangVersionString());

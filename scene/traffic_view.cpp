@@ -10,6 +10,7 @@
 #include "scene/data_paths.hpp"
 #include "scene/vehicle_models.hpp"
 #include "support/atomic_file.hpp"
+#include "support/fnv1a.hpp"
 #include "traffic/demand.hpp"
 #include "traffic/live_counts.hpp"
 #include "traffic/sumo_network.hpp"
@@ -19,11 +20,6 @@
 namespace polis {
 
 namespace {
-
-uint64_t fnv1a(std::string_view bytes, uint64_t hash = 14695981039346656037ull) {
-  for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
-  return hash;
-}
 
 // The cars of the counted hour that holds `instant_s`, calibrated to the counts: routeSampler's
 // routes, cached under the network, the counts and the seed. nullopt (with a warning) when

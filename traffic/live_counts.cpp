@@ -5,12 +5,12 @@
 #include <sstream>
 
 #include "support/atomic_file.hpp"
+#include "support/fnv1a.hpp"
 
 namespace polis {
 namespace fs = std::filesystem;
 fs::path liveCountsCacheFile(const fs::path& dir, const std::string& url) {
-  uint64_t hash = 14695981039346656037ull;  // FNV-1a of the URL: one file per source
-  for (unsigned char c : url) hash = (hash ^ c) * 1099511628211ull;
+  const uint64_t hash = fnv1a(url);  // one file per source
   char name[48];
   std::snprintf(name, sizeof name, "live-counts-%016llx.json", static_cast<unsigned long long>(hash));
   return dir / name;

@@ -18,17 +18,12 @@
 
 #include "importers/street_lanes.hpp"
 #include "support/atomic_file.hpp"
+#include "support/fnv1a.hpp"
 #include "traffic/sumo_tools.hpp"
 
 namespace polis {
 namespace fs = std::filesystem;
 namespace {
-
-// FNV-1a: a cache key, not a defence against forgery.
-uint64_t fnv1a(std::string_view bytes, uint64_t hash = 14695981039346656037ull) {
-  for (unsigned char c : bytes) hash = (hash ^ c) * 1099511628211ull;
-  return hash;
-}
 
 std::string hex(uint64_t v) {
   char text[17];
