@@ -129,7 +129,7 @@ std::optional<std::vector<WayCount>> parseWayCountsJson(std::string_view text, c
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // syntax, and numbers beyond a double (406)
     diagnostics.warn("traffic-counts", where, std::string("not JSON: ") + e.what());
     return std::nullopt;
   }

@@ -154,7 +154,7 @@ TEST(WayCounts, UnusableFilesAreMessagesNotCrashes) {
     EXPECT_FALSE(parseWayCountsCsv(text, "bad.csv", diagnostics)) << text;
     EXPECT_GE(diagnostics.count("traffic-counts"), 1u);
   }
-  for (const char* text : {"", "{", "[]", "{\"counts\": 3}", "{\"counts\": [{\"way\": \"x\"}]}",
+  for (const char* text : {"", "{", "[]", "{\"counts\": 3}", "{\"counts\": [{\"way\": 33e442200000}]}", "{\"counts\": [{\"way\": \"x\"}]}",
                            "{\"counts\": [{\"way\": 1, \"direction\": \"both\", \"hour\": 99, \"count\": 1}]}"}) {
     Diagnostics diagnostics;
     EXPECT_FALSE(parseWayCountsJson(text, "http://127.0.0.1/counts", diagnostics)) << text;
