@@ -121,13 +121,20 @@ int runRender(const RenderArgs& args) {
     TrafficOptions traffic_options = trafficOptionsOf(*session);
     if (args.traffic_seed) traffic_options.seed = *args.traffic_seed;
     if (args.traffic_density) traffic_options.insertion_density = *args.traffic_density;
-    const auto vehicles = simulateTrafficAt(*session, hour * 3600.0, traffic_options, session->diagnostics);
-    if (vehicles) {
-      showVehicles(*renderer, session->city, *vehicles);
-      if (options.night > 0.3f)  // dusk and night: applyEnvironment sets it from the sun
-        setCityLights(*renderer, session->city.lights, vehicleLights(session->city, *vehicles));
+    const auto traffic_now = simulateTrafficAt(*session, hour * 3600.0, traffic_options, session->diagnostics);
+    if (traffic_now) {
+      const std::vector<VehicleState>* vehicles = &traffic_now->vehicles;
+      const std::vector<SignalHead> heads = signalHeads(session->city, traffic_now->signals);
+      showVehicles(*renderer, session->city, *vehicles, heads);
+      if (options.night > 0.3f) {  // dusk and night: applyEnvironment sets it from the sun
+        std::vector<LightSource> lights = vehicleLights(session->city, *vehicles);
+        const std::vector<LightSource> glows = signalLights(session->city, heads);
+        lights.insert(lights.end(), glows.begin(), glows.end());
+        setCityLights(*renderer, session->city.lights, lights);
+      }
       if (!args.quiet)
-        std::fprintf(stderr, "traffic: %zu vehicles at %02d:%02d (SUMO, %.1f s)\n", vehicles->size(),
+        std::fprintf(stderr, "traffic: %zu vehicles, %zu signal heads at %02d:%02d (SUMO, %.1f s)\n",
+                     vehicles->size(), heads.size(),
                      int(hour), int(std::fmod(hour, 1.0) * 60),
                      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
     }

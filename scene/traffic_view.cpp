@@ -3,6 +3,7 @@
 #include <cmath>
 #include <unistd.h>
 #include <functional>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -133,9 +134,8 @@ std::optional<TrafficSimulation> startTraffic(const Session& session, const Prep
                                   diagnostics);
 }
 
-std::optional<std::vector<VehicleState>> simulateTrafficAt(const Session& session, double instant_s,
-                                                           const TrafficOptions& options,
-                                                           Diagnostics& diagnostics) {
+std::optional<TrafficSnapshot> simulateTrafficAt(const Session& session, double instant_s,
+                                                 const TrafficOptions& options, Diagnostics& diagnostics) {
   const auto traffic =
       prepareTraffic(session, std::max(0.0, instant_s - kTrafficWarmUpS), instant_s, options, diagnostics);
   if (!traffic) return std::nullopt;
@@ -156,7 +156,61 @@ double groundAt(const LoadedCity& city, glm::dvec2 p) {
 
 }  // namespace
 
-void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles) {
+namespace {
+
+// The way a signal's front looks (its model faces -Y, turned by the instance's rotation).
+glm::dvec2 frontOf(const FurnitureInstance& f) { return {std::sin(f.rotation_rad), -std::cos(f.rotation_rad)}; }
+
+}  // namespace
+
+std::vector<SignalHead> signalHeads(const LoadedCity& city, const std::vector<SignalApproach>& approaches) {
+  std::vector<SignalHead> heads;
+  for (std::size_t i = 0; i < city.furniture.size(); ++i) {
+    const FurnitureInstance& f = city.furniture[i];
+    if (f.kind != FurnitureKind::TrafficSignals) continue;
+    const glm::dvec2 at(f.position.x, f.position.y), front = frontOf(f);
+    const SignalApproach* best = nullptr;
+    double best_score = std::numeric_limits<double>::infinity();
+    for (const SignalApproach& a : approaches) {
+      const double facing = glm::dot(a.direction, -front);  // 1: its traffic sees the front
+      const double distance = glm::length(a.stop_line - at);
+      if (a.state == SignalState::Off || std::abs(facing) < 0.7 || distance >= kSignalReachM) continue;
+      // A lane behind the signal's back only when none faces its front.
+      const double score = distance + (facing > 0 ? 0.0 : kSignalReachM);
+      if (score < best_score) best_score = score, best = &a;
+    }
+    if (best) {
+      const glm::dvec2 d = best->direction;
+      heads.push_back({i, best->state, best->lane, float(std::atan2(-d.x, d.y))});
+    }
+  }
+  return heads;
+}
+
+std::vector<LightSource> signalLights(const LoadedCity& city, const std::vector<SignalHead>& heads) {
+  std::vector<LightSource> lights;
+  for (const SignalHead& h : heads) {
+    const FurnitureInstance& f = city.furniture[h.furniture];
+    const glm::dvec2 front(std::sin(h.rotation_rad), -std::cos(h.rotation_rad));
+    LightSource l;
+    const double scale = f.height_m / kSignalPoleHeightM;
+    const double z = f.position.z + kSignalLensCentreM[int(h.state)] * scale;
+    const glm::dvec2 at = glm::dvec2(f.position.x, f.position.y) + front * ((kSignalLensFrontM + 0.05) * scale);
+    l.position = glm::vec3(glm::dvec3(at, z));
+    l.colour = h.state == SignalState::Red     ? glm::vec3(1.0f, 0.05f, 0.02f)
+               : h.state == SignalState::Amber ? glm::vec3(1.0f, 0.55f, 0.0f)
+                                               : glm::vec3(0.1f, 1.0f, 0.45f);
+    l.intensity = 1.5f;
+    l.range_m = 4;
+    l.glow_radius_m = 0.1f;
+    l.kind = LightKind::Synthetic;
+    lights.push_back(l);
+  }
+  return lights;
+}
+
+void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles,
+                  const std::vector<SignalHead>& heads) {
   std::vector<VehicleModel> models;
   for (int c = 0; c < kCarColours; ++c) models.push_back(carModel(c));
   models.push_back(busModel());
@@ -181,6 +235,20 @@ void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<
     // clockwise from north.
     p.rotation_rad = float((90.0 - v.heading_deg) * M_PI / 180.0);
     placements[model].push_back(p);
+  }
+  // Each head in its state.
+  const std::size_t first_lens = models.size();
+  for (SignalState lit : {SignalState::Red, SignalState::Amber, SignalState::Green})
+    models.push_back(signalHeadModel(int(lit)));
+  placements.resize(models.size());
+  for (const SignalHead& h : heads) {
+    const FurnitureInstance& f = city.furniture[h.furniture];
+    InstancePlacement p;
+    p.position = f.position;
+    p.height_m = f.height_m;
+    p.horizontal_scale_m = f.height_m;
+    p.rotation_rad = h.rotation_rad;
+    placements[first_lens + std::size_t(h.state)].push_back(p);
   }
   std::vector<InstancedMesh> meshes;
   for (std::size_t m = 0; m < models.size(); ++m) {

@@ -11,6 +11,7 @@
 #include "traffic/calibration.hpp"
 #include "traffic/sumo_network.hpp"
 #include "traffic/traffic_simulation.hpp"
+#include "traffic/traffic_snapshot.hpp"
 
 namespace polis {
 
@@ -56,12 +57,29 @@ std::optional<TrafficSimulation> startTraffic(const Session& session, const Prep
 // Vehicles at `instant_s` seconds after local midnight, simulated from kTrafficWarmUpS before
 // it; nullopt when the traffic could not be made (a diagnostic says why; the city renders
 // without it).
-std::optional<std::vector<VehicleState>> simulateTrafficAt(const Session& session, double instant_s,
-                                                           const TrafficOptions& options,
-                                                           Diagnostics& diagnostics);
+std::optional<TrafficSnapshot> simulateTrafficAt(const Session& session, double instant_s,
+                                                 const TrafficOptions& options, Diagnostics& diagnostics);
 
-// The vehicles as instanced models standing on the terrain (renderer.module<VehiclesModule>()).
-void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles);
+// A rendered traffic signal (the city's furniture) showing what SUMO's light shows the lane
+// it serves: the lane whose stop line is nearest, within kSignalReachM, running along the
+// signal's road, preferably toward its front (OSM leaves most signals' direction untagged, so
+// the placed signal may look the other way). Its head faces that lane's traffic. Signals with
+// no such lane are left as they are.
+inline constexpr double kSignalReachM = 25;
+struct SignalHead {
+  std::size_t furniture = 0;  // index into LoadedCity::furniture
+  SignalState state = SignalState::Off;
+  std::string lane;
+  float rotation_rad = 0;  // of the head: its front toward the lane's traffic
+};
+std::vector<SignalHead> signalHeads(const LoadedCity& city, const std::vector<SignalApproach>& approaches);
+
+// The vehicles as instanced models standing on the terrain, and the signal heads' lit lenses
+// (renderer.module<VehiclesModule>()).
+void showVehicles(Renderer& renderer, const LoadedCity& city, const std::vector<VehicleState>& vehicles,
+                  const std::vector<SignalHead>& heads = {});
+// The lit lenses' glow, for night frames.
+std::vector<LightSource> signalLights(const LoadedCity& city, const std::vector<SignalHead>& heads);
 
 // Each vehicle's two headlights (spots ahead, dipped) and two tail lights (red, brighter while
 // braking), on the terrain like the vehicle: for night frames, beside the city's own lights

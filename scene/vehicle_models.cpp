@@ -82,4 +82,19 @@ VehicleModel bicycleModel() {
   return m;
 }
 
+VehicleModel signalHeadModel(int lit) {
+  VehicleModel m;
+  m.height_m = kSignalPoleHeightM;
+  const glm::vec3 on[3] = {{1.0f, 0.06f, 0.03f}, {1.0f, 0.55f, 0.02f}, {0.15f, 1.0f, 0.45f}};
+  const glm::vec3 off{0.05f, 0.045f, 0.04f}, housing{0.015f, 0.015f, 0.015f};
+  addBox(m, {-0.03f, -0.08f, 2.3f}, {0.03f, 0.0f, 2.6f}, housing);      // bracket to the pole
+  addBox(m, {-0.16f, -0.25f, 1.98f}, {0.16f, -0.08f, 2.97f}, housing);  // housing
+  for (int i = 0; i < 3; ++i) {
+    const float z = float(kSignalLensCentreM[i]);
+    addBox(m, {-0.1f, -float(kSignalLensFrontM), z - 0.1f}, {0.1f, -0.25f, z + 0.1f}, i == lit ? on[i] : off);
+  }
+  normalise(m);
+  return m;
+}
+
 }  // namespace polis

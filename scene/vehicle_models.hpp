@@ -24,5 +24,13 @@ VehicleModel carModel(int colour);
 VehicleModel busModel();
 // 1.7 m long with its rider (1.75 m tall), as SUMO's bicycle.
 VehicleModel bicycleModel();
+// A signal head on a signal's pole, facing -Y, at eye level as German poles carry one below
+// the main head: black housing, three lenses (red on top), lens `lit` (0 red, 1 amber,
+// 2 green) bright, the others dark. Normalised to the signal's 3.5 m, so that it is placed
+// with the signal's own placement.
+inline constexpr double kSignalPoleHeightM = 3.5;
+inline constexpr double kSignalLensCentreM[3] = {2.80, 2.475, 2.15};
+inline constexpr double kSignalLensFrontM = 0.26;  // ahead of the pole's axis
+VehicleModel signalHeadModel(int lit);
 
 }  // namespace polis

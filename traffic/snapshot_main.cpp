@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   sim->advanceTo(std::atof(argv[5]));
-  if (std::string error = polis::writeVehicleStates(argv[3], sim->vehicles()); !error.empty()) {
+  if (std::string error = polis::writeSnapshot(argv[3], {sim->vehicles(), sim->signalApproaches()}); !error.empty()) {
     std::fprintf(stderr, "%s\n", error.c_str());
     return 1;
   }

@@ -1,6 +1,9 @@
 #include "traffic/traffic_simulation.hpp"
 
 #include <cmath>
+#include <unordered_map>
+
+#include <glm/geometric.hpp>
 
 #include <libsumo/libsumo.h>
 
@@ -89,6 +92,47 @@ std::vector<VehicleState> TrafficSimulation::vehicles() const {
     const glm::dvec2 dir = front_local - v.centre;
     v.heading_deg = std::fmod(std::atan2(dir.x, dir.y) * 180.0 / M_PI + 360.0, 360.0);
     out.push_back(std::move(v));
+  }
+  return out;
+}
+
+std::vector<SignalApproach> TrafficSimulation::signalApproaches() const {
+  std::vector<SignalApproach> out;
+  std::unordered_map<std::string, std::size_t> by_lane;
+  for (const std::string& tls : libsumo::TrafficLight::getIDList()) {
+    const std::string state = libsumo::TrafficLight::getRedYellowGreenState(tls);
+    const auto links = libsumo::TrafficLight::getControlledLinks(tls);
+    for (std::size_t i = 0; i < links.size() && i < state.size(); ++i) {
+      const char c = state[i];
+      const SignalState shown = (c == 'G' || c == 'g')             ? SignalState::Green
+                                : (c == 'y' || c == 'Y' || c == 'u') ? SignalState::Amber
+                                : (c == 'r' || c == 'R' || c == 's') ? SignalState::Red
+                                                                     : SignalState::Off;
+      for (const libsumo::TraCILink& link : links[i]) {
+        auto [at, added] = by_lane.emplace(link.fromLane, out.size());
+        if (added) {
+          SignalApproach a;
+          a.lane = link.fromLane;
+          const libsumo::TraCIPositionVector shape = libsumo::Lane::getShape(link.fromLane);
+          if (shape.value.size() < 2) {
+            by_lane.erase(at);
+            continue;
+          }
+          const auto& p1 = shape.value.back();
+          const auto& p0 = shape.value[shape.value.size() - 2];
+          a.stop_line = m_projection.toLocal({p1.x, p1.y});
+          const glm::dvec2 before = m_projection.toLocal({p0.x, p0.y});
+          const glm::dvec2 d = a.stop_line - before;
+          a.direction = glm::length(d) > 1e-9 ? d / glm::length(d) : glm::dvec2(0, 1);
+          a.state = shown;
+          out.push_back(a);
+          continue;
+        }
+        // The most permissive of the lane's movements.
+        SignalState& current = out[at->second].state;
+        if (shown != SignalState::Off && (current == SignalState::Off || int(shown) > int(current))) current = shown;
+      }
+    }
   }
   return out;
 }

@@ -28,6 +28,17 @@ struct VehicleState {
   int lane_index = 0;      // on the edge, 0 rightmost (a sidewalk, when the edge has one)
 };
 
+// What a signal shows the traffic on one lane that a traffic light controls, where that lane
+// meets its stop line: green when any of its movements may go, else amber when one is about to
+// change, else red.
+enum class SignalState : uint8_t { Red, Amber, Green, Off };
+struct SignalApproach {
+  std::string lane;           // SUMO's lane id
+  glm::dvec2 stop_line{0};    // the lane's end, local metres
+  glm::dvec2 direction{0};    // of travel there, unit
+  SignalState state = SignalState::Off;
+};
+
 struct SimulationOptions {
   double begin_s = 0;
   double step_s = 0.5;
@@ -50,6 +61,7 @@ class TrafficSimulation {
   void advanceTo(double t_s);
   double time() const;
   std::vector<VehicleState> vehicles() const;
+  std::vector<SignalApproach> signalApproaches() const;
   const NetProjection& projection() const { return m_projection; }
 
  private:

@@ -10,10 +10,15 @@
 namespace polis {
 namespace fs = std::filesystem;
 
-std::string writeVehicleStates(const fs::path& file, const std::vector<VehicleState>& vehicles) {
+std::string writeSnapshot(const fs::path& file, const TrafficSnapshot& snapshot) {
   std::string text;
   char line[512];
-  for (const VehicleState& v : vehicles) {
+  for (const SignalApproach& a : snapshot.signals) {
+    std::snprintf(line, sizeof line, "S %s %.4f %.4f %.6f %.6f %d\n", a.lane.c_str(), a.stop_line.x, a.stop_line.y,
+                  a.direction.x, a.direction.y, int(a.state));
+    text += line;
+  }
+  for (const VehicleState& v : snapshot.vehicles) {
     // Ids and SUMO's edge and lane ids hold no spaces (netconvert's and randomTrips' ids).
     std::snprintf(line, sizeof line, "%s %d %.4f %.4f %.4f %.3f %.3f %.3f %.4f %.4f %s %s %d\n", v.id.c_str(),
                   int(v.kind), v.centre.x, v.centre.y, v.heading_deg, v.length_m, v.width_m, v.height_m,
@@ -24,18 +29,31 @@ std::string writeVehicleStates(const fs::path& file, const std::vector<VehicleSt
   return writeFileAtomically(file, text);
 }
 
-std::optional<std::vector<VehicleState>> readVehicleStates(const fs::path& file, std::string& error) {
+std::optional<TrafficSnapshot> readSnapshot(const fs::path& file, std::string& error) {
   std::ifstream in(file);
   if (!in) {
     error = file.string() + ": no vehicles written";
     return std::nullopt;
   }
-  std::vector<VehicleState> vehicles;
+  TrafficSnapshot snapshot;
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
     ++number;
     std::istringstream fields(line);
+    if (line.rfind("S ", 0) == 0) {
+      SignalApproach a;
+      std::string tag;
+      int state = 0;
+      if (!(fields >> tag >> a.lane >> a.stop_line.x >> a.stop_line.y >> a.direction.x >> a.direction.y >> state) ||
+          state < 0 || state > int(SignalState::Off)) {
+        error = file.string() + ":" + std::to_string(number) + ": not a signal state";
+        return std::nullopt;
+      }
+      a.state = SignalState(state);
+      snapshot.signals.push_back(std::move(a));
+      continue;
+    }
     VehicleState v;
     int kind = 0;
     if (!(fields >> v.id >> kind >> v.centre.x >> v.centre.y >> v.heading_deg >> v.length_m >> v.width_m >>
@@ -47,12 +65,12 @@ std::optional<std::vector<VehicleState>> readVehicleStates(const fs::path& file,
     v.kind = VehicleKind(kind);
     if (v.edge == "-") v.edge.clear();
     if (v.lane == "-") v.lane.clear();
-    vehicles.push_back(std::move(v));
+    snapshot.vehicles.push_back(std::move(v));
   }
-  return vehicles;
+  return snapshot;
 }
 
-std::optional<std::vector<VehicleState>> simulateSnapshot(const fs::path& net_file,
+std::optional<TrafficSnapshot> simulateSnapshot(const fs::path& net_file,
                                                           const std::vector<fs::path>& route_files,
                                                           const SimulationOptions& options, double until_s,
                                                           GeoPoint origin, const fs::path& work_file,
@@ -74,10 +92,10 @@ std::optional<std::vector<VehicleState>> simulateSnapshot(const fs::path& net_fi
     return std::nullopt;
   }
   std::string error;
-  auto vehicles = readVehicleStates(work_file, error);
-  if (!vehicles) diagnostics.warn("traffic-simulation", net_file.string(), error + "; no traffic");
+  auto snapshot = readSnapshot(work_file, error);
+  if (!snapshot) diagnostics.warn("traffic-simulation", net_file.string(), error + "; no traffic");
   discardFile(work_file);
-  return vehicles;
+  return snapshot;
 }
 
 }  // namespace polis

@@ -13,16 +13,21 @@
 
 namespace polis {
 
-// Vehicles at `until_s`; nullopt with one "traffic-simulation" diagnostic carrying SUMO's last
-// words when the child failed or was killed. `work_file` receives the vehicles on the way.
-std::optional<std::vector<VehicleState>> simulateSnapshot(const std::filesystem::path& net_file,
+struct TrafficSnapshot {
+  std::vector<VehicleState> vehicles;
+  std::vector<SignalApproach> signals;
+};
+
+// The traffic at `until_s`; nullopt with one "traffic-simulation" diagnostic carrying SUMO's
+// last words when the child failed or was killed. `work_file` receives it on the way.
+std::optional<TrafficSnapshot> simulateSnapshot(const std::filesystem::path& net_file,
                                                           const std::vector<std::filesystem::path>& route_files,
                                                           const SimulationOptions& options, double until_s,
                                                           GeoPoint origin, const std::filesystem::path& work_file,
                                                           Diagnostics& diagnostics);
 
-// The child's side: writes `vehicles` one per line to `file`, and reads them back.
-std::string writeVehicleStates(const std::filesystem::path& file, const std::vector<VehicleState>& vehicles);
-std::optional<std::vector<VehicleState>> readVehicleStates(const std::filesystem::path& file, std::string& error);
+// The child's side: writes the snapshot one vehicle or signal per line to `file`, and reads it back.
+std::string writeSnapshot(const std::filesystem::path& file, const TrafficSnapshot& snapshot);
+std::optional<TrafficSnapshot> readSnapshot(const std::filesystem::path& file, std::string& error);
 
 }  // namespace polis

@@ -40,8 +40,9 @@ TEST(TrafficRender, VehiclesStandOnTheStreetsOfTheScene) {
   const FrameResult without = renderer->render(*camera, options);
 
   Diagnostics diagnostics;
-  const auto vehicles = simulateTrafficAt(*session, 8 * 3600.0, {.seed = 3, .insertion_density = 600}, diagnostics);
-  ASSERT_TRUE(vehicles) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+  const auto traffic = simulateTrafficAt(*session, 8 * 3600.0, {.seed = 3, .insertion_density = 600}, diagnostics);
+  ASSERT_TRUE(traffic) << (diagnostics.count() ? diagnostics.all()[0].message : "");
+  const std::vector<VehicleState>* vehicles = &traffic->vehicles;
   ASSERT_GT(vehicles->size(), 3u);
   showVehicles(*renderer, session->city, *vehicles);
   const FrameResult with = renderer->render(*camera, options);

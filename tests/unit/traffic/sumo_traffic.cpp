@@ -280,13 +280,14 @@ TEST_F(SumoTraffic, ASnapshotInItsOwnProcessIsTheSimulationsOwn) {
   sim->advanceTo(200);
   const auto here = sim->vehicles();
   ASSERT_GT(here.size(), 5u);
-  ASSERT_EQ(child->size(), here.size());
+  ASSERT_EQ(child->vehicles.size(), here.size());
   for (std::size_t i = 0; i < here.size(); ++i) {
-    EXPECT_EQ((*child)[i].id, here[i].id);
-    EXPECT_NEAR((*child)[i].centre.x, here[i].centre.x, 1e-3);
-    EXPECT_NEAR((*child)[i].heading_deg, here[i].heading_deg, 1e-3);
-    EXPECT_EQ((*child)[i].lane, here[i].lane);
+    EXPECT_EQ(child->vehicles[i].id, here[i].id);
+    EXPECT_NEAR(child->vehicles[i].centre.x, here[i].centre.x, 1e-3);
+    EXPECT_NEAR(child->vehicles[i].heading_deg, here[i].heading_deg, 1e-3);
+    EXPECT_EQ(child->vehicles[i].lane, here[i].lane);
   }
+  EXPECT_EQ(child->signals.size(), sim->signalApproaches().size());
   // A network SUMO cannot load: the child fails, the caller gets a message, not an abort.
   const fs::path broken = dir_ / "broken.net.xml";
   std::ofstream(broken) << "<net><location netOffset=\"0,0\" convBoundary=\"0,0,1,1\" origBoundary=\"6,50,6.1,50.1\" "
