@@ -154,12 +154,30 @@ double groundAt(const LoadedCity& city, glm::dvec2 p) {
   return city.terrain ? city.terrain->heightAt(p.x, p.y) : 0.0;
 }
 
-}  // namespace
-
-namespace {
-
 // The way a signal's front looks (its model faces -Y, turned by the instance's rotation).
 glm::dvec2 frontOf(const FurnitureInstance& f) { return {std::sin(f.rotation_rad), -std::cos(f.rotation_rad)}; }
+
+// A point light of ours (not the city's), glowing where it is seen.
+LightSource glowLight(glm::dvec3 at, glm::vec3 colour, float intensity, float range_m, float glow_m) {
+  LightSource l;
+  l.position = glm::vec3(at);
+  l.colour = colour;
+  l.intensity = intensity;
+  l.range_m = range_m;
+  l.glow_radius_m = glow_m;
+  l.kind = LightKind::Synthetic;
+  return l;
+}
+
+// The same, a spot ahead along `ahead`, tilted down by `down` (of a unit length).
+LightSource beam(LightSource l, glm::dvec2 ahead, float down, float outer_deg, float inner_deg) {
+  l.direction = glm::normalize(glm::vec3(float(ahead.x), float(ahead.y), -down));
+  l.spot_outer_deg = outer_deg;
+  l.spot_inner_deg = inner_deg;
+  return l;
+}
+
+constexpr glm::vec3 kTailRed{1.0f, 0.04f, 0.02f};
 
 }  // namespace
 
@@ -192,19 +210,13 @@ std::vector<LightSource> signalLights(const LoadedCity& city, const std::vector<
   for (const SignalHead& h : heads) {
     const FurnitureInstance& f = city.furniture[h.furniture];
     const glm::dvec2 front(std::sin(h.rotation_rad), -std::cos(h.rotation_rad));
-    LightSource l;
     const double scale = f.height_m / kSignalPoleHeightM;
     const double z = f.position.z + kSignalLensCentreM[int(h.state)] * scale;
     const glm::dvec2 at = glm::dvec2(f.position.x, f.position.y) + front * ((kSignalLensFrontM + 0.05) * scale);
-    l.position = glm::vec3(glm::dvec3(at, z));
-    l.colour = h.state == SignalState::Red     ? glm::vec3(1.0f, 0.05f, 0.02f)
-               : h.state == SignalState::Amber ? glm::vec3(1.0f, 0.55f, 0.0f)
-                                               : glm::vec3(0.1f, 1.0f, 0.45f);
-    l.intensity = 1.5f;
-    l.range_m = 4;
-    l.glow_radius_m = 0.1f;
-    l.kind = LightKind::Synthetic;
-    lights.push_back(l);
+    const glm::vec3 colour = h.state == SignalState::Red     ? glm::vec3(1.0f, 0.05f, 0.02f)
+                             : h.state == SignalState::Amber ? glm::vec3(1.0f, 0.55f, 0.0f)
+                                                             : glm::vec3(0.1f, 1.0f, 0.45f);
+    lights.push_back(glowLight(glm::dvec3(at, z), colour, 1.5f, 4, 0.1f));
   }
   return lights;
 }
@@ -272,56 +284,24 @@ std::vector<LightSource> vehicleLights(const LoadedCity& city, const std::vector
   for (const VehicleState& v : vehicles) {
     const double h = v.heading_deg * M_PI / 180.0;
     const glm::dvec2 ahead(std::sin(h), std::cos(h)), right(std::cos(h), -std::sin(h));
-    const double z = city.terrain ? city.terrain->heightAt(v.centre.x, v.centre.y) : 0.0;
+    const double z = groundAt(city, v.centre);
     const double half_length = 0.5 * v.length_m, half_track = 0.5 * v.width_m - 0.25;
+    const glm::dvec2 front = v.centre + ahead * half_length, back = v.centre - ahead * half_length;
     if (v.kind == VehicleKind::Bicycle) {
       // One dynamo lamp ahead and one red reflector light behind.
-      LightSource head;
-      head.position = glm::vec3(glm::dvec3(v.centre + ahead * half_length, z + 0.8));
-      head.colour = {1.0f, 0.95f, 0.85f};
-      head.intensity = 4;
-      head.range_m = 10;
-      head.direction = glm::normalize(glm::vec3(float(ahead.x), float(ahead.y), -0.15f));
-      head.spot_outer_deg = 30;
-      head.spot_inner_deg = 12;
-      head.glow_radius_m = 0.05f;
-      head.kind = LightKind::Synthetic;
-      lights.push_back(head);
-      LightSource tail;
-      tail.position = glm::vec3(glm::dvec3(v.centre - ahead * half_length, z + 0.7));
-      tail.colour = {1.0f, 0.04f, 0.02f};
-      tail.intensity = 0.3f;
-      tail.range_m = 2.5f;
-      tail.glow_radius_m = 0.04f;
-      tail.kind = LightKind::Synthetic;
-      lights.push_back(tail);
+      lights.push_back(
+          beam(glowLight(glm::dvec3(front, z + 0.8), {1.0f, 0.95f, 0.85f}, 4, 10, 0.05f), ahead, 0.15f, 30, 12));
+      lights.push_back(glowLight(glm::dvec3(back, z + 0.7), kTailRed, 0.3f, 2.5f, 0.04f));
       continue;
     }
+    const bool braking = v.acceleration_mps2 < kBrakingMps2;
     for (double side : {-1.0, 1.0}) {
-      LightSource head;
-      const glm::dvec2 at = v.centre + ahead * half_length + right * (side * half_track);
-      head.position = glm::vec3(glm::dvec3(at, z + 0.65));
-      head.colour = {1.0f, 0.93f, 0.8f};
-      head.intensity = 30;
-      head.range_m = 30;
+      const glm::dvec2 across = right * (side * half_track);
       // Dipped: a few degrees down, so the beam meets the road some 10 m ahead.
-      head.direction = glm::normalize(glm::vec3(float(ahead.x), float(ahead.y), -0.1f));
-      head.spot_outer_deg = 32;
-      head.spot_inner_deg = 14;
-      head.glow_radius_m = 0.1f;
-      head.kind = LightKind::Synthetic;
-      lights.push_back(head);
-
-      LightSource tail;
-      const glm::dvec2 back = v.centre - ahead * half_length + right * (side * half_track);
-      const bool braking = v.acceleration_mps2 < kBrakingMps2;
-      tail.position = glm::vec3(glm::dvec3(back, z + 0.8));
-      tail.colour = {1.0f, 0.04f, 0.02f};
-      tail.intensity = braking ? 2.0f : 0.4f;
-      tail.range_m = braking ? 6.0f : 3.0f;
-      tail.glow_radius_m = braking ? 0.09f : 0.06f;
-      tail.kind = LightKind::Synthetic;
-      lights.push_back(tail);
+      lights.push_back(beam(glowLight(glm::dvec3(front + across, z + 0.65), {1.0f, 0.93f, 0.8f}, 30, 30, 0.1f),
+                            ahead, 0.1f, 32, 14));
+      lights.push_back(glowLight(glm::dvec3(back + across, z + 0.8), kTailRed, braking ? 2.0f : 0.4f,
+                                 braking ? 6.0f : 3.0f, braking ? 0.09f : 0.06f));
     }
   }
   return lights;

@@ -110,6 +110,19 @@ std::optional<std::string> onewayShape(const NetEdge& edge, double road_width) {
   return text;
 }
 
+// What streetLanePatch reads of the streets, and the version of its rules (raise it when they
+// change, so that no network laid out by the old ones is reused).
+std::string laneLayoutKey(const std::vector<StreetWay>& streets) {
+  std::string key = "lanes-1\n";
+  char line[128];
+  for (const StreetWay& w : streets) {
+    std::snprintf(line, sizeof line, "%lld %d %d %d %d %d %.3f\n", static_cast<long long>(w.osm_id),
+                  int(w.road_class), int(w.oneway), w.lanes, w.lanes_forward, w.lanes_backward, w.width_m);
+    key += line;
+  }
+  return key;
+}
+
 }  // namespace
 
 std::string streetLanePatch(const NetEdges& net, const std::vector<StreetWay>& streets) {
@@ -214,6 +227,15 @@ std::optional<SumoNetwork> buildSumoNetwork(const fs::path& osm, const fs::path&
                                             Diagnostics& diagnostics, const std::vector<StreetWay>* streets) {
   auto network = buildRawNetwork(osm, cache_dir, diagnostics);
   if (!network || !streets) return network;
+  // The patch follows from the raw network and the streets' lane fields: keyed by those, a
+  // cached network is found without reading the raw one (a city's is tens of megabytes).
+  SumoNetwork laid;
+  laid.hash = hex(fnv1a(laneLayoutKey(*streets), fnv1a(network->hash)));
+  laid.net_file = cache_dir / (laid.hash + ".net.xml");
+  if (fs::exists(laid.net_file)) {
+    laid.from_cache = true;
+    return laid;
+  }
   std::string error;
   const auto edges = readNetEdges(network->net_file, error);
   if (!edges) {
@@ -221,13 +243,6 @@ std::optional<SumoNetwork> buildSumoNetwork(const fs::path& osm, const fs::path&
     return std::nullopt;
   }
   const std::string patch = streetLanePatch(*edges, *streets);
-  SumoNetwork laid;
-  laid.hash = hex(fnv1a(patch, fnv1a(network->hash)));
-  laid.net_file = cache_dir / (laid.hash + ".net.xml");
-  if (fs::exists(laid.net_file)) {
-    laid.from_cache = true;
-    return laid;
-  }
   const fs::path patch_file = cache_dir / (laid.hash + ".lanes.edg.xml");
   if (error = writeFileAtomically(patch_file, patch); !error.empty()) {
     diagnostics.warn("traffic-network", patch_file.string(), error + "; no traffic");
